@@ -19,6 +19,9 @@ profiles:
       kl_modes: 40            # KL modes per axis of the PCE model-error covariance
       pce_samples: 240        # training samples of the PCE (>= 2 kl_modes + 1)
       enkf_members: 500       # ensemble members of the Fig. 2-19 EnKF comparison
+      # members of each Table 2.4 EnKF case: its posterior sd carries 1/sqrt(2N) sampling noise
+      # (1.4 % at 2500), which the 3-point agreement check of the % column needs; ~20 s a case
+      table2_4_members: 2500
     ch4_levitation:
       curve_points: 200       # points per model curve in the Ch. 4 figures
     airbearing:
@@ -32,7 +35,9 @@ profiles:
       lqr_points: 200         # output times of each LQR run
     ch2_thrust:                # issue 6 (Ch. 2 part 1); sizes are counts, times in s
       members: 500            # EnKF ensemble of Figs. 2-6 to 2-9 and 2-15
-      sweep_members: 200      # ensemble of each sweep point (Figs. 2-10 to 2-13)
+      # ensemble of each sweep point (Figs. 2-10 to 2-13): with 50 x 3 measurements and GP process
+      # noise, 200 members underestimate the posterior sd by ~20 % at 16 h (sample C_yy too noisy)
+      sweep_members: 1000
       error_duration: 43200.0 # s, length of the 410 km truncation-error record (Figs. 2-1 to 2-4)
       sweep_accelerations: [1.0e-5, 2.5e-5, 1.0e-4]   # m/s^2, Fig. 2-10
       sweep_durations: [14400.0, 28800.0, 57600.0]    # s, Fig. 2-11 (50 measurements each)
@@ -52,6 +57,7 @@ profiles:
       kl_modes: 120
       pce_samples: 800
       enkf_members: 2500
+      table2_4_members: 2500
     ch4_levitation:
       curve_points: 2000
     airbearing:

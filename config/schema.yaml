@@ -57,13 +57,14 @@ $defs:
   sizes_ch2_linear:
     type: object
     additionalProperties: false
-    required: [verification_samples, timing_starts, kl_modes, pce_samples, enkf_members]
+    required: [verification_samples, timing_starts, kl_modes, pce_samples, enkf_members, table2_4_members]
     properties:
       verification_samples: {type: integer, minimum: 10, description: Random parameter sets per verification figure (count).}
       timing_starts: {type: integer, minimum: 1, description: Starts of the measurement-timing optimisation (count).}
       kl_modes: {type: integer, minimum: 1, description: Karhunen-Loeve modes per axis (count).}
       pce_samples: {type: integer, minimum: 3, description: PCE training samples (count).}
       enkf_members: {type: integer, minimum: 10, description: Ensemble members of the Fig. 2-19 EnKF (count).}
+      table2_4_members: {type: integer, minimum: 10, description: Ensemble members of each Table 2.4 EnKF case (count).}
   sizes_airbearing:
     type: object
     additionalProperties: false

@@ -1,11 +1,18 @@
-"""Shared fixtures: the default configuration and the registry."""
+"""Shared fixtures: the default configuration, the registry, and one build of the default DAG."""
 
 from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
 from repro.config import load_config
 from repro.published import load_registry
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="session")
@@ -16,3 +23,27 @@ def config():
 @pytest.fixture(scope="session")
 def registry():
     return load_registry()
+
+
+def run_snakemake(*args, cwd=REPO_ROOT, timeout=1200):
+    """``snakemake`` on the checkout's Snakefile, output captured."""
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--snakefile", str(REPO_ROOT / "Snakefile"), *args],
+        cwd=cwd, capture_output=True, text=True, timeout=timeout,
+    )
+
+
+@pytest.fixture(scope="session")
+def default_build(tmp_path_factory):
+    """The whole default DAG built once, in a temporary working directory (copies of config/ and data/).
+
+    Tests of the expensive ensemble results (the Ch. 2 sweeps, Table 2.4's
+    EnKF column) read this build's ``results/`` instead of recomputing
+    them. A failed build is a failure of every test that uses it.
+    """
+    workdir = tmp_path_factory.mktemp("dag")
+    shutil.copytree(REPO_ROOT / "config", workdir / "config")
+    shutil.copytree(REPO_ROOT / "data", workdir / "data")
+    result = run_snakemake("--cores", "2", "--directory", str(workdir), cwd=workdir)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    return workdir

@@ -5,7 +5,9 @@ against the published value with the row's own tolerance. Rows whose miss is
 understood are strict xfails: their registry note begins "Expected to fail"
 and gives the computed/published ratio and the reason (a lost Table 2.3, an
 erratum); if one starts to pass the test fails and the note must be revised.
-Rows that need the issue-6 EnKF are declared not computable.
+Table 2.4's numerical (EnKF) and % columns are read from the default DAG's
+build (the session fixture ``default_build``), which runs the seven EnKF
+cases as workflow jobs.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from registry_cases import area_rows, assert_row_reproduced, check_coverage, reg
 
 from repro.ch2_thrust.linear_computed import computed_values
 from repro.config import load_config
+from repro.scorecard import read_computed_values
 
 PREFIX = ("thesis.table2_", "thesis.s2_7.", "thesis.s2_8.", "thesis.s2_9.")
 COMPUTED = computed_values(load_config())
@@ -24,17 +27,35 @@ _NOTES = area_rows(PREFIX).set_index("id")["note"]
 KNOWN_DEVIATIONS = {
     row_id: note[:90] for row_id, note in _NOTES.items() if note.startswith("Expected to fail")
 }
-#: Rows that need the ensemble Kalman update of issue 6 (Table 2.4 numerical and % columns).
-NOT_COMPUTABLE = {row_id: "needs the issue-6 EnKF" for row_id, note in _NOTES.items() if note.startswith("Not computable yet")}
+NOT_COMPUTABLE: dict[str, str] = {}
+#: Table 2.4's EnKF-based rows (numerical and % columns), checked from the DAG's build.
+ENKF_ROWS = {row_id for row_id in _NOTES.index if row_id.startswith("thesis.table2_4.") and not row_id.endswith(".analytical")}
+_CASES = registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
 
 
-@pytest.mark.parametrize("row", registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE))
+@pytest.fixture(scope="module")
+def dag_computed(default_build):
+    return read_computed_values([default_build / "results" / "computed" / "ch2_linear.csv"])
+
+
+@pytest.mark.parametrize("row", [case for case in _CASES if case.id not in ENKF_ROWS])
 def test_ch2_linear_registry_row(row):
     assert_row_reproduced(row, COMPUTED)
 
 
-def test_ch2_linear_rows_are_all_accounted_for():
-    check_coverage(PREFIX, COMPUTED, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+@pytest.mark.dag
+@pytest.mark.parametrize("row", [case for case in _CASES if case.id in ENKF_ROWS])
+def test_table2_4_enkf_registry_row(row, dag_computed):
+    assert_row_reproduced(row, dag_computed)
+
+
+@pytest.mark.dag
+def test_ch2_linear_rows_are_all_accounted_for(dag_computed):
+    assert ENKF_ROWS and ENKF_ROWS <= set(dag_computed)
+    # the build and the in-process computation agree on everything they share
+    for row_id in set(COMPUTED) & set(dag_computed):
+        assert abs(dag_computed[row_id] - COMPUTED[row_id]) <= 1e-9 * abs(COMPUTED[row_id]), row_id
+    check_coverage(PREFIX, {**COMPUTED, **dag_computed}, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
 
 
 
@@ -49,3 +70,23 @@ def test_the_timing_rows_pass():
     """The no-model-error §2.9 numbers depend only on the stated prior and noise: they must reproduce."""
     for row_id in ("thesis.s2_9.uniform_sd", "thesis.s2_9.optimised_sd", "thesis.s2_9.reduction"):
         assert row_id not in KNOWN_DEVIATIONS
+
+
+@pytest.mark.dag
+def test_fig20_prediction_matches_the_ensemble_away_from_one_period(default_build):
+    """Fig. 2-20: beyond two orbital periods the semi-analytical prediction is within 20 % of the EnKF sweep.
+
+    (The thesis: agreement except near one orbital period. 20 % covers the
+    1000-member sweep's sampling scatter; 200 members fell 30 % short at 16 h.)
+    """
+    import numpy as np
+
+    with np.load(default_build / "results" / "ch2_linear" / "fig20.npz") as data:
+        far = data["duration_s"] >= 2 * float(data["period_s"])
+        assert far.sum() >= 2
+        semi_analytical = data["pce_m_s2"][far]
+        ratio = data["enkf_m_s2"][far] / semi_analytical
+        curve = np.interp(data["duration_s"][far], data["curve_duration_s"], data["curve_m_s2"])
+    assert np.all(np.abs(ratio - 1) <= 0.2), ratio
+    # the KL + PCE and the white-noise-limit covariances give the same prediction
+    assert np.allclose(curve, semi_analytical, rtol=0.05)

@@ -1,33 +1,23 @@
 """The Snakemake workflow: it plans, rejects bad config before any rule, and builds.
 
-The build runs the whole default DAG once in a temporary working directory
-(the checkout's Snakefile and code, copies of config/ and data/), then checks
-every expected output exists. A missing output is a failure, never a skip.
+The build (the session fixture ``default_build`` of conftest.py) runs the
+whole default DAG once in a temporary working directory (the checkout's
+Snakefile and code, copies of config/ and data/); these tests check every
+expected output exists. A missing output is a failure, never a skip.
 """
 
 from __future__ import annotations
 
-import shutil
-import subprocess
-import sys
-from pathlib import Path
-
 import pandas as pd
 import pytest
+from conftest import REPO_ROOT
+from conftest import run_snakemake as snakemake
 
 from repro.ch4_levitation.curves import FIGURES as CH4_FIGURES
 from repro.published import load_registry
 from repro.scorecard import SCORECARD_COLUMNS, STATUSES
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.dag
-
-
-def snakemake(*args, cwd=REPO_ROOT, timeout=600):
-    return subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(REPO_ROOT / "Snakefile"), *args],
-        cwd=cwd, capture_output=True, text=True, timeout=timeout,
-    )
 
 
 def test_dry_run_plans_the_whole_dag():
@@ -57,13 +47,8 @@ def test_lint_is_clean_but_for_the_conda_advice():
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("dag")
-    shutil.copytree(REPO_ROOT / "config", workdir / "config")
-    shutil.copytree(REPO_ROOT / "data", workdir / "data")
-    result = snakemake("--cores", "2", "--directory", str(workdir), cwd=workdir)
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    return workdir
+def built(default_build):
+    return default_build
 
 
 def test_every_ch4_figure_is_built_as_pdf_and_png(built):

@@ -10,6 +10,7 @@ CH2L_VERIFICATION = {
     "ch2_fig17_a1_sensitivity": "results/ch2_linear/verification.npz",
     "ch2_fig18_a2_sensitivity": "results/ch2_linear/verification.npz",
     "ch2_fig19_enkf_comparison": "results/ch2_linear/fig19.npz",
+    "ch2_fig20_semi_analytical_comparison": "results/ch2_linear/fig20.npz",
     "ch2_fig21_kalman_gain": "results/ch2_linear/timing.npz",
 }
 CH2L_MAPS = ["ch2_tab05_uncertainty_map_410km", "ch2_tab06_uncertainty_map_700km"]
@@ -17,6 +18,8 @@ CH2L_TABLES = ["ch2_tab04_uncertainty_comparison", "ch2_s2_9_timing"] + CH2L_MAP
 ALL_OUTPUTS += [f for name in list(CH2L_VERIFICATION) + CH2L_MAPS for f in figure_outputs("ch2", name)]
 ALL_OUTPUTS += [f for name in CH2L_TABLES for f in table_outputs("ch2", name)]
 COMPUTED_VALUES.append("results/computed/ch2_linear.csv")
+#: The EnKF ("numerical") column of Table 2.4: one job per case.
+CH2L_TABLE2_4 = [f"results/ch2_linear/table2_4/{i}.npz" for i in range(len(CH2L["table2_4"]["cases"]))]
 
 
 # compute once (solve_ivp verification samples, SLSQP multi-start, Fig. 2-19 EnKF), plot many
@@ -36,6 +39,44 @@ for _what in ["verification", "timing", "fig19"]:
             seed=config["seed"],
         script:
             "../scripts/ch2_linear_compute.py"
+
+
+# Table 2.4's numerical column: the Part-1 EnKF (satkit data, GP process noise) per case
+rule ch2_table2_4_case:
+    output:
+        "results/ch2_linear/table2_4/{index}.npz",
+    log:
+        "logs/ch2/ch2_table2_4_case_{index}.log",
+    wildcard_constraints:
+        index=r"\d+",
+    params:
+        kind="table2_4",
+        index=lambda wc: int(wc.index),
+        cfg=CH2,
+        linear_cfg=CH2L,
+        members=CH2L_SIZES["table2_4_members"],
+        seed=config["seed"],
+    script:
+        "../scripts/ch2_thrust_compute.py"
+
+
+# Fig. 2-20: the Fig. 2-11 EnKF duration sweep against the semi-analytical prediction
+rule ch2_linear_fig20:
+    input:
+        model_error="results/ch2/model_error.npz",
+        sweep=ch2_sweep_files(CH2_SIZES, "duration"),
+    output:
+        "results/ch2_linear/fig20.npz",
+    log:
+        "logs/ch2/ch2_linear_fig20.log",
+    params:
+        what="fig20",
+        cfg=CH2L,
+        thrust_cfg=CH2,
+        sizes=CH2L_SIZES,
+        seed=config["seed"],
+    script:
+        "../scripts/ch2_linear_compute.py"
 
 
 for _name, _data in CH2L_VERIFICATION.items():
@@ -58,6 +99,7 @@ for _name, _data in CH2L_VERIFICATION.items():
 
 
 for _name in CH2L_TABLES:
+    _enkf = {"enkf": CH2L_TABLE2_4} if _name == "ch2_tab04_uncertainty_comparison" else {}
 
     rule:
         name:
@@ -65,6 +107,7 @@ for _name in CH2L_TABLES:
         input:
             registry="data/published.csv",
             timing="results/ch2_linear/timing.npz",
+            **_enkf,
         output:
             csv=f"tables/ch2/{_name}.csv",
             md=f"tables/ch2/{_name}.md",
@@ -103,6 +146,7 @@ rule ch2_linear_computed_values:
     input:
         verification="results/ch2_linear/verification.npz",
         timing="results/ch2_linear/timing.npz",
+        enkf=CH2L_TABLE2_4,
     output:
         "results/computed/ch2_linear.csv",
     log:

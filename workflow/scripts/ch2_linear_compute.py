@@ -1,4 +1,5 @@
-"""Snakemake script: the expensive §2.7-2.9 results -- verification samples (Figs. 2-16 to 2-18) or timing optimisation (§2.9)."""
+"""Snakemake script: the expensive §2.7-2.9 results -- verification samples (Figs. 2-16 to 2-18), the
+Fig. 2-19 and 2-20 comparisons, or the timing optimisation (§2.9)."""
 
 import os
 import sys
@@ -23,6 +24,13 @@ with logged(snakemake):
     if snakemake.params.what == "verification":
         data = linear_computed.verification_data(cfg, sizes["verification_samples"], seed)
         np.savez(out, **{f"{case}__{key}": value for case, d in data.items() for key, value in d.items()})
+    elif snakemake.params.what == "fig20":
+        sweep = [dict(np.load(path)) for path in snakemake.input.sweep]
+        data = linear_curves.fig20_enkf_vs_semi_analytical(
+            snakemake.params.thrust_cfg, cfg, sizes, sweep, dict(np.load(snakemake.input.model_error)),
+            np.random.default_rng([seed, 20]),
+        )
+        np.savez(out, **data)
     elif snakemake.params.what == "fig19":
         data = linear_curves.fig19_enkf_vs_analytical(cfg, sizes["enkf_members"], np.random.default_rng([seed, 19]))
         np.savez(out, **data)

@@ -14,6 +14,7 @@ sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the che
 
 sys.path.insert(0, snakemake.scriptdir)
 
+import numpy as np  # noqa: E402
 from ch2_linear_io import read_timing, read_verification  # noqa: E402
 
 from repro.ch2_thrust.linear_computed import computed_values  # noqa: E402
@@ -22,5 +23,6 @@ from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     uniform = [r for r in read_timing(snakemake.input.timing) if r.start == "uniform"][0]
-    values = computed_values(snakemake.params.config, read_verification(snakemake.input.verification), uniform)
+    enkf = [dict(np.load(path)) for path in snakemake.input.enkf]
+    values = computed_values(snakemake.params.config, read_verification(snakemake.input.verification), uniform, enkf)
     write_computed_values(values, snakemake.output[0])

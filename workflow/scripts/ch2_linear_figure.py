@@ -1,4 +1,4 @@
-"""Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-18, 2-21, Table 2.5/2.6 heat maps) -> PDF + PNG."""
+"""Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-21, Table 2.5/2.6 heat maps) -> PDF + PNG."""
 
 import os
 import sys
@@ -31,7 +31,7 @@ with logged(snakemake):
     name, cfg = snakemake.params.name, snakemake.params.cfg
     if name in CASES:
         data = read_verification(snakemake.input[0])[CASES[name]]
-    elif name == "ch2_fig19_enkf_comparison":
+    elif name in ("ch2_fig19_enkf_comparison", "ch2_fig20_semi_analytical_comparison"):
         import numpy as np
 
         with np.load(snakemake.input[0]) as f:

@@ -38,15 +38,19 @@ with logged(snakemake):
                  f"{altitude / 1e3:g} km (this model: linear measurement model, modeling-error GP derived here; "
                  "published values beside; see the registry notes).")
     elif table == "ch2_tab04_uncertainty_comparison":
-        data = linear_curves.table_2_4(cfg, sizes, np.random.default_rng([snakemake.params.seed, 24]))
-        data["analytical_um_s2"] = data.pop("analytical_m_s2") * 1e6
-        data["pce_um_s2"] = data.pop("pce_m_s2") * 1e6
+        enkf = [dict(np.load(path)) for path in snakemake.input.enkf]
+        data = linear_curves.table_2_4(cfg, sizes, np.random.default_rng([snakemake.params.seed, 24]), enkf)
+        for key in ("numerical", "analytical", "pce"):
+            data[f"{key}_um_s2"] = data.pop(f"{key}_m_s2") * 1e6
+        data["difference_percent"] = data.pop("difference_percent")
         k = range(1, len(data) + 1)
-        data["published_analytical_um_s2"] = [float(registry.loc[f"thesis.table2_4.case{i}.analytical", "value"]) for i in k]
-        data["published_numerical_um_s2"] = [float(registry.loc[f"thesis.table2_4.case{i}.numerical", "value"]) for i in k]
-        data["numerical_um_s2"] = np.nan  # the issue-6 EnKF column is not available yet
-        title = ("Table 2.4 -- 400 km: analytical (direct model-error covariance) and semi-analytical (KL + PCE) "
-                 "posterior sd of a_1 beside the printed columns; the numerical (EnKF) column awaits issue 6.")
+        for key in ("numerical", "analytical"):
+            data[f"published_{key}_um_s2"] = [float(registry.loc[f"thesis.table2_4.case{i}.{key}", "value"]) for i in k]
+        data["published_difference_percent"] = [float(registry.loc[f"thesis.table2_4.case{i}.difference", "value"]) for i in k]
+        title = ("Table 2.4 -- 400 km: numerical (EnKF: satkit data, GP process noise, "
+                 f"{int(enkf[0]['members'])} members), analytical (direct model-error covariance) and "
+                 "semi-analytical (KL + PCE) posterior sd of a_1, the % difference |analytical - numerical| / numerical, "
+                 "and the printed columns (see the registry notes).")
     else:  # ch2_s2_9_timing
         results = read_timing(snakemake.input.timing)
         data = pd.DataFrame({

@@ -1,4 +1,4 @@
-"""Snakemake script: one Chapter 2 part-1 compute job (model error, an EnKF case or a sweep point) -> .npz."""
+"""Snakemake script: one Chapter 2 EnKF compute job (model error, an EnKF case, a sweep point or a Table 2.4 case) -> .npz."""
 
 import sys
 from pathlib import Path
@@ -16,6 +16,8 @@ with logged(snakemake):
     model_error = dict(np.load(snakemake.input.model_error)) if "model_error" in snakemake.input.keys() else None
     if p.kind == "model_error":
         data = enkf_runs.model_error(p.cfg, p.sizes, p.seed)
+    elif p.kind == "table2_4":
+        data = enkf_runs.table2_4_point(p.cfg, p.linear_cfg, p.members, p.seed, int(p.index))
     elif p.kind == "case":
         data = enkf_runs.run_case(p.cfg, p.sizes, p.seed, p.case, model_error, progress=True)
     else:

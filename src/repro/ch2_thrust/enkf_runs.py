@@ -16,10 +16,11 @@ from scipy import optimize, stats
 from repro.ch2_thrust import modelerror
 from repro.ch2_thrust.forward import gp_realisations
 from repro.ch2_thrust.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
-from repro.ch2_thrust.truth import MU_JGM3, Forces
+from repro.ch2_thrust.truth import MU_JGM3, Forces, keplerian_to_state
 
 #: Case numbers of the seed streams.
-CASES = {"model_error": 1, "main": 2, "heavy": 3, "one_acceleration": 4, "acceleration": 10, "duration": 11, "interval": 12, "ideal_duration": 13, "ideal_interval": 14}
+CASES = {"model_error": 1, "main": 2, "heavy": 3, "one_acceleration": 4, "acceleration": 10, "duration": 11, "interval": 12, "ideal_duration": 13, "ideal_interval": 14,
+         "table2_4": 15}
 #: Sweeps (Figs. 2-10 to 2-13) -> the sizes key holding their abscissae.
 SWEEPS = {
     "acceleration": "sweep_accelerations",
@@ -107,10 +108,11 @@ def _noise(cfg: dict, model_error_data: dict | None):
     }
 
 
-def _infer(cfg, scenario: Scenario, members: int, rng, noise, with_drag=True, low_fidelity_kappa=None, progress=False) -> dict:
+def _infer(cfg, scenario: Scenario, members: int, rng, noise, with_drag=True, low_fidelity_kappa=None, progress=False,
+           prior=None) -> dict:
     truth, measured = observe(scenario, rng, low_fidelity_kappa=low_fidelity_kappa, degree=cfg["model_gravity_degree"])
     prior, post = posterior(
-        scenario, measured, cfg["prior"], members, rng, process_noise=noise, with_drag=with_drag,
+        scenario, measured, cfg["prior"] if prior is None else prior, members, rng, process_noise=noise, with_drag=with_drag,
         degree=cfg["model_gravity_degree"], max_step=cfg["integration_step"], progress=progress,
     )
     return {
@@ -214,3 +216,73 @@ def sweep_exponent(values, sds, minimum: float | None = None) -> float:
     values, sds = np.asarray(values, float), np.asarray(sds, float)
     keep = values >= (minimum if minimum is not None else -np.inf)
     return power_law_exponent(values[keep], sds[keep])
+
+
+def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: int) -> dict:
+    """One Table 2.4 case by the EnKF (the "numerical" column, thesis §2.8).
+
+    The Part-1 inference on a circular orbit at ``linear_cfg["table2_4"]["altitude"]``
+    (Table 2.2's orientation, e = 0): fire for the case's firing time T_s at
+    the sweep acceleration, coast as long again, positions measured every
+    interval with 1σ = (3σ noise) / 3 per axis. The EnKF gets the information
+    the analytical column is given (:func:`matched_prior`), and its process
+    noise is the modeling-error GP fitted at that altitude, the same GP whose
+    white-noise limit gives the analytical column's ``R_modeling error``.
+
+    Returns
+    -------
+    dict
+        The case (``firing_time_s``, ``interval_s``, ``sensor_noise_3sigma_m``),
+        ``members``, and the posterior ``acceleration_mean_m_s2`` /
+        ``acceleration_sd_m_s2`` of F/m, with ``acceleration_true_m_s2``.
+    """
+    from repro.ch2_thrust.maps import EARTH_RADIUS, truncation_gp
+
+    t4 = linear_cfg["table2_4"]
+    cases = t4["cases"]
+    if not 0 <= index < len(cases):
+        raise ValueError(f"index must be in [0, {len(cases) - 1}], got {index}")
+    firing_h, interval_min, noise_3sigma = cases[index]
+    firing, interval = 3600.0 * firing_h, 60.0 * interval_min
+    radius = EARTH_RADIUS + t4["altitude"]
+    orbit = cfg["orbit"]
+    deg = np.deg2rad
+    state0 = keplerian_to_state(radius, 0.0, deg(orbit["inclination"]), deg(orbit["raan"]),
+                                deg(orbit["argument_of_perigee"]), deg(orbit["mean_anomaly"]))
+    mass, accel = cfg["spacecraft"]["mass"], cfg["sweep_acceleration"]
+    scenario = scenario_from_config(cfg, state0=state0, thrust=mass * accel, duration=2.0 * firing,
+                                    powered_until=firing, interval=interval, sigma=noise_3sigma / 3.0)
+    gp = truncation_gp(t4["altitude"])
+    noise = None
+    if cfg["process_noise"]:
+        axes = ("radial", "along", "cross")
+        noise = {"scale": [gp[a][0] for a in axes], "length": [gp[a][1] for a in axes], "hold": cfg["process_noise_hold"]}
+    out = _infer(cfg, scenario, members, _rng(seed, "table2_4", index), noise,
+                 prior=matched_prior(cfg, linear_cfg["map_prior"], radius))
+    post_a = out["posterior"][:, 6] / mass
+    return {
+        "firing_time_s": np.float64(firing), "interval_s": np.float64(interval),
+        "sensor_noise_3sigma_m": np.float64(noise_3sigma), "members": np.int64(members),
+        "acceleration_true_m_s2": np.float64(accel), "acceleration_mean_m_s2": np.float64(post_a.mean()),
+        "acceleration_sd_m_s2": np.float64(post_a.std(ddof=1)),
+    }
+
+
+def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
+    """The EnKF prior (:func:`repro.ch2_thrust.inference.prior_ensemble` settings) that carries the
+    analytical model's prior information (§2.7.4).
+
+    Position and velocity sd per axis as in ``map_prior`` (m, m/s); the
+    thrust prior is centred on the true thrust with sd ``m σ_a``, and the
+    drag coefficient's sd gives a drag acceleration sd of ``σ_a`` at the
+    circular speed (``κ v² / 2m``, Eq. 2.6), so the EnKF's a₁ (thrust) and
+    a₂ (drag, always on) carry the analytical model's prior. ``radius`` in m.
+    """
+    sigma_a = map_prior["acceleration_sd"]
+    speed_squared = MU_JGM3 / radius
+    return {
+        "position_sd": map_prior["position_sd"], "velocity_sd": map_prior["velocity_sd"],
+        "thrust_mean_fraction": 1.0, "thrust_sd_fraction": sigma_a / cfg["sweep_acceleration"],
+        "drag_coefficient_mean": cfg["prior"]["drag_coefficient_mean"],
+        "drag_coefficient_sd": 2.0 * cfg["spacecraft"]["mass"] * sigma_a / speed_squared,
+    }

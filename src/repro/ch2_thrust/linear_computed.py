@@ -38,10 +38,22 @@ def map_values(cfg):
     return out
 
 
-def table_2_4_values(cfg):
-    """Table 2.4 analytical column (SI) keyed by ``thesis.table2_4.case{k}.analytical``."""
-    table = linear_curves.table_2_4(cfg)
-    return {f"thesis.table2_4.case{k + 1}.analytical": float(v) for k, v in enumerate(table["analytical_m_s2"])}
+def table_2_4_values(cfg, enkf_points=None):
+    """Table 2.4 (SI) keyed by ``thesis.table2_4.case{k}.{analytical,numerical,difference}``.
+
+    ``enkf_points`` are the per-case EnKF results
+    (:func:`repro.ch2_thrust.enkf_runs.table2_4_point`, in case order);
+    without them only the analytical column is returned. The difference is
+    ``100 |analytical - numerical| / numerical`` (%).
+    """
+    table = linear_curves.table_2_4(cfg, enkf_points=enkf_points)
+    out = {}
+    for k, row in enumerate(table.itertuples(index=False), start=1):
+        out[f"thesis.table2_4.case{k}.analytical"] = float(row.analytical_m_s2)
+        if enkf_points is not None:
+            out[f"thesis.table2_4.case{k}.numerical"] = float(row.numerical_m_s2)
+            out[f"thesis.table2_4.case{k}.difference"] = float(row.difference_percent)
+    return out
 
 
 def example_values(cfg):
@@ -81,7 +93,7 @@ def timing_values(cfg, result=None):
     }
 
 
-def computed_values(config, verification=None, timing=None):
+def computed_values(config, verification=None, timing=None, table2_4_enkf=None):
     """Every §2.7-2.9 registry value (SI), keyed by id.
 
     Parameters
@@ -92,6 +104,9 @@ def computed_values(config, verification=None, timing=None):
         Precomputed :func:`verification_data`; computed here when omitted.
     timing : TimingResult, optional
         The uniform-start optimisation; computed here when omitted.
+    table2_4_enkf : list of dict, optional
+        The Table 2.4 EnKF results (the workflow's ``ch2_table2_4_case``
+        jobs); without them the numerical and % columns are left out.
     """
     cfg = config["ch2_linear"]
     if verification is None:
@@ -101,6 +116,6 @@ def computed_values(config, verification=None, timing=None):
     out.update(example_values(cfg))
     out.update(verification_values(cfg, verification))
     out.update(timing_values(cfg, timing))
-    out.update(table_2_4_values(cfg))
+    out.update(table_2_4_values(cfg, table2_4_enkf))
     out.update(map_values(cfg))
     return out

@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 
 from repro.ch2_thrust import maps, pce, timing
 from repro.ch2_thrust.linear_model import prior_covariance, sensitivity_matrix
-from repro.ch2_thrust.sensitivities import circular_speed, one_acceleration_sensitivities, two_acceleration_sensitivities
+from repro.ch2_thrust.sensitivities import MU_EARTH, circular_speed, one_acceleration_sensitivities, two_acceleration_sensitivities
 
 HOUR = 3600.0
 MINUTE = 60.0
@@ -184,18 +184,36 @@ def uncertainty_table(cfg, altitude):
     return pd.DataFrame(rows)
 
 
-def table_2_4(cfg, sizes=None, rng=None):
-    """Table 2.4: analytical (direct model-error covariance) and, with ``sizes``, semi-analytical (PCE) sd.
+def table_2_4(cfg, sizes=None, rng=None, enkf_points=None):
+    """Table 2.4: analytical (direct model-error covariance), semi-analytical (PCE) and numerical (EnKF) sd.
 
-    Returns a DataFrame with ``firing_time_h``, ``interval_min``,
-    ``sensor_noise_3sigma_m``, ``analytical_m_s2`` and (with ``sizes``)
-    ``pce_m_s2``.
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration.
+    sizes : dict, optional
+        ``ch2_linear`` run sizes; with them (and ``rng``) the PCE column.
+    rng : numpy.random.Generator, optional
+        PCE input samples.
+    enkf_points : list of dict, optional
+        The EnKF result of each case (:func:`repro.ch2_thrust.enkf_runs.table2_4_point`);
+        with them the numerical and % difference columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``firing_time_h``, ``interval_min``, ``sensor_noise_3sigma_m``,
+        ``analytical_m_s2`` and, as available, ``pce_m_s2``,
+        ``numerical_m_s2`` and ``difference_percent``
+        (``100 |analytical - numerical| / numerical``).
     """
     t4 = cfg["table2_4"]
     alt = t4["altitude"]
     gp = model_error_gp(alt)
+    if enkf_points is not None and len(enkf_points) != len(t4["cases"]):
+        raise ValueError(f"enkf_points must hold one result per case ({len(t4['cases'])}), got {len(enkf_points)}")
     rows = []
-    for ts_h, dt_min, noise3 in t4["cases"]:
+    for k, (ts_h, dt_min, noise3) in enumerate(t4["cases"]):
         ts, dt = ts_h * HOUR, dt_min * MINUTE
         row = {"firing_time_h": ts_h, "interval_min": dt_min, "sensor_noise_3sigma_m": noise3}
         row["analytical_m_s2"] = maps.predict_acceleration_sd(
@@ -203,6 +221,14 @@ def table_2_4(cfg, sizes=None, rng=None):
         )
         if sizes is not None:
             row["pce_m_s2"] = pce_prediction(cfg, sizes, alt, ts, dt, noise3 / 3.0, rng)
+        if enkf_points is not None:
+            point = enkf_points[k]
+            case = (float(point["firing_time_s"]), float(point["interval_s"]), float(point["sensor_noise_3sigma_m"]))
+            if not np.allclose(case, (ts, dt, noise3)):
+                raise ValueError(f"enkf_points[{k}] is case {case}, expected {(ts, dt, noise3)} (s, s, m)")
+            numerical = float(point["acceleration_sd_m_s2"])
+            row["numerical_m_s2"] = numerical
+            row["difference_percent"] = 100.0 * abs(row["analytical_m_s2"] - numerical) / numerical
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -351,3 +377,89 @@ def fig19_enkf_vs_analytical(cfg, members, rng):
         ensemble_sd.append(np.std(post[:, 4], ddof=1))
     return {"duration_s": np.asarray(f["durations"], float), "analytical_m_s2": np.array(analytical),
             "enkf_m_s2": np.array(ensemble_sd)}
+
+
+def enkf_equivalent_prior(thrust_cfg, radius):
+    """The analytical model's prior that carries the Part-1 EnKF prior information (§2.5-2.6).
+
+    Per-axis position and velocity sd of ``thrust_cfg["prior"]`` (m, m/s);
+    ``a₁`` sd = the thrust prior sd over the mass at the sweep acceleration,
+    ``a₂`` sd = the drag acceleration ``κ v² / 2m`` (Eq. 2.6) of the κ prior
+    sd at the circular speed of ``radius`` (m). Returns keyword arguments of
+    :func:`repro.ch2_thrust.maps.predict_thrust_uncertainty`.
+    """
+    p = thrust_cfg["prior"]
+    mass = thrust_cfg["spacecraft"]["mass"]
+    a1_sd = p["thrust_sd_fraction"] * thrust_cfg["sweep_acceleration"]
+    a2_sd = p["drag_coefficient_sd"] * (MU_EARTH / radius) / (2.0 * mass)
+    return dict(prior_position_sd=p["position_sd"], prior_velocity_sd=p["velocity_sd"],
+                prior_acceleration_sd=(a1_sd, a2_sd))
+
+
+def fig20_enkf_vs_semi_analytical(thrust_cfg, linear_cfg, sizes, sweep_points, model_error_data, rng, n_curve=40):
+    """Fig. 2-20: posterior sd of a₁ vs maneuver duration, the Fig. 2-11 EnKF sweep against the prediction.
+
+    The prediction is made for the sweep's own maneuvers (Table 2.2's
+    semi-major axis as the circular radius, half powered, ``sweep_measurements``
+    positions at 1σ = ``measurement_sigma``), with the EnKF's prior
+    (:func:`enkf_equivalent_prior`) and the modeling-error GP the EnKF's
+    process noise used (``model_error_data``: the Part-1 fit). Two forms of
+    ``R_modeling error``: the semi-analytical KL + PCE of Eqs. 2.99-2.106
+    (the thesis's; measurement times snapped to the KL grid of
+    ``pce.step`` or the whole seconds below the shorter GP length if that is
+    shorter, a shift of at most half a step) at the sweep durations, and its white-noise
+    limit on a dense duration grid.
+
+    Parameters
+    ----------
+    thrust_cfg, linear_cfg : dict
+        ``ch2_thrust`` and ``ch2_linear`` configuration sections.
+    sizes : dict
+        ``ch2_linear`` run sizes (``kl_modes``, ``pce_samples``).
+    sweep_points : list of dict
+        The Fig. 2-11 duration-sweep results (``value_si`` = duration in s,
+        ``acceleration_sd_m_s2``).
+    model_error_data : dict
+        Part-1 model-error results (``kernel_scale_m_s2``, ``kernel_length_s``).
+    rng : numpy.random.Generator
+        PCE input samples.
+    n_curve : int, optional
+        Durations of the white-noise-limit curve.
+
+    Returns
+    -------
+    dict
+        ``duration_s``, ``enkf_m_s2``, ``pce_m_s2`` (sweep durations),
+        ``curve_duration_s``, ``curve_m_s2``, ``period_s`` (SI).
+    """
+    from repro.ch2_thrust.linear_model import posterior_covariance
+
+    radius = float(thrust_cfg["orbit"]["semi_major_axis"])
+    count = int(thrust_cfg["sweep_measurements"])
+    sigma = float(thrust_cfg["measurement_sigma"])
+    mu = linear_cfg["mu"]
+    scale, length = model_error_data["kernel_scale_m_s2"], model_error_data["kernel_length_s"]
+    gp_radial, gp_along = (float(scale[0]), float(length[0])), (float(scale[1]), float(length[1]))
+    prior_kwargs = enkf_equivalent_prior(thrust_cfg, radius)
+    prior = prior_covariance(prior_kwargs["prior_position_sd"], prior_kwargs["prior_velocity_sd"],
+                             prior_kwargs["prior_acceleration_sd"], 2)
+    durations = np.array([float(p["value_si"]) for p in sweep_points])
+    order = np.argsort(durations)
+    durations = durations[order]
+    enkf = np.array([float(sweep_points[k]["acceleration_sd_m_s2"]) for k in order])
+    # the KL grid must resolve the GP (step <= length): whole seconds below the shorter length
+    step = min(float(linear_cfg["pce"]["step"]), float(np.floor(min(gp_radial[1], gp_along[1]))))
+    pce_sd = []
+    for duration in durations:
+        times = np.unique(np.round(np.linspace(0.0, duration, count) / step) * step)
+        fit = pce.model_error_pce(times, radius, gp_radial, gp_along, sizes["kl_modes"], linear_cfg["pce"]["degree"],
+                                  sizes["pce_samples"], step, rng, mu)
+        noise = fit.covariance() + np.eye(2 * times.size) * sigma**2
+        h = sensitivity_matrix(times, radius, 0.5 * duration, mu)
+        pce_sd.append(np.sqrt(posterior_covariance(h, prior, noise)[4, 4]))
+    curve = np.geomspace(durations[0], durations[-1], n_curve)
+    curve_sd = [maps.predict_thrust_uncertainty(np.linspace(0.0, duration, count), radius, 0.5 * duration, sigma,
+                                                gp_radial=gp_radial, gp_along=gp_along, mu=mu, **prior_kwargs)
+                for duration in curve]
+    return {"duration_s": durations, "enkf_m_s2": enkf, "pce_m_s2": np.array(pce_sd), "curve_duration_s": curve,
+            "curve_m_s2": np.array(curve_sd), "period_s": np.float64(2 * np.pi * np.sqrt(radius**3 / mu))}

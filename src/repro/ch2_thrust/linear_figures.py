@@ -1,4 +1,4 @@
-"""Plotting for §2.7-2.9 (Figs. 2-16 to 2-18, 2-21, map heat maps): arrays in, figures out."""
+"""Plotting for §2.7-2.9 (Figs. 2-16 to 2-21, map heat maps): arrays in, figures out."""
 
 from __future__ import annotations
 
@@ -51,6 +51,23 @@ def ch2_fig19_enkf_comparison(data):
     ax.axvline(1.547, color=REFERENCE, lw=0.8, ls=":", label="one orbital period (412 km)")
     ax.set_xlabel("maneuver duration (h)")
     ax.set_ylabel("posterior sd of a₁ (ng)")
+    ax.legend(loc="lower left")
+    return fig
+
+
+def ch2_fig20_semi_analytical_comparison(data):
+    """Fig. 2-20: EnKF (the Fig. 2-11 sweep) vs semi-analytical posterior sd of a_1 vs maneuver duration."""
+    fig, ax = new_figure(THESIS_WIDTH, 0.6)
+    um = 1e-6
+    ax.loglog(data["curve_duration_s"] / 3600.0, data["curve_m_s2"] / um, "-", color=MODEL,
+              label="analytical, white-noise R_model")
+    ax.loglog(data["duration_s"] / 3600.0, data["pce_m_s2"] / um, "s", mfc="none", color=MODEL, ms=6,
+              label="semi-analytical (KL + PCE R_model)")
+    ax.loglog(data["duration_s"] / 3600.0, data["enkf_m_s2"] / um, "o", color=MEASURED, ms=4,
+              label="ensemble Kalman update (Fig. 2-11 sweep)")
+    ax.axvline(float(data["period_s"]) / 3600.0, color=REFERENCE, lw=0.8, ls=":", label="one orbital period")
+    ax.set_xlabel("maneuver duration (h)")
+    ax.set_ylabel("posterior sd of a₁ (µm/s²)")
     ax.legend(loc="lower left")
     return fig
 
