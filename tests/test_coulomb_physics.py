@@ -110,3 +110,24 @@ def test_coulomb_equilibrium_bad_input(kwargs, name):
     args = {"separation": 25.0, **kwargs}
     with pytest.raises(ValueError, match=name):
         equilibria.equilibrium_charge(**args)
+
+
+def test_coulomb_hill_free_drift_is_the_uncharged_motion():
+    """Fig. 8a's closed-form curve: Eq. 14 with no charge and no EP, released at rest from 25 m radial,
+    follows Hill's solution (Eq. 14 is exactly linear in the Hill-frame offsets, so to integration precision)."""
+    mass = reduced_mass()
+    times = np.linspace(0.0, 0.3 * 2 * math.pi / OMEGA, 50)
+    # at rest in the rotating frame: psi_rate = 0 (psi is measured in the Hill frame)
+    sol = solve_ivp(lambda t, y: dynamics.eom_dimensional(y, 0.0, 0.0, 0.0, mass), (0.0, times[-1]),
+                    [0.0, 0.0, 25.0, 0.0, 0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-12, t_eval=times)
+    psi, sep = sol.y[0], sol.y[2]
+    x, y = dynamics.hill_free_drift(25.0, times)
+    assert np.allclose(sep * np.cos(psi), x, rtol=0, atol=1e-6)
+    assert np.allclose(sep * np.sin(psi), y, rtol=0, atol=1e-6)
+    assert np.all(y[1:] < 0)  # the natural direction, psi_f = -pi/2
+
+
+@pytest.mark.parametrize("kwargs", [{"initial_radial": 0.0, "times": [0.0]}, {"initial_radial": 25.0, "times": [-1.0]}])
+def test_coulomb_hill_free_drift_bad_input(kwargs):
+    with pytest.raises(ValueError):
+        dynamics.hill_free_drift(**kwargs)

@@ -44,7 +44,8 @@ def table_2_4_values(cfg, enkf_points=None):
     ``enkf_points`` are the per-case EnKF results
     (:func:`repro.ch2_thrust.enkf_runs.table2_4_point`, in case order);
     without them only the analytical column is returned. The difference is
-    ``100 |analytical - numerical| / numerical`` (%).
+    the fraction ``|analytical - numerical| / numerical`` (dimensionless;
+    the registry prints it in %).
     """
     table = linear_curves.table_2_4(cfg, enkf_points=enkf_points)
     out = {}
@@ -52,7 +53,8 @@ def table_2_4_values(cfg, enkf_points=None):
         out[f"thesis.table2_4.case{k}.analytical"] = float(row.analytical_m_s2)
         if enkf_points is not None:
             out[f"thesis.table2_4.case{k}.numerical"] = float(row.numerical_m_s2)
-            out[f"thesis.table2_4.case{k}.difference"] = float(row.difference_percent)
+            # SI for a percentage is the fraction (the registry unit "%" scales it)
+            out[f"thesis.table2_4.case{k}.difference"] = float(row.difference_percent) / 100.0
     return out
 
 

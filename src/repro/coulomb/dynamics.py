@@ -194,3 +194,33 @@ def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
     x = np.array([psi, dpsi / omega, L / length_ref, dL / (omega * length_ref), th, dth / omega])
     u = np.asarray(forces, float) / (mass * omega**2 * length_ref)
     return x, u
+
+
+def hill_free_drift(initial_radial, times, omega=OMEGA):
+    """Closed-form free drift from a radial offset at rest in the Hill frame (Fig. 8a's natural curve).
+
+    Parameters
+    ----------
+    initial_radial : float
+        Radial offset of the drifting craft from the other, at rest in the
+        rotating frame (m), > 0 (the 25 m radial equilibrium, uncharged).
+    times : array_like
+        Times since release (s), >= 0.
+    omega : float
+        Orbit rate Ω (rad/s), > 0.
+
+    Returns
+    -------
+    x, y : numpy.ndarray
+        Radial and along-track offsets (m): Hill's (Clohessy-Wiltshire)
+        solution with zero initial relative velocity,
+        ``x = x0 (4 - 3 cos Ωt)``, ``y = 6 x0 (sin Ωt - Ωt)`` (the paper's
+        ref. 13). ψ = atan2(y, x) starts at 0 and turns negative: the natural
+        direction of the radial -> along-track maneuver (ψ_f = -π/2).
+    """
+    x0 = float(positive("initial_radial", initial_radial))
+    n = float(positive("omega", omega))
+    t = np.asarray(times, dtype=float)
+    if np.any(t < 0) or not np.all(np.isfinite(t)):
+        raise ValueError("times must be finite and >= 0 (s)")
+    return x0 * (4.0 - 3.0 * np.cos(n * t)), 6.0 * x0 * (np.sin(n * t) - n * t)

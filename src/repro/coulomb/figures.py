@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.coulomb.dynamics import coulomb_force  # noqa: F401  (documented sign convention)
+from repro.coulomb.dynamics import coulomb_force, hill_free_drift  # noqa: F401  (coulomb_force: documented sign convention)
 from repro.figstyle import THESIS_WIDTH, new_figure
 
 STYLE = {"time": "-", "acceleration": "--", "fuel": ":", "power": "-."}
@@ -96,6 +96,9 @@ def coulomb_fig08_family_min_time(study, summary, cfg, non_natural=None):
         x = s["separation_m"] * np.cos(s["psi_rad"])
         y = s["separation_m"] * np.sin(s["psi_rad"])
         a.plot(y, x, "-", label=name.split("_", 1)[1])
+    drift_t = np.linspace(0.0, float(times["final_time_s"].max()), 200)
+    drift_x, drift_y = hill_free_drift(cfg["along_track"]["separation"], drift_t, cfg["omega"])
+    a.plot(drift_y, drift_x, ":", color="k", lw=1, label="free drift (Hill)")
     a.set(xlabel="along-track y (m)", ylabel="radial x (m)", title="a) min-time trajectories (natural, ψ_f = -π/2)")
     a.set_aspect("equal", adjustable="datalim")
     a.legend(fontsize=6)
@@ -105,7 +108,8 @@ def coulomb_fig08_family_min_time(study, summary, cfg, non_natural=None):
         b.plot(nn["final_separation_m"], nn["solve_time_s"], "s", color="C1",
                label=f"non-natural ψ_f = +π/2 ({int(nn['iterations'].iloc[0])} iterations)")
     b.set(xlabel="final separation (m)", ylabel="solve time (s)", title="b) solve time")
-    b.set_ylim(bottom=0)
+    top = max(times["solve_time_s"].max(), nn["solve_time_s"].max() if non_natural is not None else 0.0)
+    b.set_ylim(0, 1.4 * top)  # room for the legend above the points
     b.legend(fontsize=6, loc="upper right")
     fig.subplots_adjust(wspace=0.4)
     return fig

@@ -147,7 +147,13 @@ def non_natural(cfg, nodes, start_nodes=16):
     IPOPT does not converge on this problem from the straight-line guess at
     30+ nodes; it does at 16 nodes (to IPOPT's acceptable level, ~800
     iterations), and the solution is refined by warm starts 16 -> 30 -> 50 ->
-    ``nodes``. The other three costs are not solved.
+    ``nodes``. The other three costs are not solved. Continuing this
+    solution along the family's final separations (50-125 m, 24 nodes)
+    stops at IPOPT's acceptable level after 150-1900 iterations (8-39 s a
+    solve) with re-propagation errors of 0.4-9 (non-dimensional): no
+    feasible non-natural family, so Fig. 8 has none. (A min-fuel family
+    warm started from min time drifts to t_f ≈ 1.5 orbits with
+    re-propagation errors 0.07-2.8: the L¹ cost has no finite optimum there.)
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
