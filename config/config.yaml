@@ -359,6 +359,9 @@ ch2_thrust:
   one_acceleration:           # §2.7.1, Figs. 2-14, 2-15: no drag, thrust throughout
     duration: 18000.0         # s (5 h)
     interval: 300.0           # s (5 min)
+    # "radial position" fitted by Eq. 2.32 (not stated): geodetic = equatorial radius + altitude
+    # above the ellipsoid (reproduces the published interval), geocentric = |r| (3x narrower)
+    fit_radius: geodetic
   sweep_acceleration: 2.5e-5  # m/s^2, fixed acceleration of the Fig. 2-11/2-12/2-13 sweeps
   sweep_measurements: 50      # measurement times of the Fig. 2-11 duration sweep
   interval_fit_min: 300.0     # s, Fig. 2-12 exponent fitted above ~5 min

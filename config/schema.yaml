@@ -497,10 +497,11 @@ properties:
       one_acceleration:
         type: object
         additionalProperties: false
-        required: [duration, interval]
+        required: [duration, interval, fit_radius]
         properties:
           duration: {$ref: "#/$defs/positive", description: Maneuver duration of §2.7.1 (s).}
           interval: {$ref: "#/$defs/positive", description: Measurement interval of §2.7.1 (s).}
+          fit_radius: {enum: [geodetic, geocentric], description: "Radial position fitted by Eq. 2.32: equatorial radius + geodetic altitude, or |r|."}
       sweep_acceleration: {$ref: "#/$defs/positive", description: Propulsive acceleration of the duration/interval sweeps (m/s^2).}
       sweep_measurements: {type: integer, minimum: 3, description: Measurement times of the Fig. 2-11 sweep (count).}
       interval_fit_min: {$ref: "#/$defs/positive", description: Smallest interval in the Fig. 2-12 exponent fit (s).}

@@ -23,7 +23,6 @@ pytestmark = pytest.mark.dag
 KNOWN_DEVIATIONS = {
     PREFIX + "tab2_1.sun_order": "5.0e-3 km/hr^2 rounds to 10^-2; the thesis floors the log (registry note)",
     PREFIX + "fig2_7.drag_coefficient_mean": "NRLMSISE-00 (F10.7 150, Ap 4, our epoch) is not GMAT's MSISE90 (registry note)",
-    PREFIX + "s2_7_1.fit_thrust_ci_width": "our curve-fit CI is ~3x narrower than the published one (registry note)",
     PREFIX + "fig2_11.duration_exponent": "-0.55 with 1000 members vs -0.8; the linear model gives -0.41 (registry note)",
 }
 NOT_COMPUTABLE: dict[str, str] = {}

@@ -84,9 +84,28 @@ def test_analytic_fit_recovers_a_clean_eq_2_32():
     t = np.arange(0.0, 18001.0, 300.0)
     r0, a_p = 6.8e6, 2.5e-5
     radius = radial_model(t, r0, a_p)
-    fit = analytic_fit(t, np.stack([radius, np.zeros_like(t), np.zeros_like(t)], axis=1), 4.0)
+    fit = analytic_fit(t, radius, 4.0)
     assert float(fit["fit_thrust_N"]) == pytest.approx(1e-4, rel=1e-6)
     assert float(fit["fit_r0_m"]) == pytest.approx(r0, rel=1e-9)
+
+
+def test_geodetic_radius_carries_the_flattening():
+    """a_WGS84 + h equals |r| over the equator and exceeds it by a - b (21.4 km) over the pole."""
+    import datetime as dt
+
+    from repro.ch2_thrust.truth import geodetic_radius
+
+    epoch = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
+    r = 6.8e6
+    # the GCRF z axis is (to arcseconds) the ITRF pole; an equatorial point found by trying the x axis
+    over_pole = geodetic_radius(np.array([[0.0, 0.0, r]]), epoch, [0.0])[0]
+    equatorial = geodetic_radius(np.array([[r, 0.0, 0.0]]), epoch, [0.0])[0]
+    assert equatorial == pytest.approx(r, abs=50.0)
+    assert over_pole - equatorial == pytest.approx(6378137.0 - 6356752.3, rel=0.01)
+    with pytest.raises(ValueError, match="shape"):
+        geodetic_radius(np.zeros(3), epoch, [0.0])
+    with pytest.raises(ValueError, match="length"):
+        geodetic_radius(np.zeros((2, 3)) + r, epoch, [0.0])
 
 
 def test_power_law_exponent():

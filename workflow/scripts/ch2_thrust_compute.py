@@ -17,7 +17,7 @@ with logged(snakemake):
     if p.kind == "model_error":
         data = enkf_runs.model_error(p.cfg, p.sizes, p.seed)
     elif p.kind == "table2_4":
-        data = enkf_runs.table2_4_point(p.cfg, p.linear_cfg, p.members, p.seed, int(p.index))
+        data = enkf_runs.table2_4_point(p.cfg, p.linear_cfg, p.members, p.seed, int(p.index), progress=True)
     elif p.kind == "case":
         data = enkf_runs.run_case(p.cfg, p.sizes, p.seed, p.case, model_error, progress=True)
     else:

@@ -182,7 +182,8 @@ def ch2_fig14_analytic_fit(d):
     r0 = float(d["fit_r0_m"])
     a_fit = float(d["fit_thrust_N"]) / float(d["mass_kg"])
     low, high = np.asarray(d["fit_thrust_ci_N"]) / float(d["mass_kg"])
-    ax.plot(t / 3600, d["fit_radius_m"] / 1e3, "o", ms=2.5, color=MEASURED, label="Measured radius")
+    kind = {"geodetic": "equatorial radius + geodetic altitude", "geocentric": "|r|"}[str(d["fit_radius_kind"])]
+    ax.plot(t / 3600, d["fit_radius_m"] / 1e3, "o", ms=2.5, color=MEASURED, label=f"Measured radius ({kind})")
     ax.plot(t / 3600, radial_model(t, r0, a_fit) / 1e3, color="k", label=f"Eq. 2.32 fit: F = {float(d['fit_thrust_N']) * 1e6:.1f} µN")
     for a in (low, high):
         ax.plot(t / 3600, radial_model(t, r0, a) / 1e3, "--", color="k", lw=0.8)

@@ -16,7 +16,7 @@ from scipy import optimize, stats
 from repro.ch2_thrust import modelerror
 from repro.ch2_thrust.forward import gp_realisations
 from repro.ch2_thrust.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
-from repro.ch2_thrust.truth import MU_JGM3, Forces, keplerian_to_state
+from repro.ch2_thrust.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state
 
 #: Case numbers of the seed streams.
 CASES = {"model_error": 1, "main": 2, "heavy": 3, "one_acceleration": 4, "acceleration": 10, "duration": 11, "interval": 12, "ideal_duration": 13, "ideal_interval": 14,
@@ -141,7 +141,9 @@ def run_case(cfg: dict, sizes: dict, seed: int, case: str, model_error_data: dic
         forces = Forces(gravity_degree=cfg["truth_gravity_degree"], drag=False)
         scenario = scenario_from_config(cfg, duration=one["duration"], powered_until=one["duration"], interval=one["interval"], truth_forces=forces)
         out = _infer(cfg, scenario, members, rng, noise, with_drag=False, progress=progress)
-        out.update(analytic_fit(out["time_s"], out["measured_position_m"], scenario.mass))
+        out.update(analytic_fit(out["time_s"], fit_radius(one["fit_radius"], out["measured_position_m"], scenario),
+                                scenario.mass))
+        out["fit_radius_kind"] = np.array(one["fit_radius"])
         return out
     raise ValueError(f"unknown case {case!r}")
 
@@ -152,14 +154,39 @@ def radial_model(t, r0, a_p):
     return r0 / (1 - a_p * t / v0) ** 2
 
 
-def analytic_fit(times, measured, mass: float, confidence: float = 0.95) -> dict:
-    """Fit Eq. 2.32 to the measured radial positions with r0 and a_p free (§2.7.1, Fig. 2-14).
+def fit_radius(kind: str, measured, scenario: Scenario) -> np.ndarray:
+    """The "radial position" Eq. 2.32 is fitted to (m), from measured GCRF positions.
+
+    ``"geocentric"``: ``|r|``; ``"geodetic"``: equatorial radius + geodetic
+    altitude (:func:`repro.ch2_thrust.truth.geodetic_radius`), the reading
+    that reproduces the published Fig. 2-14 interval (registry note).
+    """
+    if kind == "geocentric":
+        return np.linalg.norm(measured, axis=1)
+    if kind == "geodetic":
+        return geodetic_radius(measured, scenario.epoch, scenario.times)
+    raise ValueError(f"fit_radius must be 'geocentric' or 'geodetic', got {kind!r}")
+
+
+def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
+    """Fit Eq. 2.32 to radial positions with r0 and a_p free (§2.7.1, Fig. 2-14).
+
+    Parameters
+    ----------
+    times : array_like
+        Measurement times (s).
+    radius : array_like
+        Radial positions at ``times`` (m), e.g. :func:`fit_radius`.
+    mass : float
+        Spacecraft mass (kg).
+    confidence : float
+        Confidence level of the interval.
 
     Returns the fitted r0 (m), thrust m a_p (N) and its ``confidence``
     interval from the covariance of ``scipy.optimize.curve_fit`` with the
     Student-t quantile of n - 2 degrees of freedom.
     """
-    radius = np.linalg.norm(measured, axis=1)
+    radius = np.asarray(radius, dtype=float)
     p0 = (radius.mean(), 1e-5)
     popt, pcov = optimize.curve_fit(radial_model, times, radius, p0=p0, method="trf", x_scale=(1e3, 1e-5))
     quantile = stats.t.ppf(0.5 + confidence / 2, times.size - 2)
@@ -218,7 +245,7 @@ def sweep_exponent(values, sds, minimum: float | None = None) -> float:
     return power_law_exponent(values[keep], sds[keep])
 
 
-def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: int) -> dict:
+def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: int, progress: bool = False) -> dict:
     """One Table 2.4 case by the EnKF (the "numerical" column, thesis §2.8).
 
     The Part-1 inference on a circular orbit at ``linear_cfg["table2_4"]["altitude"]``
@@ -228,6 +255,7 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
     the analytical column is given (:func:`matched_prior`), and its process
     noise is the modeling-error GP fitted at that altitude, the same GP whose
     white-noise limit gives the analytical column's ``R_modeling error``.
+    ``progress`` shows the ensemble propagation's progress bar on stderr.
 
     Returns
     -------
@@ -258,7 +286,7 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
         axes = ("radial", "along", "cross")
         noise = {"scale": [gp[a][0] for a in axes], "length": [gp[a][1] for a in axes], "hold": cfg["process_noise_hold"]}
     out = _infer(cfg, scenario, members, _rng(seed, "table2_4", index), noise,
-                 prior=matched_prior(cfg, linear_cfg["map_prior"], radius))
+                 prior=matched_prior(cfg, linear_cfg["map_prior"], radius), progress=progress)
     post_a = out["posterior"][:, 6] / mass
     return {
         "firing_time_s": np.float64(firing), "interval_s": np.float64(interval),

@@ -189,3 +189,36 @@ def noisy_measurements(positions, sigma: float, rng: np.random.Generator) -> np.
         raise ValueError(f"sigma must be >= 0 (m), got {sigma}")
     positions = np.asarray(positions, dtype=float)
     return positions + sigma * rng.standard_normal(positions.shape)
+
+
+def geodetic_radius(positions, epoch: _dt.datetime, times) -> np.ndarray:
+    """Equatorial radius plus geodetic altitude of GCRF positions (m): ``a_WGS84 + h``.
+
+    The "radial position" a tool that reports altitude above the ellipsoid
+    gives (GMAT's ``Altitude`` + the equatorial radius). Unlike ``|r|`` it
+    carries the Earth's flattening: about 13 km peak to peak over a 51.6°
+    inclined orbit, against ``|r|``'s few km from eccentricity and J2.
+
+    Parameters
+    ----------
+    positions : ndarray, shape (k, 3)
+        GCRF positions (m).
+    epoch : datetime.datetime
+        UTC epoch of ``times``.
+    times : array_like, shape (k,)
+        Seconds after ``epoch``.
+
+    Returns
+    -------
+    ndarray, shape (k,)
+        ``6378137 m + h`` (m), h the WGS-84 geodetic altitude (satkit ITRF).
+    """
+    sk = _satkit()
+    positions = np.asarray(positions, dtype=float)
+    if positions.ndim != 2 or positions.shape[1] != 3:
+        raise ValueError(f"positions must have shape (k, 3), got {positions.shape}")
+    _, stamps = _times(epoch, times)
+    if len(stamps) != positions.shape[0]:
+        raise ValueError(f"times ({len(stamps)}) and positions ({positions.shape[0]}) differ in length")
+    heights = [sk.itrfcoord(*(sk.frametransform.qgcrf2itrf(t) * p)).altitude for t, p in zip(stamps, positions)]
+    return sk.consts.wgs84_a + np.array(heights)
