@@ -219,9 +219,10 @@ print(f"EnKF {case['acceleration_sd_m_s2'] * 1e6:.3f} µm/s² in {time.perf_coun
 # %% [markdown]
 # Against the printed Table 2.5, our map has the same structure (including the
 # bump at 7–9 min intervals and the one-orbit region at 1 h) at a near-constant
-# 0.59 of the printed level: the thesis's modeling-error GP (its Table 2.3 lost
-# its numbers) was about 2.9× more intense than the one derived here. See the
-# registry notes and `tables/ch2/ch2_tab05_uncertainty_map_410km.md`.
+# 0.59 of the printed level (0.70 at 700 km): the thesis's modeling-error GP
+# (its Table 2.3 lost its numbers) was about 2.9× more intense than the one
+# derived here — one factor that brings both Table 2.5 and Table 2.6 to the
+# printed level. See the registry notes and `tables/ch2/ch2_tab05_uncertainty_map_410km.md`.
 
 # %% [markdown]
 # ### Measurement timing (§2.9)

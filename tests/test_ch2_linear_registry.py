@@ -90,3 +90,27 @@ def test_fig20_prediction_matches_the_ensemble_away_from_one_period(default_buil
     assert np.all(np.abs(ratio - 1) <= 0.2), ratio
     # the KL + PCE and the white-noise-limit covariances give the same prediction
     assert np.allclose(curve, semi_analytical, rtol=0.05)
+
+
+def test_one_model_error_factor_explains_both_maps(config, registry):
+    """The registry notes' explanation of the map misses: one intensity factor (2.9, fitted to Table 2.5's level)
+    also brings Table 2.6 to the printed level, so the difference is the GP's intensity, not its altitude trend."""
+    import numpy as np
+
+    from repro.ch2_thrust import linear_curves, maps
+    from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+
+    cfg = config["ch2_linear"]
+    m = cfg["maps"]
+    firing = np.asarray(m["firing_times"], float)[1:]  # away from the one-orbit (1 h) column
+    intervals = np.asarray(m["intervals"], float)
+    published = registry.set_index("id")["value"]
+    scale = np.sqrt(2.9)  # on the GP sd: 2.9 on the intensity sd^2 L
+    for altitude in (410e3, 700e3):
+        gp = linear_curves.model_error_gp(altitude)
+        grid = maps.uncertainty_map(altitude, firing, intervals, m["sensor_noise_3sigma"] / 3, True,
+                                    gp_radial=(gp["radial"][0] * scale, gp["radial"][1]),
+                                    gp_along=(gp["along"][0] * scale, gp["along"][1]), mu=cfg["mu"],
+                                    **linear_curves.map_prior(cfg))
+        printed = np.array([[published[map_id(MAP_TABLES[altitude], f, i)] for f in firing] for i in intervals]) * 1e-6
+        assert 0.9 < np.median(grid / printed) < 1.1, altitude
