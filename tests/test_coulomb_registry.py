@@ -1,9 +1,11 @@
 """Registry-driven regression: one test per Coulomb row, named by its id.
 
-The equilibrium rows are recomputed from the default configuration; the
-Tables 2-4 rows from the studies solved at the default profile's node counts
-(``repro.coulomb.computed.solve_all``, about half a minute). Rows whose miss
-is understood and documented in their registry note are strict xfails.
+Every row is read from the default DAG's build (the session fixture
+``default_build``: the workflow's own IPOPT solves at the default profile's
+node counts, whose ``results/computed/coulomb.csv`` the scorecard reads), so
+the tests check what the scorecard shows and nothing is solved twice. Rows
+whose miss is understood and documented in their registry note are strict
+xfails.
 """
 
 from __future__ import annotations
@@ -11,12 +13,10 @@ from __future__ import annotations
 import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
 
-from repro.config import load_config, run_sizes
-from repro.coulomb.computed import computed_values, solve_all
+from repro.scorecard import read_computed_values
 
 PREFIX = "coulomb."
-CONFIG = load_config()
-COMPUTED = computed_values(CONFIG, solve_all(CONFIG["coulomb"], run_sizes(CONFIG, "coulomb")))
+pytestmark = pytest.mark.dag
 
 #: Understood misses; the registry note of each row explains it.
 KNOWN_DEVIATIONS = {
@@ -44,10 +44,15 @@ NOT_COMPUTABLE = {
 }
 
 
+@pytest.fixture(scope="module")
+def computed(default_build):
+    return read_computed_values([default_build / "results" / "computed" / "coulomb.csv"])
+
+
 @pytest.mark.parametrize("row", registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE))
-def test_coulomb_registry_row(row):
-    assert_row_reproduced(row, COMPUTED)
+def test_coulomb_registry_row(row, computed):
+    assert_row_reproduced(row, computed)
 
 
-def test_coulomb_rows_are_all_accounted_for():
-    check_coverage(PREFIX, COMPUTED, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+def test_coulomb_rows_are_all_accounted_for(computed):
+    check_coverage(PREFIX, computed, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
