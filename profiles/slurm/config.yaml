@@ -3,7 +3,7 @@
 #   pip install snakemake-executor-plugin-slurm
 #   snakemake --workflow-profile profiles/slurm --config profile=paper
 #
-# Every Chapter 2 sweep point (results/ch2/sweep/{sweep}/{index}.npz) and EnKF case is its own
+# Every Chapter 2 sweep point (results/ch2/sweep/{sweep}/{index}.npz), EnKF case and Table 2.4 case is its own
 # job, so the paper profile's sweeps run in parallel across nodes. Edit the account/partition
 # below for your site. Nothing downloads at run time: install the package (pip install .) in
 # the environment the jobs see.
@@ -23,4 +23,7 @@ set-resources:
     mem_mb: 8000
   ch2_sweep_point:
     runtime: 90
+    mem_mb: 8000
+  ch2_table2_4_case:   # Table 2.4 EnKF cases (2500 members, up to 20 h of orbit): about a minute each
+    runtime: 60
     mem_mb: 8000
