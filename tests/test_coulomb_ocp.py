@@ -70,3 +70,19 @@ def test_coulomb_table_4_min_time_pontryagin_certificate():
     assert np.max(np.abs(r.hamiltonian_raw + 1)) > 1.0  # the spurious LGL mode the smoothing removes
     assert r.propagation_error < 1e-4
     assert np.max(np.abs(r.ep_force_psi)) <= 30e-6 * (1 + 1e-6)
+
+
+def test_coulomb_table_4_min_fuel_cost_is_flat_in_final_time():
+    """Why Table 4's min-fuel row is not reproduced (registry note): the L1 cost barely depends on t_f.
+
+    The free-t_f optimum and the solution with t_f fixed at the published 0.4419 orbits differ by
+    about 8 % in t_f and by under 0.5 % in cost, so t_f is not determined by the cost to a few %.
+    """
+    b = {"separation": 25.0, "psi": -math.pi / 2}
+    start = reconfigure(A, b, cost="time", nodes=30)
+    free = reconfigure(A, b, cost="fuel", nodes=30, guess=start, raise_on_failure=True, name="min fuel")
+    period = 2 * math.pi / 7.2915e-5
+    published = reconfigure(A, b, cost="fuel", nodes=30, guess=start, final_time=0.4419 * period,
+                            raise_on_failure=True, name="min fuel at the published t_f")
+    assert abs(free.final_time_orbits - 0.4419) > 0.02  # a different point of the valley
+    assert free.objective <= published.objective <= 1.005 * free.objective
