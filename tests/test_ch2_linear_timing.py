@@ -25,6 +25,22 @@ def test_gradient_matches_finite_differences():
         assert grad[k] == pytest.approx(fd, rel=1e-4, abs=1e-30)
 
 
+def test_trial_points_may_be_unsorted_tied_or_out_of_bounds():
+    """SLSQP trial points need not be feasible plans (the paper profile's 20 starts met a tie)."""
+    prior = linear_curves.timing_prior(CFG)
+    t = np.linspace(0, 36000, 50)
+    value, grad = timing.acceleration_variance(t, R0, 18000, prior, 3.33, gradient=True)
+    order = np.random.default_rng(3).permutation(50)
+    v_perm, g_perm = timing.variance_at_trial_times(t[order], 36000, R0, 18000, prior, 3.33)
+    assert v_perm == pytest.approx(value, rel=1e-9)
+    assert np.allclose(g_perm, grad[order], rtol=1e-6, atol=1e-30)  # the gradient follows the caller's order
+    tied = t.copy()
+    tied[10] = tied[11]
+    tied[0] = -1e-3
+    v_tied, _ = timing.variance_at_trial_times(tied, 36000, R0, 18000, prior, 3.33)
+    assert np.isfinite(v_tied) and v_tied > 0
+
+
 def test_section_2_9_uniform_and_optimised():
     """Published: 1.63 ng uniform -> 1.31 ng optimised (-20 %); issue 7 asks within 5 %."""
     best = [r for r in linear_curves.timing_optimisation(CFG, 1, None) if r.start == "uniform"][0]

@@ -75,6 +75,38 @@ def acceleration_variance(times, radius, switch_time, prior_cov, sensor_noise_sd
     return value, grad
 
 
+#: Separation (s) that makes an optimiser's tied trial times strictly increasing.
+TIE_BREAK = 1e-6
+
+
+def variance_at_trial_times(times, duration, radius, switch_time, prior_cov, sensor_noise_sd, mu=MU_EARTH):
+    """:func:`acceleration_variance` and its gradient at an optimiser's trial point, in the caller's order.
+
+    An SLSQP trial point may be unsorted, slightly outside ``[0, duration]``
+    or have tied times (the plan itself is a set). The times are sorted,
+    clipped to ``[0, duration]`` (s) and tied ones moved ``TIE_BREAK`` apart;
+    the gradient ((m/s²)²/s) is returned in the order of ``times``.
+    """
+    x = np.asarray(times, dtype=float)
+    order = np.argsort(x, kind="stable")
+    t = _strictly_increasing(x[order], duration)
+    value, grad_sorted = acceleration_variance(t, radius, switch_time, prior_cov, sensor_noise_sd, mu, gradient=True)
+    grad = np.empty_like(grad_sorted)
+    grad[order] = grad_sorted
+    return value, grad
+
+
+def _strictly_increasing(sorted_times, duration):
+    """Sorted times clipped to ``[0, duration]`` (s) with ties moved ``TIE_BREAK`` apart, staying inside."""
+    t = np.clip(np.asarray(sorted_times, dtype=float), 0.0, float(duration))
+    for i in range(1, t.size):
+        t[i] = max(t[i], t[i - 1] + TIE_BREAK)
+    t[-1] = min(t[-1], float(duration))
+    for i in range(t.size - 2, -1, -1):
+        t[i] = min(t[i], t[i + 1] - TIE_BREAK)
+    return t
+
+
 @dataclass(frozen=True)
 class TimingResult:
     """Optimised measurement plan."""
@@ -146,7 +178,7 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
     scale = uniform_sd**2
 
     def objective(x):
-        value, grad = acceleration_variance(np.sort(x) * unit, radius, ts, prior_cov, sensor_noise_sd, mu, gradient=True)
+        value, grad = variance_at_trial_times(x * unit, duration, radius, ts, prior_cov, sensor_noise_sd, mu)
         return value / scale, grad * unit / scale
 
     # x_{i+1} - x_i >= spacing; bounds 0 <= x <= T
@@ -160,11 +192,10 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
         plans.append((f"random {k}", random_feasible_times(duration, count, spacing, rng)))
     results = []
     for label, x0 in plans:
-        # strictly increasing times are required by the model; nudge exact ties apart
         res = optimize.minimize(objective, x0 / unit, jac=True, method="SLSQP", bounds=bounds,
                                 constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-12})
-        x = np.sort(np.clip(res.x, 0.0, duration / unit)) * unit
-        x = x + np.arange(count) * 1e-9  # strictly increasing for check_times
+        # the model needs strictly increasing times: exact ties (active spacing at a bound) nudged apart
+        x = _strictly_increasing(np.sort(res.x) * unit, duration)
         sd = float(np.sqrt(acceleration_variance(x, radius, ts, prior_cov, sensor_noise_sd, mu)))
         results.append(TimingResult(x, sd, float(uniform_sd), label, bool(res.success)))
     return sorted(results, key=lambda r: r.sd)
