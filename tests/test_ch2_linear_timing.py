@@ -39,6 +39,10 @@ def test_trial_points_may_be_unsorted_tied_or_out_of_bounds():
     tied[0] = -1e-3
     v_tied, _ = timing.variance_at_trial_times(tied, 36000, R0, 18000, prior, 3.33)
     assert np.isfinite(v_tied) and v_tied > 0
+    # a trial point piled up on both bounds (the paper profile met one)
+    piled = np.concatenate([np.zeros(25), np.full(25, 36000.0)])
+    v_piled, _ = timing.variance_at_trial_times(piled, 36000, R0, 18000, prior, 3.33)
+    assert np.isfinite(v_piled)
 
 
 def test_section_2_9_uniform_and_optimised():

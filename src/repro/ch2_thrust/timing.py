@@ -101,9 +101,11 @@ def _strictly_increasing(sorted_times, duration):
     t = np.clip(np.asarray(sorted_times, dtype=float), 0.0, float(duration))
     for i in range(1, t.size):
         t[i] = max(t[i], t[i - 1] + TIE_BREAK)
-    t[-1] = min(t[-1], float(duration))
-    for i in range(t.size - 2, -1, -1):
-        t[i] = min(t[i], t[i + 1] - TIE_BREAK)
+    if t[-1] > duration:  # ties at the end: push them back below it
+        t[-1] = float(duration)
+        for i in range(t.size - 2, -1, -1):
+            t[i] = min(t[i], t[i + 1] - TIE_BREAK)
+    t[0] = max(t[0], 0.0)  # a rounding residue (1e-21 s) of the backward pass
     return t
 
 
