@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.ticker import FormatStrFormatter
 
 from repro.figstyle import MEASURED, MODEL, REFERENCE, THESIS_WIDTH, new_figure
 
@@ -66,6 +67,9 @@ def ch2_fig20_semi_analytical_comparison(data):
     ax.loglog(data["duration_s"] / 3600.0, data["enkf_m_s2"] / um, "o", color=MEASURED, ms=4,
               label="ensemble Kalman update (Fig. 2-11 sweep)")
     ax.axvline(float(data["period_s"]) / 3600.0, color=REFERENCE, lw=0.8, ls=":", label="one orbital period")
+    for axis in (ax.xaxis, ax.yaxis):  # plain numbers: the axes span less than a decade
+        axis.set_major_formatter(FormatStrFormatter("%g"))
+        axis.set_minor_formatter(FormatStrFormatter("%g"))
     ax.set_xlabel("maneuver duration (h)")
     ax.set_ylabel("posterior sd of a₁ (µm/s²)")
     ax.legend(loc="lower left")
