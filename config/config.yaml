@@ -20,7 +20,7 @@ profiles:
       pce_samples: 240        # training samples of the PCE (>= 2 kl_modes + 1)
       enkf_members: 500       # ensemble members of the Fig. 2-19 EnKF comparison
       # members of each Table 2.4 EnKF case: its posterior sd carries 1/sqrt(2N) sampling noise
-      # (1.4 % at 2500), which the 3-point agreement check of the % column needs; ~20 s a case
+      # (1.4 % at 2500) and sits 2-3 % low (finite-ensemble bias; the paper profile uses 10000); ~20 s a case
       table2_4_members: 2500
     ch4_levitation:
       curve_points: 200       # points per model curve in the Ch. 4 figures
@@ -57,7 +57,9 @@ profiles:
       kl_modes: 120
       pce_samples: 800
       enkf_members: 2500
-      table2_4_members: 2500
+      # 4x the thesis's ensemble: at 2500 the EnKF sd sits 2-3 % under the analytical one
+      # (finite-ensemble bias, see the Table 2.4 registry notes); ~2 min a case
+      table2_4_members: 10000
     ch4_levitation:
       curve_points: 2000
     airbearing:
