@@ -300,8 +300,11 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     z0 = np.concatenate([xg.T.ravel(), ugz.T.ravel(), [tau_guess] if free_time else []])
     z0 = np.clip(z0, lbz, ubz)
 
+    # the smooth fixed-t_f min-acceleration problem converges in about half the iterations with a
+    # monotone barrier from mu = 0.01 (the adaptive rule's count there varied 19-37 with BLAS threading)
+    barrier = {"mu_strategy": "monotone", "mu_init": 1e-2} if cost == "acceleration" else {"mu_strategy": "adaptive"}
     ipopt = {"tol": tol, "max_iter": max_iter, "print_level": 5 if verbose else 0, "sb": "yes",
-             "mu_strategy": "adaptive", "hessian_approximation": hessian,
+             **barrier, "hessian_approximation": hessian,
              # AMD ordering: the default (auto) ordering is an order of magnitude slower on the dense D blocks
              "mumps_pivot_order": 0}
     solver = ca.nlpsol("coulomb", "ipopt", {"x": z, "f": J, "g": g}, {"print_time": False, "ipopt": ipopt})
