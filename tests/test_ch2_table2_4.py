@@ -71,3 +71,10 @@ def test_table_2_4_registry_values_are_si(config):
     table = linear_curves.table_2_4(linear, enkf_points=points)
     assert to_registry_unit(values["thesis.table2_4.case1.difference"], "%") == pytest.approx(table["difference_percent"][0])
     assert values["thesis.table2_4.case1.numerical"] == 1e-6
+
+
+def test_priors_reject_a_bad_radius(config):
+    with pytest.raises(ValueError, match="radius"):
+        enkf_runs.matched_prior(config["ch2_thrust"], config["ch2_linear"]["map_prior"], 0.0)
+    with pytest.raises(ValueError, match="radius"):
+        linear_curves.enkf_equivalent_prior(config["ch2_thrust"], -1.0)

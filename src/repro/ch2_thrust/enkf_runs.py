@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import optimize, stats
 
+from repro import _checks
 from repro.ch2_thrust import modelerror
 from repro.ch2_thrust.forward import gp_realisations
 from repro.ch2_thrust.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
@@ -306,8 +307,8 @@ def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
     circular speed (``κ v² / 2m``, Eq. 2.6), so the EnKF's a₁ (thrust) and
     a₂ (drag, always on) carry the analytical model's prior. ``radius`` in m.
     """
-    sigma_a = map_prior["acceleration_sd"]
-    speed_squared = MU_JGM3 / radius
+    sigma_a = float(_checks.positive("map_prior['acceleration_sd']", map_prior["acceleration_sd"]))
+    speed_squared = MU_JGM3 / float(_checks.positive("radius", radius))
     return {
         "position_sd": map_prior["position_sd"], "velocity_sd": map_prior["velocity_sd"],
         "thrust_mean_fraction": 1.0, "thrust_sd_fraction": sigma_a / cfg["sweep_acceleration"],

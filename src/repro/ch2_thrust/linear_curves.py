@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 from scipy.integrate import solve_ivp
 
+from repro import _checks
 from repro.ch2_thrust import maps, pce, timing
 from repro.ch2_thrust.linear_model import prior_covariance, sensitivity_matrix
 from repro.ch2_thrust.sensitivities import MU_EARTH, circular_speed, one_acceleration_sensitivities, two_acceleration_sensitivities
@@ -391,7 +392,7 @@ def enkf_equivalent_prior(thrust_cfg, radius):
     p = thrust_cfg["prior"]
     mass = thrust_cfg["spacecraft"]["mass"]
     a1_sd = p["thrust_sd_fraction"] * thrust_cfg["sweep_acceleration"]
-    a2_sd = p["drag_coefficient_sd"] * (MU_EARTH / radius) / (2.0 * mass)
+    a2_sd = p["drag_coefficient_sd"] * (MU_EARTH / float(_checks.positive("radius", radius))) / (2.0 * mass)
     return dict(prior_position_sd=p["position_sd"], prior_velocity_sd=p["velocity_sd"],
                 prior_acceleration_sd=(a1_sd, a2_sd))
 
@@ -443,6 +444,8 @@ def fig20_enkf_vs_semi_analytical(thrust_cfg, linear_cfg, sizes, sweep_points, m
     prior_kwargs = enkf_equivalent_prior(thrust_cfg, radius)
     prior = prior_covariance(prior_kwargs["prior_position_sd"], prior_kwargs["prior_velocity_sd"],
                              prior_kwargs["prior_acceleration_sd"], 2)
+    if len(sweep_points) < 1:
+        raise ValueError("sweep_points must hold at least one duration-sweep result")
     durations = np.array([float(p["value_si"]) for p in sweep_points])
     order = np.argsort(durations)
     durations = durations[order]
