@@ -46,8 +46,8 @@ def _fake_points(cases, sd=1e-6):
 def test_table_2_4_difference_is_relative_to_the_numerical_column(config):
     linear = config["ch2_linear"]
     table = linear_curves.table_2_4(linear, enkf_points=_fake_points(linear["table2_4"]["cases"]))
-    expected = 100 * np.abs(table["analytical_m_s2"] - 1e-6) / 1e-6
-    assert np.allclose(table["difference_percent"], expected)
+    expected = np.abs(table["analytical_m_s2"] - 1e-6) / 1e-6
+    assert np.allclose(table["difference"], expected)
 
 
 def test_table_2_4_rejects_enkf_points_of_other_cases(config):
@@ -69,7 +69,7 @@ def test_table_2_4_registry_values_are_si(config):
     points = _fake_points(linear["table2_4"]["cases"])
     values = table_2_4_values(linear, points)
     table = linear_curves.table_2_4(linear, enkf_points=points)
-    assert to_registry_unit(values["thesis.table2_4.case1.difference"], "%") == pytest.approx(table["difference_percent"][0])
+    assert to_registry_unit(values["thesis.table2_4.case1.difference"], "%") == pytest.approx(100 * table["difference"][0])
     assert values["thesis.table2_4.case1.numerical"] == 1e-6
 
 

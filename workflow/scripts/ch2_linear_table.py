@@ -42,7 +42,7 @@ with logged(snakemake):
         data = linear_curves.table_2_4(cfg, sizes, np.random.default_rng([snakemake.params.seed, 24]), enkf)
         for key in ("numerical", "analytical", "pce"):
             data[f"{key}_um_s2"] = data.pop(f"{key}_m_s2") * 1e6
-        data["difference_percent"] = data.pop("difference_percent")
+        data["difference_percent"] = data.pop("difference") * 100
         k = range(1, len(data) + 1)
         for key in ("numerical", "analytical"):
             data[f"published_{key}_um_s2"] = [float(registry.loc[f"thesis.table2_4.case{i}.{key}", "value"]) for i in k]

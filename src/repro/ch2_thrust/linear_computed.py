@@ -53,8 +53,7 @@ def table_2_4_values(cfg, enkf_points=None):
         out[f"thesis.table2_4.case{k}.analytical"] = float(row.analytical_m_s2)
         if enkf_points is not None:
             out[f"thesis.table2_4.case{k}.numerical"] = float(row.numerical_m_s2)
-            # SI for a percentage is the fraction (the registry unit "%" scales it)
-            out[f"thesis.table2_4.case{k}.difference"] = float(row.difference_percent) / 100.0
+            out[f"thesis.table2_4.case{k}.difference"] = float(row.difference)  # fraction; the registry prints %
     return out
 
 

@@ -205,8 +205,8 @@ def table_2_4(cfg, sizes=None, rng=None, enkf_points=None):
     pandas.DataFrame
         ``firing_time_h``, ``interval_min``, ``sensor_noise_3sigma_m``,
         ``analytical_m_s2`` and, as available, ``pce_m_s2``,
-        ``numerical_m_s2`` and ``difference_percent``
-        (``100 |analytical - numerical| / numerical``).
+        ``numerical_m_s2`` and ``difference`` (the fraction
+        ``|analytical - numerical| / numerical``, dimensionless).
     """
     t4 = cfg["table2_4"]
     alt = t4["altitude"]
@@ -229,7 +229,7 @@ def table_2_4(cfg, sizes=None, rng=None, enkf_points=None):
                 raise ValueError(f"enkf_points[{k}] is case {case}, expected {(ts, dt, noise3)} (s, s, m)")
             numerical = float(point["acceleration_sd_m_s2"])
             row["numerical_m_s2"] = numerical
-            row["difference_percent"] = 100.0 * abs(row["analytical_m_s2"] - numerical) / numerical
+            row["difference"] = abs(row["analytical_m_s2"] - numerical) / numerical
         rows.append(row)
     return pd.DataFrame(rows)
 
