@@ -86,3 +86,20 @@ def test_coulomb_table_4_min_fuel_cost_is_flat_in_final_time():
                             raise_on_failure=True, name="min fuel at the published t_f")
     assert abs(free.final_time_orbits - 0.4419) > 0.02  # a different point of the valley
     assert free.objective <= published.objective <= 1.005 * free.objective
+
+
+def test_coulomb_table_4_min_power_cost_falls_with_final_time():
+    """Why Table 4's min-power row is not reproduced (registry note): Eq. 27 has no optimum near 0.397 orbits.
+
+    With t_f fixed at and beyond the published 0.3970 orbits the minimum of Eq. 27 (our power model)
+    keeps falling, so no warm start can stop there; its Hamiltonian is far from the 0 that the paper
+    prints (0.0005), which a free-t_f stationary point must have.
+    """
+    b = {"separation": 25.0, "psi": -math.pi / 2}
+    start = reconfigure(A, b, cost="time", nodes=30)
+    period = 2 * math.pi / 7.2915e-5
+    fixed = [reconfigure(A, b, cost="power", nodes=30, guess=start, final_time=orbits * period,
+                         raise_on_failure=True, name=f"min power at {orbits} orbits") for orbits in (0.397, 0.5, 0.7)]
+    costs = [r.objective for r in fixed]
+    assert costs[0] > costs[1] > costs[2]
+    assert abs(fixed[0].hamiltonian_mean) > 0.2
