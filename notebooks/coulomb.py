@@ -62,3 +62,65 @@ print(r.status, f"t_f = {r.final_time_orbits:.4f} orbits (paper 0.5648), "
 fig, ax = new_figure()
 ax.plot(r.t * cfg["omega"] / (2 * np.pi), r.coulomb_force * 1e6, ".-")
 ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
+
+# %% [markdown]
+# ## Is it optimal? The two certificates
+# Every solve carries (a) the final-state error of `solve_ivp` (DOP853)
+# driven by the interpolated controls from the initial state, and (b) the
+# Pontryagin Hamiltonian from IPOPT's collocation multipliers (LGL costate
+# map, smoothed). For minimum time it should be −1 at every node.
+
+# %%
+print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
+      f"min {r.hamiltonian.min():.4f}, max {r.hamiltonian.max():.4f} (theory -1)")
+
+# %% [markdown]
+# ## Radial → along-track at 25 m (Table 4)
+# Now the electric-propulsion controls F_ψ, F_θ (|F| ≤ 30 µN) turn the
+# formation while the Coulomb force (±29.9059 µN, the §V rule) changes its
+# length. With the natural end condition ψ_f = −π/2 minimum time takes
+# 0.2259 orbits in the paper.
+
+# %%
+a, b = {"separation": 25.0}, {"separation": 25.0, "psi": cfg["along_track"]["natural_psi"]}
+fast = reconfigure(a, b, cost="time", nodes=30)
+print(f"min time: {fast.final_time_orbits:.4f} orbits (paper 0.2259), H mean {fast.hamiltonian_mean:.4f}")
+
+# %% [markdown]
+# ## Minimum fuel has no bounded minimum
+# The paper sets the Coulomb weight of Eq. 25 to zero, so Coulomb thrust is
+# free and only EP counts (Eq. 26). Reeling the formation out and back in
+# turns it for less EP, so the further the craft may separate, the cheaper
+# the maneuver: the optimum sits on whatever separation bound is imposed
+# (the paper prints none). A coarse grid stops at an interior stationary
+# point, the kind of solution the paper reports (0.4419 orbits).
+
+# %%
+coarse = reconfigure(a, b, cost="fuel", nodes=30, guess=fast)
+print(f"30 nodes, interior point: t_f = {coarse.final_time_orbits:.4f} orbits, "
+      f"max L = {coarse.separation.max():.1f} m, J = {coarse.objective:.4f}")
+start = reconfigure(a, b, cost="time", nodes=40)
+fig, ax = new_figure()
+ax.plot(coarse.t * cfg["omega"] / (2 * np.pi), coarse.separation, label="30 nodes (interior)")
+for bound in (35.0, 50.0):
+    fuel = reconfigure(a, b, cost="fuel", nodes=40, guess=start, max_separation=bound)
+    print(f"40 nodes, L <= {bound:.0f} m: t_f = {fuel.final_time_orbits:.4f} orbits, "
+          f"max L = {fuel.separation.max():.1f} m, J = {fuel.objective:.4f}")
+    ax.plot(fuel.t * cfg["omega"] / (2 * np.pi), fuel.separation, label=f"40 nodes, L ≤ {bound:.0f} m")
+ax.set(xlabel="time (orbits)", ylabel="separation (m)")
+ax.legend()
+
+# %% [markdown]
+# ## Minimum power: the printed point is not a minimum of Eq. 27
+# The Coulomb power needs plasma constants the paper does not print (King et
+# al. 2002); one constant C_p is calibrated on Table 3 (config
+# `coulomb.power_constant`). With it, fixing t_f and solving again shows the
+# cost still falling past the printed 0.3970 orbits, so a free-t_f solve
+# drifts to a long EP-only maneuver.
+
+# %%
+period = 2 * np.pi / cfg["omega"]
+for orbits in (0.397, 0.5, 0.7):
+    p = reconfigure(a, b, cost="power", nodes=30, guess=fast, final_time=orbits * period,
+                    power_constant=cfg["power_constant"])
+    print(f"t_f = {orbits:.3f} orbits: J = {p.objective:.3f}, H mean {p.hamiltonian_mean:+.3f} (a free optimum has 0)")

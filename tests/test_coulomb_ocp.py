@@ -47,12 +47,19 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     ({"final": {"separation": 40.0}}, "Coulomb bound"),  # the 40 m equilibrium needs 47.85 µN > 41.9 µN
     ({"final": {"separation": 75.0, "psi": 0.7}, "coulomb_limit": 1e-3}, "EP bound"),  # not an equilibrium
     ({"cost": "acceleration"}, "final_time"),
+    ({"max_separation": 30.0}, "max_separation"),  # below the 35 m end separation
 ])
 def test_coulomb_reconfigure_bad_input(kwargs, match):
     args = {"initial": A, "final": {"separation": 35.0}, "cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         reconfigure(**args)
+
+
+@pytest.mark.parametrize("bad", ["500", True])
+def test_coulomb_reconfigure_max_separation_type(bad):
+    with pytest.raises(TypeError, match="max_separation"):
+        reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=41.9e-6, max_separation=bad)
 
 
 def test_coulomb_non_converged_solve_fails_loudly_with_its_name():
@@ -73,9 +80,10 @@ def test_coulomb_table_4_min_time_pontryagin_certificate():
 
 
 def test_coulomb_table_4_min_fuel_cost_is_flat_in_final_time():
-    """Why Table 4's min-fuel row is not reproduced (registry note): the L1 cost barely depends on t_f.
+    """Why Table 4's min-fuel row is not reproduced (registry note): along the interior stationary points
+    (the kind the paper reports) the L1 cost barely depends on t_f.
 
-    The free-t_f optimum and the solution with t_f fixed at the published 0.4419 orbits differ by
+    The 30-node free-t_f point and the solution with t_f fixed at the published 0.4419 orbits differ by
     about 8 % in t_f and by under 0.5 % in cost, so t_f is not determined by the cost to a few %.
     """
     b = {"separation": 25.0, "psi": -math.pi / 2}
@@ -103,3 +111,21 @@ def test_coulomb_table_4_min_power_cost_falls_with_final_time():
     costs = [r.objective for r in fixed]
     assert costs[0] > costs[1] > costs[2]
     assert abs(fixed[0].hamiltonian_mean) > 0.2
+
+
+def test_coulomb_table_4_min_fuel_has_no_bounded_minimum():
+    """With W_cp = 0 (Eq. 26) the Coulomb force is free: the min-fuel optimum sits on the separation bound.
+
+    Its cost falls as the bound grows, and both bounded optima are cheaper than the interior stationary
+    point that a 30-node solve (and the paper, at 0.4419 orbits) stops at.
+    """
+    b = {"separation": 25.0, "psi": -math.pi / 2}
+    coarse = reconfigure(A, b, cost="fuel", nodes=30, guess=reconfigure(A, b, cost="time", nodes=30),
+                         raise_on_failure=True, name="min fuel, 30 nodes")
+    start = reconfigure(A, b, cost="time", nodes=40)
+    bounded = {bound: reconfigure(A, b, cost="fuel", nodes=40, guess=start, max_separation=bound,
+                                  raise_on_failure=True, name=f"min fuel, L <= {bound} m") for bound in (35.0, 50.0)}
+    assert np.max(coarse.separation) < 35.0
+    for bound, r in bounded.items():
+        assert np.max(r.separation) == pytest.approx(bound, rel=1e-6)
+    assert coarse.objective > bounded[35.0].objective > bounded[50.0].objective

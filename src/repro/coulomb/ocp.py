@@ -15,7 +15,14 @@ D X = (τ_f/2) f(X, U) at the N LGL nodes; costs
   with τ_f free J* decreases monotonically with τ_f (no finite optimum);
   the paper's 0.7958 and 1.2732 orbits are τ_f = 5 and 8 exactly;
 * ``fuel``: J = ∫ (|u_ψ| + |u_θ|) dτ (Eq. 26) with split non-negative
-  controls u = u⁺ - u⁻ (ref. 36);
+  controls u = u⁺ - u⁻ (ref. 36). With W_cp = 0 (Eq. 25 → 26) the Coulomb
+  force is free, and reeling the formation out and back in turns it for
+  less EP: the cost falls as the separation bound ``max_separation`` grows
+  and the optimum sits on that bound (radial → along-track at 25 m, 40
+  nodes: J = 1.452 with L ≤ 35 m, 1.388 with L ≤ 50 m, 0.26 with the
+  default 500 m). The paper's 0.4419 orbits is an interior stationary
+  point, which IPOPT keeps only on coarse grids (30 nodes: 0.4755 orbits,
+  L ≤ 32 m, J = 1.480); Eq. 26 has no bounded minimum;
 * ``power``: J = ∫ (P_cp + P_ep) dτ / (1 W) (Eq. 27), P from
   :mod:`repro.coulomb.power`.
 
@@ -99,7 +106,8 @@ class Reconfiguration:
 
     @property
     def hamiltonian_mean(self) -> float:
-        return float(np.mean(self.hamiltonian))
+        """Time average of the Hamiltonian by LGL quadrature (the "mean Hamiltonian" of Tables 2-4)."""
+        return float(lgl.lgl_weights(self.nodes) @ self.hamiltonian / 2.0)
 
     @property
     def hamiltonian_spread(self) -> float:
@@ -135,8 +143,9 @@ def holding_controls(x):
 
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
                 mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
-                specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, guess=None, final_time_guess=None,
-                hessian="exact", tol=1e-8, max_iter=1000, name=None, raise_on_failure=False, verbose=False):
+                specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, guess=None,
+                final_time_guess=None, hessian="exact", tol=1e-8, max_iter=1000, name=None, raise_on_failure=False,
+                verbose=False):
     """Optimal reconfiguration between two equilibria (§IV-V), LGL pseudospectral + IPOPT.
 
     Parameters
@@ -165,6 +174,10 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     power_constant : float
         Coulomb power constant C_p (W N⁻¹ m⁻²) of the ``power`` cost; default the
         CALIBRATED :data:`repro.coulomb.parameters.POWER_CONSTANT`.
+    max_separation : float, optional
+        Upper bound on the separation along the maneuver (m); default 20 initial
+        separations (500 m from 25 m). The paper prints none; the minimum-fuel
+        optimum runs to it (see the module notes).
     guess : Reconfiguration, optional
         Warm start (interpolated onto the new nodes).
     final_time_guess : float, optional
@@ -207,6 +220,15 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     x0 = _endpoint("initial", initial, length_ref)
     xf = _endpoint("final", final, length_ref)
     force_scale = m * omega**2 * length_ref  # N per unit u (Eq. 16)
+    if max_separation is None:
+        l_max = 20.0
+    else:
+        if isinstance(max_separation, bool) or not isinstance(max_separation, (int, float)):
+            raise TypeError(f"max_separation must be a number (m) or None, got {max_separation!r}")
+        l_max = max_separation / length_ref
+        if not l_max > max(x0[2], xf[2]):
+            raise ValueError(f"max_separation must exceed both end separations ({max(x0[2], xf[2]) * length_ref:g} m), "
+                             f"got {max_separation!r}")
 
     hold0, holdf = holding_controls(x0), holding_controls(xf)
     radial = abs(math.cos(x0[0])) > 1 - 1e-9 and abs(math.cos(xf[0])) > 1 - 1e-9 and x0[4] == 0 and xf[4] == 0
@@ -264,7 +286,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
 
     # ---- bounds: boundary states, separation/roll box, controls (Eq. 22), τ_f
     lbX = np.tile(np.array([-4 * np.pi, -50, 0.1, -50, -1.4, -50])[:, None], (1, n))
-    ubX = np.tile(np.array([4 * np.pi, 50, 20.0, 50, 1.4, 50])[:, None], (1, n))
+    ubX = np.tile(np.array([4 * np.pi, 50, l_max, 50, 1.4, 50])[:, None], (1, n))
     lbX[:, 0] = ubX[:, 0] = x0
     lbX[:, -1] = ubX[:, -1] = xf
     lims_hi = np.array([ul_max, ue_max, ue_max])

@@ -132,7 +132,7 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "rms_cp_power_W": rms(p_cp), "rms_ep_power_W": rms(p_ep),
         "max_coulomb_force_N": float(np.max(np.abs(r.coulomb_force))),
         "hamiltonian_theory": theory,
-        "hamiltonian_mean": float(w @ r.hamiltonian / 2.0),
+        "hamiltonian_mean": r.hamiltonian_mean,
         "hamiltonian_spread": float(np.max(np.abs(r.hamiltonian - theory))),
         "hamiltonian_nlp_spread": float(np.max(np.abs(r.hamiltonian_nlp - theory))),
         "hamiltonian_raw_spread": float(np.max(np.abs(r.hamiltonian_raw - theory))),
