@@ -40,14 +40,21 @@ def main(cells: int = 60, samples: int = 800) -> None:
     pos, acc, w = inertial_position(s)[:, :2], inertial_acceleration(s)[:, :2], trapezoid_weights(t)
     edges = np.linspace(-25, 25, cells + 1)
     psi = cfg["plume_half_angle"]
-    t0 = time.perf_counter()
-    fast = plume_map(pos, acc, w, psi, edges, edges)
-    t1 = time.perf_counter()
-    slow = per_cell_loop(pos, acc, w, psi, edges)
-    t2 = time.perf_counter()
+    fast, t_fast = best_of(3, plume_map, pos, acc, w, psi, edges, edges)
+    slow, t_slow = best_of(3, per_cell_loop, pos, acc, w, psi, edges)
     assert np.allclose(fast, slow)
-    print(f"{cells}x{cells} cells, {samples} samples: vectorised {t1 - t0:.3f} s, per-cell loop {t2 - t1:.3f} s, "
-          f"ratio {(t2 - t1) / (t1 - t0):.1f}x")
+    print(f"{cells}x{cells} cells, {samples} samples (best of 3): vectorised {t_fast:.3f} s, "
+          f"per-cell loop {t_slow:.3f} s, ratio {t_slow / t_fast:.1f}x")
+
+
+def best_of(repeats, fn, *args):
+    """Result and shortest wall time of ``repeats`` calls (the first call also pays warm-up costs)."""
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn(*args)
+        times.append(time.perf_counter() - t0)
+    return out, min(times)
 
 
 if __name__ == "__main__":

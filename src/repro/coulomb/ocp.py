@@ -47,9 +47,12 @@ IPOPT's "Solved_To_Acceptable_Level" counts as converged (CasADi ``success``).
 
 from __future__ import annotations
 
+import ctypes
+import functools
 import math
 import time as _time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -131,6 +134,24 @@ def _endpoint(name, spec, length_ref):
     return np.array([psi, 0.0, sep / length_ref, 0.0, theta, 0.0])
 
 
+@functools.cache
+def _single_threaded_solver_blas(casadi_dir: str) -> bool:
+    """Pin the OpenBLAS that casadi bundles for IPOPT's MUMPS to one thread; True if found.
+
+    Its threaded kernels split sums by the machine's core count, and on the flat costs (min
+    power, min fuel) that moves IPOPT's path: 126 against 107 iterations and 0.863 against
+    0.900 orbits for the Table 4 min-power solve. Snakemake already runs each job with one
+    BLAS thread; pinning here gives the same numbers in the tests, the notebooks and any
+    caller, on any machine.
+    """
+    for lib in sorted(Path(casadi_dir).glob("libcasadi-tp-openblas*")):
+        setter = getattr(ctypes.CDLL(str(lib)), "openblas_set_num_threads", None)
+        if setter is not None:
+            setter(1)
+            return True
+    return False
+
+
 def holding_controls(x):
     """Non-dimensional (u_l, u_ψ, u_θ) that hold a state with zero rates at rest (Eq. 17)."""
     psi, _, l, _, th, _ = x
@@ -195,6 +216,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     """
     import casadi as ca
 
+    _single_threaded_solver_blas(str(Path(ca.__file__).parent))
+
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
     if isinstance(nodes, bool) or not isinstance(nodes, (int, np.integer)):
@@ -251,23 +274,25 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     w = lgl.lgl_weights(n)
     s = lgl.lgl_nodes(n)
 
-    # ---- NLP in SX (one symbolic function mapped over the nodes: fast exact Hessians)
+    # ---- NLP: the dynamics are one SX function mapped over the nodes, the collocation graph is MX.
+    # An all-SX graph evaluates a little faster but writes the dense D X product out term by term,
+    # and building its exact Hessian took 13 s of a 17 s 100-node solve (MX: under 1 s).
     xs, us = ca.SX.sym("x", 6), ca.SX.sym("u", 3)
     f_node = ca.Function("f", [xs, us], [ca.vertcat(*eom_nondimensional(xs, us, lib=ca))])
     split = cost in ("fuel", "power")
     nu_ctrl = 6 if split else 3
-    X = ca.SX.sym("X", 6, n)
-    Uvar = ca.SX.sym("U", nu_ctrl, n)
+    X = ca.MX.sym("X", 6, n)
+    Uvar = ca.MX.sym("U", nu_ctrl, n)
     U = Uvar[:3, :] - Uvar[3:, :] if split else Uvar
     free_time = final_time is None
-    tau_sym = ca.SX.sym("tauf") if free_time else None
+    tau_sym = ca.MX.sym("tauf") if free_time else None
     tauf = tau_sym if free_time else final_time * omega
     F = f_node.map(n)(X, U)
     defect = X @ ca.DM(D.T) - tauf / 2 * F  # (6, n): column j = node j
     wq = ca.DM(w).T
     if cost == "time":
         J = tauf
-        running = ca.SX.zeros(1, n)
+        running = ca.MX.zeros(1, n)
     elif cost == "acceleration":
         running = F[3, :] ** 2
         J = tauf / 2 * ca.dot(wq, running)
