@@ -10,6 +10,7 @@ xfails.
 
 from __future__ import annotations
 
+import pandas as pd
 import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
 
@@ -27,12 +28,12 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab4.min_acceleration.max_accel": "ill-posed: u_l cancels L'' exactly, max L'' -> 0",
     "coulomb.tab4.min_acceleration.rms_cp_power": "ill-posed problem: controls not unique",
     "coulomb.tab4.min_acceleration.rms_ep_power": "ill-posed problem: controls not unique",
-    "coulomb.tab4.min_fuel.final_time": "IPOPT finds another local L1 optimum (slower)",
-    "coulomb.tab4.min_fuel.max_accel": "another local L1 optimum",
-    "coulomb.tab4.min_fuel.rms_cp_power": "another local L1 optimum",
-    "coulomb.tab4.min_fuel.rms_ep_power": "another local L1 optimum",
-    "coulomb.tab4.min_power.final_time": "depends on the calibrated CP/EP power weighting; not reproduced",
-    "coulomb.tab4.min_power.rms_cp_power": "not reproduced (power weighting)",
+    "coulomb.tab4.min_fuel.final_time": "Eq. 26 has no bounded minimum; 30 nodes stop at another interior stationary point",
+    "coulomb.tab4.min_fuel.max_accel": "another interior stationary point of Eq. 26",
+    "coulomb.tab4.min_fuel.rms_cp_power": "another interior stationary point of Eq. 26",
+    "coulomb.tab4.min_fuel.rms_ep_power": "another interior stationary point of Eq. 26",
+    "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
+    "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
 }
 #: Rows that are inputs or calibration targets, not results (see computed.INPUT_ROWS).
 NOT_COMPUTABLE = {
@@ -56,3 +57,22 @@ def test_coulomb_registry_row(row, computed):
 
 def test_coulomb_rows_are_all_accounted_for(computed):
     check_coverage(PREFIX, computed, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+
+
+#: Solves whose re-propagation misses the issue's 1e-4 (of the separation) at the default profile.
+PROPAGATION_EXCEPTIONS = {
+    ("expansion", "time_stated"): "degenerate stated limit: the control sits on its bound at the final hold (solved 2 nN above it)",
+    ("along_track", "fuel"): "bang-bang L1 controls on 30 nodes at an interior stationary point of Eq. 26 (4e-4 at 75 nodes)",
+    ("non_natural", "time"): "IPOPT stops at its acceptable level; the path passes within 5 m of the other craft (Fig. 6 caption)",
+    ("family", "power_25m"): "flat min-power cost on the family's 24 nodes (the 30-node Table 4 solve closes to 5e-5)",
+}
+
+
+def test_coulomb_every_solve_re_propagates_within_1e_4_except_the_documented(default_build):
+    """Issue 5: re-propagation error below 1e-4 of the separation for every converged solve."""
+    summaries = {path.stem.removesuffix("_summary"): pd.read_csv(path)
+                 for path in (default_build / "results" / "coulomb").glob("*_summary.csv")}
+    assert set(summaries) == {"expansion", "contraction", "along_track", "non_natural", "family"}
+    misses = {(study, row.problem): row.propagation_error for study, table in summaries.items()
+              for row in table.itertuples() if not row.propagation_error < 1e-4}
+    assert set(misses) == set(PROPAGATION_EXCEPTIONS), misses
