@@ -113,6 +113,17 @@ def test_closed_loop_escape_run_tracks_within_4cm(config, escape_run):
     assert escape_run["force_cmd"][0] > 0.3
 
 
+def test_tracking_summary_windows(config, escape_run):
+    test = config["airbearing"]["escape_test"]
+    summary = tracking_summary(escape_run, 0.04, test["transient_time"], test["rotation_time"])
+    per_axis = np.maximum(np.abs(escape_run["x"] - escape_run["x_ref"]), np.abs(escape_run["y"] - escape_run["y_ref"]))
+    assert summary["max_error"] == pytest.approx(per_axis.max())
+    assert 0 < summary["max_error_transient"] <= summary["max_error"]
+    assert 0 < summary["max_error_after_rotation"] <= summary["max_error"]
+    with pytest.raises(ValueError, match="rotation_time"):
+        tracking_summary(escape_run, 0.04, rotation_time=escape_run["t"][-1] + 1.0)
+
+
 def test_claims_table_rows(config, escape_run):
     cfg = config["airbearing"]
     no_delay = curves.escape_run(cfg, config["seed"], driver_delay=0.0)

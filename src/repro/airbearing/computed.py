@@ -107,12 +107,10 @@ def escape_run_values(cfg: dict, run: dict) -> dict[str, float]:
         Output of :func:`repro.airbearing.platform.simulate_escape_tracking`.
     """
     test = cfg["escape_test"]
-    summary = tracking_summary(run, cfg["scaling"]["tracking_band"], test["transient_time"])
-    t = np.asarray(run["t"], float)
-    error = np.maximum(np.abs(run["x"] - run["x_ref"]), np.abs(run["y"] - run["y_ref"]))
+    summary = tracking_summary(run, cfg["scaling"]["tracking_band"], test["transient_time"], test["rotation_time"])
     return {
         "airbearing.s5b.max_feedforward_force": summary["max_ff_force"],
         "airbearing.s5b.fraction_within_band": summary["fraction_within"],
-        "airbearing.s5b.initial_error_exceedance": float(np.max(error[t <= test["transient_time"]])),
-        "airbearing.s5b.rotation_error_exceedance": float(np.max(error[t >= test["rotation_time"]])),
+        "airbearing.s5b.initial_error_exceedance": summary["max_error_transient"],
+        "airbearing.s5b.rotation_error_exceedance": summary["max_error_after_rotation"],
     }

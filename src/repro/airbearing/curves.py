@@ -199,7 +199,6 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
     per_mm = timing.scaled_error(cfg["scaling"]["vicon_accuracy"], cfg["scaling"]["max_distance"],
                                  cfg["scaling"]["floor_size"])
     early = t <= 5.0
-    initial_error = float(np.max(np.maximum(np.abs(ex), np.abs(ey))[t <= test["transient_time"]]))
     vel_err = np.hypot(run["vx"] - run["vx_ref"], run["vy"] - run["vy_ref"])
     obj, cam = occlusion["objects"], occlusion["cameras"]
     filtered = np.concatenate([obj["filtered_peaks"], cam["filtered_peaks"]])
@@ -213,7 +212,8 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
         ("initial transient from rest: largest velocity error in the first 5 s (m/s)", "higher velocity errors",
          float(np.max(vel_err[early])), bool(np.max(vel_err[early]) > 2 * p.min_thrust / p.kd)),
         ("initial transient: largest per-axis position error before transient_time (m)",
-         "a major exceedance of the 2.5 cm lines at the beginning", initial_error, bool(initial_error > p.min_thrust / p.kp)),
+         "a major exceedance of the 2.5 cm lines at the beginning", summary["max_error_transient"],
+         bool(summary["max_error_transient"] > p.min_thrust / p.kp)),
         ("allocation saturated (force/torque scaled) in the 5 s after the 180° step (fraction of steps)",
          "saturation", float(np.mean(saturated)), bool(np.any(saturated))),
         ("largest position error 5 s after the 180° step / 5 s before (ratio)", "error spike at the end",

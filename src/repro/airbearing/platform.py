@@ -404,7 +404,7 @@ def simulate_escape_tracking(design, params: PlatformParameters, vicon: dict, rn
     return out
 
 
-def tracking_summary(run, band, transient_time=0.0):
+def tracking_summary(run, band, transient_time=0.0, rotation_time=None):
     """Fraction of time within ``+/- band`` (per axis, true position) and related numbers.
 
     Parameters
@@ -415,23 +415,35 @@ def tracking_summary(run, band, transient_time=0.0):
         Error band (m), 4 cm in §V.B.
     transient_time : float, optional
         Initial time excluded from the second fraction (s).
+    rotation_time : float, optional
+        Time of the final 180° heading step (s); adds ``max_error_after_rotation``.
 
     Returns
     -------
     dict
         ``fraction_within`` and ``fraction_within_after_transient``
         (dimensionless), ``max_ff_force`` (N), ``max_error`` (m, per-axis),
-        ``rms_error`` (m, norm).
+        ``max_error_transient`` (m, per-axis, up to ``transient_time``),
+        ``rms_error`` (m, norm) and, with ``rotation_time``,
+        ``max_error_after_rotation`` (m, per-axis, from ``rotation_time`` on).
     """
     band = float(positive("band", band))
+    t = np.asarray(run["t"], float)
     ex = run["x"] - run["x_ref"]
     ey = run["y"] - run["y_ref"]
-    inside = (np.abs(ex) <= band) & (np.abs(ey) <= band)
-    late = run["t"] >= transient_time
-    return {
+    per_axis = np.maximum(np.abs(ex), np.abs(ey))
+    inside = per_axis <= band
+    late = t >= transient_time
+    out = {
         "fraction_within": float(np.mean(inside)),
         "fraction_within_after_transient": float(np.mean(inside[late])),
         "max_ff_force": float(np.max(run["ff_force"])),
-        "max_error": float(np.max(np.maximum(np.abs(ex), np.abs(ey)))),
+        "max_error": float(np.max(per_axis)),
+        "max_error_transient": float(np.max(per_axis[t <= transient_time])),
         "rms_error": float(np.sqrt(np.mean(ex**2 + ey**2))),
     }
+    if rotation_time is not None:
+        if not t[0] <= rotation_time <= t[-1]:
+            raise ValueError(f"rotation_time must lie in the run, [{t[0]:g}, {t[-1]:g}] s, got {rotation_time!r}")
+        out["max_error_after_rotation"] = float(np.max(per_axis[t >= rotation_time]))
+    return out
