@@ -68,7 +68,9 @@ ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
 # Every solve carries (a) the final-state error of `solve_ivp` (DOP853)
 # driven by the interpolated controls from the initial state, and (b) the
 # Pontryagin Hamiltonian from IPOPT's collocation multipliers (LGL costate
-# map, smoothed). For minimum time it should be −1 at every node.
+# map), with the costate taken as the exact adjoint solution closest to the
+# multipliers: six initial values fitted, so the map's node-to-node mode
+# drops out. For minimum time it should be −1 at every node.
 
 # %%
 print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "

@@ -37,6 +37,11 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     assert r.success
     assert np.ptp(r.hamiltonian_raw) < 1e-4  # the raw LGL map is exact for smooth solutions
     assert abs(r.hamiltonian_mean) < 0.05
+    # the adjoint fit (six initial costates, integrated along the re-propagated path) lands on the
+    # raw multipliers where these are exact: two independent estimates of the same costate
+    raw = r.problem["lam_raw"]
+    assert np.max(np.abs(r.costate - raw)) < 1e-3 * np.max(np.abs(raw))
+    assert np.ptp(r.hamiltonian) < 1e-6
 
 
 @pytest.mark.parametrize("kwargs, match", [
@@ -69,12 +74,12 @@ def test_coulomb_non_converged_solve_fails_loudly_with_its_name():
 
 
 def test_coulomb_table_4_min_time_pontryagin_certificate():
-    """Minimised Hamiltonian with the smoothed LGL costate is -1 at every node; the raw map is not."""
+    """Minimised Hamiltonian with the adjoint-fitted costate is -1 at every node; the raw map is not."""
     r = reconfigure(A, {"separation": 25.0, "psi": -math.pi / 2}, cost="time", nodes=40)
     assert r.success
     assert r.final_time_orbits == pytest.approx(0.2259, rel=0.01)
     assert np.max(np.abs(r.hamiltonian + 1)) < 0.05
-    assert np.max(np.abs(r.hamiltonian_raw + 1)) > 1.0  # the spurious LGL mode the smoothing removes
+    assert np.max(np.abs(r.hamiltonian_raw + 1)) > 1.0  # the spurious LGL mode the adjoint fit removes
     assert r.propagation_error < 1e-4
     assert np.max(np.abs(r.ep_force_psi)) <= 30e-6 * (1 + 1e-6)
 

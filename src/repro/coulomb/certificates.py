@@ -13,42 +13,60 @@
   *identically* by the KKT condition in τ_f, so it proves nothing; its
   pointwise spread does. The raw LGL map carries the known spurious mode on
   bang-bang solutions (pointwise swings of O(10-100)). The certificate
-  therefore (i) smooths the costate -- a least-squares projection of the
-  nodal λ on Legendre polynomials of degree ≤ max(4, n // 3) in the LGL
-  inner product, which removes the node-to-node mode -- and (ii) evaluates
+  therefore (i) fits an adjoint: the costate λ(τ) = Φ(τ) λ₀ + p(τ) that
+  solves the adjoint equation λ' = -∂H/∂x exactly along the re-propagated
+  trajectory, with only its six initial values λ₀ fitted to the nodal
+  multipliers (weighted least squares) -- the node-to-node mode is not a
+  solution of the adjoint equation, so it drops out -- and (ii) evaluates
   the *minimised* Hamiltonian H_min(x_j, λ_j) = min_u H(x_j, u, λ_j) over
   the control box (Pontryagin's minimum condition), which must be constant
   along an extremal. At switching nodes the NLP's control is an
   intermediate value that a polynomial cannot avoid; H_min is insensitive
   to that, and H with the NLP control (``hamiltonian_nlp``) and the raw map
   (``hamiltonian_raw``) are reported beside it. Spread = max_j |H_j - H_theory|.
+
+  H is evaluated on the re-propagated path too. The adjoint equation has
+  no state-constraint term, so the fit does not apply where a state bound
+  is active (the paper profile's minimum-fuel solution, on its separation
+  bound). Six numbers cannot absorb a wrong solution: where the spread stays large
+  (bang-bang solutions on coarse grids) the fitted costate is as good as
+  the earlier Legendre-smoothed one (0.175 vs 0.180 for the 40-node
+  expansion, 0.064 vs 0.062 contraction), so the primal polynomial is the
+  limit there; where the multipliers' noise was the limit it is not (30-node
+  Table 4 min power: 0.029 vs 0.079).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numpy.polynomial import legendre as leg
 from scipy.integrate import solve_ivp
 
 from repro.coulomb import lgl
 from repro.coulomb.dynamics import eom_nondimensional
 
 
-def propagate(s, X, U, tau_f, n_eval=400):
-    """Integrate Eq. 17 with the interpolated controls; returns (τ, x(τ))."""
+def control_interpolant(s, U, tau_f):
+    """u(τ): the LGL Lagrange interpolant of the nodal controls ``U`` (3, n), τ in [0, τ_f]."""
     bw = lgl.barycentric_weights(s)  # once: the O(n²) part
     Ut = np.ascontiguousarray(U.T)
 
-    def rhs(tau, x):
-        sv = 2 * tau / tau_f - 1
-        d = sv - s
+    def control(tau):
+        d = (2 * tau / tau_f - 1) - s
         hit = np.flatnonzero(d == 0.0)
         if hit.size:
-            u = Ut[hit[0]]
-        else:
-            c = bw / d
-            u = (c @ Ut) / c.sum()
-        return np.array(eom_nondimensional(x, u))
+            return Ut[hit[0]]
+        c = bw / d
+        return (c @ Ut) / c.sum()
+
+    return control
+
+
+def propagate(s, X, U, tau_f, n_eval=400):
+    """Integrate Eq. 17 with the interpolated controls; returns (τ, x(τ))."""
+    control = control_interpolant(s, U, tau_f)
+
+    def rhs(tau, x):
+        return np.array(eom_nondimensional(x, control(tau)))
 
     taus = np.linspace(0, tau_f, n_eval)
     out = solve_ivp(rhs, (0, tau_f), X[:, 0], method="DOP853", rtol=1e-12, atol=1e-12, t_eval=taus)
@@ -61,31 +79,47 @@ def propagate_final_error(s, X, U, tau_f, xf):
     return float(np.max(np.abs(y[:, -1] - xf)))
 
 
-def legendre_smooth(s, values, w, degree):
-    """Least-squares projection of nodal values on Legendre polynomials of degree ≤ ``degree``."""
-    V = leg.legvander(s, degree)  # (n, degree+1)
-    W = np.diag(w)
-    coef = np.linalg.solve(V.T @ W @ V, V.T @ W @ values.T)
-    return (V @ coef).T
+def adjoint_costate(s, X, U, tau_f, lam_nodes, w, adjoint_fn):
+    """Costate fitted as an exact adjoint solution; returns (x, λ) at the nodes (non-dimensional).
+
+    Integrates the state (Eq. 17 with the interpolated controls), the adjoint
+    fundamental matrix Φ' = -f_xᵀ Φ (Φ(0) = I) and the particular solution
+    p' = -f_xᵀ p - F_x (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12), so
+    that λ(τ) = Φ(τ) λ₀ + p(τ) solves λ' = -∂H/∂x for any λ₀; λ₀ minimises
+    Σ_j w_j |λ(τ_j) - λ_nodes_j|² (SVD least squares). ``adjoint_fn(x, u)``
+    returns (f_x (6×6), F_x (6), f (6)), F the running cost.
+    """
+    control = control_interpolant(s, U, tau_f)
+
+    def rhs(tau, y):
+        fx, Fx, f = (np.asarray(v) for v in adjoint_fn(y[:6], control(tau)))
+        phi, p = y[6:42].reshape(6, 6), y[42:]
+        return np.concatenate([f.ravel(), (-fx.T @ phi).ravel(), -fx.T @ p - Fx.ravel()])
+
+    y0 = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
+    out = solve_ivp(rhs, (0, tau_f), y0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=(s + 1) / 2 * tau_f)
+    phi = out.y[6:42].T.reshape(-1, 6, 6)
+    p = out.y[42:].T
+    sw = np.sqrt(w)[:, None, None]
+    lam0 = np.linalg.lstsq((sw * phi).reshape(-1, 6), (sw[:, :, 0] * (lam_nodes.T - p)).ravel(), rcond=None)[0]
+    return out.y[:6], (phi @ lam0 + p).T
 
 
-def smooth_hamiltonian(s, X, U, lam, w, ham_fn, box, n_grid=401):
-    """Pontryagin certificate at the nodes; returns (H_min, H_nlp, λ_smooth).
+def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
+    """Pontryagin certificate at the nodes; returns (H_min, H_nlp).
 
-    λ_smooth is the raw LGL costate projected on Legendre polynomials of
-    degree ≤ max(4, n // 3). H_nlp = H(x_j, u_j, λ_j) with the NLP's control;
-    H_min = min over the control box of H(x_j, u, λ_j) -- the minimum
-    condition of Pontryagin's principle -- which for a correct extremal is
-    constant (-1 for minimum time, 0 otherwise). H is separable in the three
-    controls (affine dynamics, separable running costs), so the minimum is
-    taken per control on a grid of ``n_grid`` values over its bounds (an
-    unbounded control is searched over its solution range ± 2).
+    H_nlp = H(x_j, u_j, λ_j) with the NLP's control; H_min = min over the
+    control box of H(x_j, u, λ_j) -- the minimum condition of Pontryagin's
+    principle -- which for a correct extremal is constant (-1 for minimum
+    time, 0 otherwise). H is separable in the three controls (affine
+    dynamics, separable running costs), so the minimum is taken per control
+    on a grid of ``n_grid`` values over its bounds (an unbounded control is
+    searched over its solution range ± 2).
     """
     n = X.shape[1]
-    lam_s = legendre_smooth(s, lam, w, max(4, n // 3))
-    hmap = ham_fn.map(n)
-    h_nlp = np.asarray(hmap(X, U, lam_s)).ravel()
+    h_nlp = np.asarray(ham_fn.map(n)(X, U, lam)).ravel()
     h_min = h_nlp.copy()
+    big = ham_fn.map(n * n_grid)
     for i in range(3):
         lo, hi = box[i]
         lo = U[i].min() - 2 if not np.isfinite(lo) else lo
@@ -93,11 +127,8 @@ def smooth_hamiltonian(s, X, U, lam, w, ham_fn, box, n_grid=401):
         if hi <= lo:
             continue
         grid = np.linspace(lo, hi, n_grid)
-        best = np.full(n, np.inf)
-        big = ham_fn.map(n * n_grid)
         Ug = np.repeat(U, n_grid, axis=1)
         Ug[i] = np.tile(grid, n)
-        hg = np.asarray(big(np.repeat(X, n_grid, axis=1), Ug, np.repeat(lam_s, n_grid, axis=1))).ravel().reshape(n, n_grid)
-        best = np.minimum(hg.min(axis=1), h_nlp)
-        h_min += best - h_nlp
-    return h_min, h_nlp, lam_s
+        hg = np.asarray(big(np.repeat(X, n_grid, axis=1), Ug, np.repeat(lam, n_grid, axis=1))).ravel().reshape(n, n_grid)
+        h_min += np.minimum(hg.min(axis=1), h_nlp) - h_nlp
+    return h_min, h_nlp

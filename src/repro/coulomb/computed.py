@@ -53,6 +53,13 @@ TABLE_COLUMNS = {
     "tab3": ("final_time", "max_accel", "rms_thrust", "rms_cp_power", "mean_hamiltonian"),
     "tab4": ("final_time", "max_accel", "rms_cp_power", "rms_ep_power", "mean_hamiltonian"),
 }
+#: Optimality certificates (issue 5 item 5), on the scorecard for every Tables 2-4 solve: the
+#: pointwise Hamiltonian against its §IV value (-1 / 0) and the re-propagation error against
+#: the paper's "closely matched" (quantified as 1e-4 of the separation).
+CERTIFICATE_COLUMNS = {
+    "hamiltonian_constancy": "hamiltonian_extreme",
+    "propagation_error": "propagation_error",
+}
 #: Rows whose "computed" value would be an input or a calibration target, so computing them
 #: would only hand the published number back: the fixed final times of the minimum-acceleration
 #: problems (taken from the tables), the expansion's calibrated Coulomb limit (fitted to the
@@ -78,6 +85,8 @@ def table_values(metrics: dict[str, dict[str, dict]]) -> dict[str, float]:
             row_id = f"coulomb.{key}.{col}"
             if row_id not in INPUT_ROWS:
                 out[row_id] = float(m[metric])
+        for col, metric in CERTIFICATE_COLUMNS.items():
+            out[f"coulomb.{key}.{col}"] = float(m[metric])
     return out
 
 

@@ -378,12 +378,12 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
-    from repro.coulomb.certificates import propagate_final_error, smooth_hamiltonian
+    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian, propagate_final_error
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
     if cost == "time":
-        run_u = 0
+        run_u = ca.SX(0)
     elif cost == "acceleration":
         run_u = f_node(xs, us)[3] ** 2
     elif cost == "fuel":
@@ -392,8 +392,11 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         run_u = (power_constant * power.coulomb_power_shape(ca.fabs(us[0]) * force_scale, xs[2] * length_ref, debye_length, lib=ca)
                  + (ca.fabs(us[1]) + ca.fabs(us[2])) * force_scale * power.ep_power_per_newton(specific_impulse))
     ham_fn = ca.Function("H", [xs, us, lam_sym], [run_u + ca.dot(lam_sym, f_node(xs, us))])
+    f_sym = f_node(xs, us)
+    adjoint_fn = ca.Function("adjoint", [xs, us], [ca.jacobian(f_sym, xs), ca.gradient(run_u, xs), f_sym])
     box = np.array([lims_lo, lims_hi]).T
-    h_smooth, h_nlp, lam_smooth = smooth_hamiltonian(s, Xv, Uv, lam, w, ham_fn, box)
+    X_prop, lam_fit = adjoint_costate(s, Xv, Uv, tau_f, lam, w, adjoint_fn)
+    h_min, h_nlp = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
     perr = propagate_final_error(s, Xv, Uv, tau_f, xf)
 
     t = (s + 1) / 2 * tau_f / omega
@@ -404,7 +407,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         theta=Xv[4], theta_rate=Xv[5] * omega,
         coulomb_force=Uv[0] * force_scale, ep_force_psi=Uv[1] * force_scale, ep_force_theta=Uv[2] * force_scale,
         separation_acceleration=Fv[3] * omega**2 * length_ref, objective=J_value,
-        hamiltonian=h_smooth, hamiltonian_nlp=h_nlp, hamiltonian_raw=h_raw, costate=lam_smooth,
+        hamiltonian=h_min, hamiltonian_nlp=h_nlp, hamiltonian_raw=h_raw, costate=lam_fit,
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,

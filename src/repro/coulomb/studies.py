@@ -134,6 +134,8 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "hamiltonian_theory": theory,
         "hamiltonian_mean": r.hamiltonian_mean,
         "hamiltonian_spread": float(np.max(np.abs(r.hamiltonian - theory))),
+        # the node value farthest from the theory: the scorecard's constancy check (within 0.05)
+        "hamiltonian_extreme": float(r.hamiltonian[np.argmax(np.abs(r.hamiltonian - theory))]),
         "hamiltonian_nlp_spread": float(np.max(np.abs(r.hamiltonian_nlp - theory))),
         "hamiltonian_raw_spread": float(np.max(np.abs(r.hamiltonian_raw - theory))),
         "propagation_error": r.propagation_error,

@@ -45,6 +45,6 @@ def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
         })
         rows.append(row)
     units = ("final time in orbits, max L'' in m/s^2, RMS thrust in uN, powers in W; Hamiltonian mean (quadrature) and "
-             "spread max|H - H_theory| of the minimised Hamiltonian (smoothed LGL costate; with the NLP control and the raw multiplier map beside it); propagation error = "
+             "spread max|H - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; with the NLP control and the raw multiplier map beside it); propagation error = "
              "max final-state error of the DOP853 re-propagation (non-dimensional, = separation error / L_ref)")
     return pd.DataFrame(rows), f"{title} ({units})."
