@@ -385,6 +385,11 @@ coulomb:
   # printed): fitted once to Table 3's minimum-time RMS CP power (3.0155 W); see repro.coulomb.power
   power_constant: 209.36              # W N^-1 m^-2 (100-node contraction min-time solve, time-RMS)
   ipopt_tol: 1.0e-08          # IPOPT convergence tolerance (dimensionless)
+  # IPOPT's "acceptable" level (dimensionless; its default is 1e-6). Minimum-time solves with
+  # bang-bang controls stall there: the dual infeasibility sits at ~2e-6 while t_f creeps by
+  # 1e-7 per iteration for hundreds of iterations (the paper-profile family: 60-670 iterations a
+  # solve). At 1e-5 they stop 60-110 iterations in, with t_f equal to 5-6 digits.
+  ipopt_acceptable_tol: 1.0e-05
   equilibrium_separations: [15.0, 25.0, 35.0, 75.0, 100.0]   # m, charges/forces quoted in §V
   # Coulomb limits (N): null = the paper's rule (largest equilibrium force of the maneuver, §V)
   expansion:                  # §V.A, Table 2, Fig. 3: 25 -> 35 m radial

@@ -592,7 +592,7 @@ properties:
     description: Coulomb-formation paper (Inampudi & Schaub 2010), issue 5.
     type: object
     additionalProperties: false
-    required: [mass1, mass2, omega, debye_length, coulomb_constant, ep_limit, specific_impulse, power_constant, ipopt_tol, equilibrium_separations, expansion, contraction, along_track]
+    required: [mass1, mass2, omega, debye_length, coulomb_constant, ep_limit, specific_impulse, power_constant, ipopt_tol, ipopt_acceptable_tol, equilibrium_separations, expansion, contraction, along_track]
     properties:
       mass1: {$ref: "#/$defs/positive", description: Mass of craft 1 (kg).}
       mass2: {$ref: "#/$defs/positive", description: Mass of craft 2 (kg).}
@@ -603,6 +603,7 @@ properties:
       specific_impulse: {$ref: "#/$defs/positive", description: EP specific impulse (s).}
       power_constant: {$ref: "#/$defs/positive", description: Calibrated Coulomb power constant (W N^-1 m^-2).}
       ipopt_tol: {$ref: "#/$defs/positive", description: IPOPT tolerance (dimensionless).}
+      ipopt_acceptable_tol: {$ref: "#/$defs/positive", description: "IPOPT acceptable tolerance (dimensionless): stop after acceptable_iter iterations at this level."}
       equilibrium_separations:
         description: Separations whose equilibrium charge/force the text quotes (m).
         type: array

@@ -53,6 +53,8 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     ({"final": {"separation": 75.0, "psi": 0.7}, "coulomb_limit": 1e-3}, "EP bound"),  # not an equilibrium
     ({"cost": "acceleration"}, "final_time"),
     ({"max_separation": 30.0}, "max_separation"),  # below the 35 m end separation
+    ({"acceptable_tol": 0.0}, "acceptable_tol"),
+    ({"tol": 1.5}, "tol"),
 ])
 def test_coulomb_reconfigure_bad_input(kwargs, match):
     args = {"initial": A, "final": {"separation": 35.0}, "cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}

@@ -40,7 +40,7 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab3.min_time.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.030 at 100)",
     "coulomb.tab3.min_power.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.005 at 100)",
     "coulomb.tab2.min_time.propagation_error": "degenerate stated limit: long final approach on the bound (5.5e-5 at 100 nodes)",
-    "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (4.1e-4 at 75)",
+    "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
 }
 #: Rows that are inputs or calibration targets, not results (see computed.INPUT_ROWS).
 NOT_COMPUTABLE = {
@@ -69,7 +69,7 @@ def test_coulomb_rows_are_all_accounted_for(computed):
 #: Solves whose re-propagation misses the issue's 1e-4 (of the separation) at the default profile.
 PROPAGATION_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit: the control sits on its bound at the final hold (solved 2 nN above it)",
-    ("along_track", "fuel"): "bang-bang L1 controls on 30 nodes at an interior stationary point of Eq. 26 (4e-4 at 75 nodes)",
+    ("along_track", "fuel"): "bang-bang L1 controls on 30 nodes at an interior stationary point of Eq. 26 (1.9e-3 at 75 nodes, on the 500 m bound)",
     ("non_natural", "time"): "IPOPT stops at its acceptable level; the path passes within 5 m of the other craft (Fig. 6 caption)",
     ("family", "power_25m"): "flat min-power cost on the family's 24 nodes (the 30-node Table 4 solve closes to 5e-5)",
 }

@@ -140,7 +140,7 @@ def _single_threaded_solver_blas(casadi_dir: str) -> bool:
 
     Its threaded kernels split sums by the machine's core count, and on the flat costs (min
     power, min fuel) that moves IPOPT's path: 126 against 107 iterations and 0.863 against
-    0.900 orbits for the Table 4 min-power solve. Snakemake already runs each job with one
+    0.900 orbits for the Table 4 min-power solve (run on to acceptable_tol 1e-6). Snakemake already runs each job with one
     BLAS thread; pinning here gives the same numbers in the tests, the notebooks and any
     caller, on any machine.
     """
@@ -165,7 +165,7 @@ def holding_controls(x):
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
                 mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                 specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, guess=None,
-                final_time_guess=None, hessian="exact", tol=1e-8, max_iter=1000, name=None, raise_on_failure=False,
+                final_time_guess=None, hessian="exact", tol=1e-8, acceptable_tol=1e-5, max_iter=1000, name=None, raise_on_failure=False,
                 verbose=False):
     """Optimal reconfiguration between two equilibria (§IV-V), LGL pseudospectral + IPOPT.
 
@@ -205,6 +205,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         Initial guess of the final time (s).
     hessian : {"exact", "limited-memory"}
         IPOPT Hessian approximation.
+    tol, acceptable_tol : float
+        IPOPT's convergence and "acceptable" tolerances (dimensionless; IPOPT stops after
+        15 consecutive iterations at the acceptable level).
     name : str, optional
         Problem name for messages.
     raise_on_failure : bool
@@ -226,6 +229,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         raise ValueError(f"nodes must be >= 10, got {nodes!r}")
     if hessian not in ("exact", "limited-memory"):
         raise ValueError(f"hessian must be 'exact' or 'limited-memory', got {hessian!r}")
+    for label, value in (("tol", tol), ("acceptable_tol", acceptable_tol)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < 1:
+            raise ValueError(f"{label} must be a number in (0, 1), got {value!r}")
     if not (isinstance(ep_limit, (int, float)) and ep_limit >= 0):
         raise ValueError(f"ep_limit must be a non-negative number (N), got {ep_limit!r}")
     if final_time is not None and not (isinstance(final_time, (int, float)) and final_time > 0):
@@ -350,7 +356,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     # the smooth fixed-t_f min-acceleration problem converges in about half the iterations with a
     # monotone barrier from mu = 0.01 (the adaptive rule's count there varied 19-37 with BLAS threading)
     barrier = {"mu_strategy": "monotone", "mu_init": 1e-2} if cost == "acceleration" else {"mu_strategy": "adaptive"}
-    ipopt = {"tol": tol, "max_iter": max_iter, "print_level": 5 if verbose else 0, "sb": "yes",
+    ipopt = {"tol": tol, "acceptable_tol": acceptable_tol, "max_iter": max_iter, "print_level": 5 if verbose else 0, "sb": "yes",
              **barrier, "hessian_approximation": hessian,
              # AMD ordering: the default (auto) ordering is an order of magnitude slower on the dense D blocks
              "mumps_pivot_order": 0}
