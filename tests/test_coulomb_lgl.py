@@ -52,3 +52,25 @@ def test_lagrange_interpolation_reproduces_polynomials():
 def test_lgl_bad_node_count(bad, exc):
     with pytest.raises(exc, match="n"):
         lgl.lgl_nodes(bad)
+
+
+def test_segment_mesh_integrates_and_interpolates_piecewise_polynomials():
+    """Knotted mesh: exact quadrature (degree <= 2 n_k - 3) and interpolation (degree <= n_k - 1) per segment."""
+    counts, knots = (6, 9, 7), (-0.4, 0.3)
+    nodes, weights, slices = lgl.segment_mesh(counts, knots)
+    assert len(nodes) == sum(counts) and weights.sum() == pytest.approx(2.0)
+    # a piecewise polynomial that jumps at each knot
+    pieces = [np.polynomial.Polynomial(c) for c in ([1, 2, -3, 0, 0, 1], [0.5, -1, 0, 4], [2, 0, 1, 0, 0, 0, -1])]
+    edges = [-1.0, *knots, 1.0]
+    exact = sum((p.integ()(b) - p.integ()(a)) for p, a, b in zip(pieces, edges[:-1], edges[1:]))
+    values = np.concatenate([p(nodes[sl]) for p, sl in zip(pieces, slices)])
+    assert weights @ values == pytest.approx(exact, rel=1e-12)
+    xe = np.array([-0.9, -0.41, 0.0, 0.29, 0.31, 0.95])
+    expected = [pieces[np.searchsorted(knots, x, side="right")](x) for x in xe]
+    np.testing.assert_allclose(lgl.segment_interpolate(counts, knots, values, xe), expected, rtol=1e-10)
+
+
+@pytest.mark.parametrize("knots", [(0.3, -0.2), (1.0,), (-1.0, 0.5)])
+def test_segment_mesh_rejects_bad_knots(knots):
+    with pytest.raises(ValueError, match="knots"):
+        lgl.segment_mesh((6,) * (len(knots) + 1), knots)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from repro.coulomb import ReconfigurationError, reconfigure
+from repro.coulomb.ocp import MIN_SEGMENT_NODES, refine_at_switches, segment_node_counts
 
 A, B = {"separation": 25.0}, {"separation": 15.0}
 
@@ -136,3 +137,40 @@ def test_coulomb_table_4_min_fuel_has_no_bounded_minimum():
     for bound, r in bounded.items():
         assert np.max(r.separation) == pytest.approx(bound, rel=1e-6)
     assert coarse.objective > bounded[35.0].objective > bounded[50.0].objective
+
+
+def test_coulomb_segment_node_counts_share_the_nodes_by_duration():
+    counts = segment_node_counts(40, (0.05, 0.25, 0.3))
+    assert sum(counts) == 40 and min(counts) >= MIN_SEGMENT_NODES
+    assert counts[-1] == max(counts)  # the longest segment (70 % of t_f) gets the most
+    with pytest.raises(ValueError, match="nodes"):
+        segment_node_counts(20, (0.2, 0.4, 0.6, 0.8))
+
+
+@pytest.mark.parametrize("knots, error", [((0.5, 0.2), ValueError), ((1.2,), ValueError), (("a",), TypeError)])
+def test_coulomb_reconfigure_bad_knots(knots, error):
+    with pytest.raises(error, match="knots"):
+        reconfigure(A, {"separation": 35.0}, cost="time", nodes=24, coulomb_limit=42.08e-6, knots=knots)
+
+
+def test_coulomb_knotting_at_the_switches_makes_the_hamiltonian_constant():
+    """Table 2 min power, 40 nodes: one polynomial misses H = 0 by 0.23 across the switches; knotted, 0.014."""
+    b = {"separation": 35.0}
+    fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=42.08e-6)
+    single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=42.08e-6, guess=fast)
+    knotted = refine_at_switches(single)
+    assert len(knotted.segment_nodes) > 1 and sum(knotted.segment_nodes) == 40
+    assert knotted.objective <= single.objective
+    assert np.max(np.abs(single.hamiltonian)) > 0.1
+    assert np.max(np.abs(knotted.hamiltonian)) < 0.05
+    assert knotted.propagation_error < 1e-6
+    assert knotted.quadrature_weights.sum() == pytest.approx(1.0)
+    assert np.all(np.diff(knotted.t) >= 0) and knotted.t[-1] == pytest.approx(knotted.final_time)
+
+
+def test_coulomb_knotting_keeps_the_single_polynomial_where_it_costs_more():
+    """Table 3 min power, 40 nodes: the knotted re-solve lands in a worse local minimum, so it is not taken."""
+    b = {"separation": 15.0}
+    fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=30.9027e-6)
+    single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=30.9027e-6, guess=fast)
+    assert refine_at_switches(single) is single

@@ -22,9 +22,8 @@ pytestmark = pytest.mark.dag
 #: Understood misses; the registry note of each row explains it.
 KNOWN_DEVIATIONS = {
     "coulomb.tab2.min_time.final_time": "stated Coulomb limit (41.87 uN) is degenerate: 1.33 orbits, not 0.7437",
-    "coulomb.tab2.min_time_calibrated.max_accel": "node-sampled max of a bang-bang solution: 40 nodes miss the peak",
-    "coulomb.tab2.min_power.final_time": "min power coincides with min time here (0.747 vs 0.7554 orbits)",
-    "coulomb.tab3.min_time.max_accel": "coast arc at a different separation (3.46e-7 vs 3.07e-7)",
+    "coulomb.tab2.min_power.final_time": "min power follows min time here (0.7428 vs 0.7554 orbits)",
+    "coulomb.tab2.min_power.max_accel": "the printed value is the 25 m free drift: the paper's solution brakes less than ours",
     "coulomb.tab4.min_acceleration.max_accel": "ill-posed: u_l cancels L'' exactly, max L'' -> 0",
     "coulomb.tab4.min_acceleration.rms_cp_power": "ill-posed problem: controls not unique",
     "coulomb.tab4.min_acceleration.rms_ep_power": "ill-posed problem: controls not unique",
@@ -35,10 +34,8 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
     "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
     "coulomb.tab2.min_time.hamiltonian_constancy": "degenerate stated limit (solved 2 nN above it)",
-    "coulomb.tab2.min_time_calibrated.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.049 at 100)",
-    "coulomb.tab2.min_power.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.10 at 100)",
-    "coulomb.tab3.min_time.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.030 at 100)",
-    "coulomb.tab3.min_power.hamiltonian_constancy": "bang-bang control on one 40-node polynomial (0.005 at 100)",
+    "coulomb.tab2.min_time_calibrated.hamiltonian_constancy": "partly singular short arcs: knotting leaves 0.106 at 40 nodes (0.049 at 100)",
+    "coulomb.tab3.min_power.hamiltonian_constancy": "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
     "coulomb.tab2.min_time.propagation_error": "degenerate stated limit: long final approach on the bound (5.5e-5 at 100 nodes)",
     "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
 }

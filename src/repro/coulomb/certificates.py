@@ -46,7 +46,7 @@ from repro.coulomb.dynamics import eom_nondimensional
 
 
 def control_interpolant(s, U, tau_f):
-    """u(τ): the LGL Lagrange interpolant of the nodal controls ``U`` (3, n), τ in [0, τ_f]."""
+    """u(τ): the Lagrange interpolant of the nodal controls ``U`` (3, n) at nodes ``s`` (in [-1, 1] of τ_f)."""
     bw = lgl.barycentric_weights(s)  # once: the O(n²) part
     Ut = np.ascontiguousarray(U.T)
 
@@ -61,52 +61,78 @@ def control_interpolant(s, U, tau_f):
     return control
 
 
-def propagate(s, X, U, tau_f, n_eval=400):
-    """Integrate Eq. 17 with the interpolated controls; returns (τ, x(τ))."""
-    control = control_interpolant(s, U, tau_f)
-
-    def rhs(tau, x):
-        return np.array(eom_nondimensional(x, control(tau)))
-
-    taus = np.linspace(0, tau_f, n_eval)
-    out = solve_ivp(rhs, (0, tau_f), X[:, 0], method="DOP853", rtol=1e-12, atol=1e-12, t_eval=taus)
-    return out.t, out.y
+def _segments(mesh, tau_f):
+    """(nodes slice, node positions, τ start, τ end) of each segment of ``mesh`` = (segment_nodes, knots in [-1, 1])."""
+    segment_nodes, knots = mesh
+    nodes, _, slices = lgl.segment_mesh(segment_nodes, knots)
+    edges = (np.concatenate([[-1.0], np.asarray(knots, float), [1.0]]) + 1) / 2 * tau_f
+    return [(sl, nodes[sl], edges[k], edges[k + 1]) for k, sl in enumerate(slices)]
 
 
-def propagate_final_error(s, X, U, tau_f, xf):
+def propagate(mesh, X, U, tau_f, n_eval=400):
+    """Integrate Eq. 17 with the interpolated controls; returns (τ, x(τ)).
+
+    ``mesh`` = (segment node counts, interior knots in [-1, 1]); one segment:
+    ``((n,), ())``. Each segment's controls are its own Lagrange interpolant
+    (they may jump at a knot); the integrator carries the state across.
+    """
+    taus, ys, x = [], [], X[:, 0]
+    for sl, s, a, b in _segments(mesh, tau_f):
+        control = control_interpolant(s, U[:, sl], tau_f)
+
+        def rhs(tau, x, control=control):
+            return np.array(eom_nondimensional(x, control(tau)))
+
+        t_eval = np.linspace(a, b, max(2, round(n_eval * (b - a) / tau_f)))
+        out = solve_ivp(rhs, (a, b), x, method="DOP853", rtol=1e-12, atol=1e-12, t_eval=t_eval)
+        x = out.y[:, -1]
+        taus.append(out.t)
+        ys.append(out.y)
+    return np.concatenate(taus), np.concatenate(ys, axis=1)
+
+
+def propagate_final_error(mesh, X, U, tau_f, xf):
     """max |x_propagated(τ_f) - x_f| (non-dimensional)."""
-    _, y = propagate(s, X, U, tau_f, n_eval=2)
+    _, y = propagate(mesh, X, U, tau_f, n_eval=2)
     return float(np.max(np.abs(y[:, -1] - xf)))
 
 
-def adjoint_costate(s, X, U, tau_f, lam_nodes, w, adjoint_fn):
+def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_fn):
     """Costate fitted as an exact adjoint solution; returns (x, λ) at the nodes (non-dimensional).
 
     Integrates the state (Eq. 17 with the interpolated controls), the adjoint
     fundamental matrix Φ' = -f_xᵀ Φ (Φ(0) = I) and the particular solution
-    p' = -f_xᵀ p - F_x (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12), so
-    that λ(τ) = Φ(τ) λ₀ + p(τ) solves λ' = -∂H/∂x for any λ₀; λ₀ minimises
-    Σ_j w_j |λ(τ_j) - λ_nodes_j|² (SVD least squares). ``adjoint_fn(x, u)``
-    returns (f_x (6×6), F_x (6), f (6)), F the running cost.
+    p' = -f_xᵀ p - F_x (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12),
+    segment by segment, so that λ(τ) = Φ(τ) λ₀ + p(τ) solves λ' = -∂H/∂x
+    for any λ₀; λ₀ minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|² (w the mesh's
+    quadrature weights; SVD least squares). ``adjoint_fn(x, u)`` returns
+    (f_x (6×6), F_x (6), f (6)), F the running cost.
     """
-    control = control_interpolant(s, U, tau_f)
+    w = lgl.segment_mesh(*mesh)[1]
+    y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
+    states, phis, parts = [], [], []
+    for sl, s, a, b in _segments(mesh, tau_f):
+        control = control_interpolant(s, U[:, sl], tau_f)
 
-    def rhs(tau, y):
-        fx, Fx, f = (np.asarray(v) for v in adjoint_fn(y[:6], control(tau)))
-        phi, p = y[6:42].reshape(6, 6), y[42:]
-        return np.concatenate([f.ravel(), (-fx.T @ phi).ravel(), -fx.T @ p - Fx.ravel()])
+        def rhs(tau, y, control=control):
+            fx, Fx, f = (np.asarray(v) for v in adjoint_fn(y[:6], control(tau)))
+            phi, p = y[6:42].reshape(6, 6), y[42:]
+            return np.concatenate([f.ravel(), (-fx.T @ phi).ravel(), -fx.T @ p - Fx.ravel()])
 
-    y0 = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
-    out = solve_ivp(rhs, (0, tau_f), y0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=(s + 1) / 2 * tau_f)
-    phi = out.y[6:42].T.reshape(-1, 6, 6)
-    p = out.y[42:].T
+        out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12,
+                        t_eval=np.clip((s + 1) / 2 * tau_f, a, b))
+        y = out.y[:, -1]
+        states.append(out.y[:6])
+        phis.append(out.y[6:42].T.reshape(-1, 6, 6))
+        parts.append(out.y[42:].T)
+    phi, p = np.concatenate(phis), np.concatenate(parts)
     sw = np.sqrt(w)[:, None, None]
     lam0 = np.linalg.lstsq((sw * phi).reshape(-1, 6), (sw[:, :, 0] * (lam_nodes.T - p)).ravel(), rcond=None)[0]
-    return out.y[:6], (phi @ lam0 + p).T
+    return np.concatenate(states, axis=1), (phi @ lam0 + p).T
 
 
 def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
-    """Pontryagin certificate at the nodes; returns (H_min, H_nlp).
+    """Pontryagin certificate at the nodes; returns (H_min, H_nlp, u_min).
 
     H_nlp = H(x_j, u_j, λ_j) with the NLP's control; H_min = min over the
     control box of H(x_j, u, λ_j) -- the minimum condition of Pontryagin's
@@ -114,11 +140,13 @@ def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
     time, 0 otherwise). H is separable in the three controls (affine
     dynamics, separable running costs), so the minimum is taken per control
     on a grid of ``n_grid`` values over its bounds (an unbounded control is
-    searched over its solution range ± 2).
+    searched over its solution range ± 2). ``u_min`` (3, n) is that
+    minimising control (the NLP's where it does at least as well).
     """
     n = X.shape[1]
     h_nlp = np.asarray(ham_fn.map(n)(X, U, lam)).ravel()
     h_min = h_nlp.copy()
+    u_min = U.copy()
     big = ham_fn.map(n * n_grid)
     for i in range(3):
         lo, hi = box[i]
@@ -130,5 +158,7 @@ def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
         Ug = np.repeat(U, n_grid, axis=1)
         Ug[i] = np.tile(grid, n)
         hg = np.asarray(big(np.repeat(X, n_grid, axis=1), Ug, np.repeat(lam, n_grid, axis=1))).ravel().reshape(n, n_grid)
-        h_min += np.minimum(hg.min(axis=1), h_nlp) - h_nlp
-    return h_min, h_nlp
+        better = hg.min(axis=1) < h_nlp
+        u_min[i, better] = grid[hg.argmin(axis=1)[better]]
+        h_min += np.where(better, hg.min(axis=1), h_nlp) - h_nlp
+    return h_min, h_nlp, u_min

@@ -104,3 +104,56 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     out[rows] = vals2[cols]
     out = out.reshape((len(xe),) + values.shape[1:])
     return out
+
+
+def segment_mesh(segment_nodes, knots=()):
+    """Concatenated multi-segment LGL mesh on [-1, 1] (knotting, Ross & Fahroo 2004).
+
+    Parameters
+    ----------
+    segment_nodes : sequence of int
+        LGL node count of each segment (each ≥ 2).
+    knots : sequence of float
+        Interior segment boundaries, ascending inside (-1, 1); ``len(segment_nodes) - 1`` of them.
+
+    Returns
+    -------
+    nodes, weights : ndarray
+        All segments' nodes mapped to [-1, 1] (a knot appears twice, once per segment) and
+        their quadrature weights (summing to 2: a piecewise polynomial of degree ≤ 2 n_k - 3 on
+        segment k integrates exactly).
+    slices : list of slice
+        Each segment's columns in the concatenation.
+    """
+    segment_nodes = [_check_n(k) for k in segment_nodes]
+    edges = np.concatenate([[-1.0], np.asarray(knots, float), [1.0]])
+    if len(edges) != len(segment_nodes) + 1:
+        raise ValueError(f"knots must hold len(segment_nodes) - 1 = {len(segment_nodes) - 1} values, got {len(knots)}")
+    if not np.all(np.diff(edges) > 0):
+        raise ValueError(f"knots must be ascending inside (-1, 1), got {list(knots)!r}")
+    nodes, weights, slices, start = [], [], [], 0
+    for k, nk in enumerate(segment_nodes):
+        half = (edges[k + 1] - edges[k]) / 2
+        nodes.append(edges[k] + half * (lgl_nodes(nk) + 1))
+        weights.append(half * lgl_weights(nk))
+        slices.append(slice(start, start + nk))
+        start += nk
+    return np.concatenate(nodes), np.concatenate(weights), slices
+
+
+def segment_interpolate(segment_nodes, knots, values, x_eval):
+    """Evaluate the piecewise Lagrange interpolant of nodal ``values`` (n_total,) or (n_total, k) at ``x_eval``.
+
+    On a knot the later segment's polynomial is used (controls may jump there).
+    """
+    nodes, _, slices = segment_mesh(segment_nodes, knots)
+    xe = np.atleast_1d(np.asarray(x_eval, float))
+    values = np.asarray(values, float)
+    out = np.empty((len(xe),) + values.shape[1:])
+    edges = np.concatenate([[-np.inf], np.asarray(knots, float), [np.inf]])
+    seg = np.searchsorted(edges, xe, side="right") - 1
+    for k, sl in enumerate(slices):
+        pick = seg == k
+        if np.any(pick):
+            out[pick] = lagrange_interpolate(nodes[sl], values[sl], xe[pick])
+    return out

@@ -39,6 +39,12 @@ Bounds (documented choices that reproduce the paper, §V):
   the calibrated 42.08 µN and reaches 1.33 orbits. The printed 0.7437 orbits
   needs the calibrated limit.
 
+Knotting (:func:`refine_at_switches`): a solution can be re-solved on
+several LGL segments with free knot times placed at its switching times
+(Ross & Fahroo 2004), so a bang-bang control's jumps need not fall between
+nodes; the workflow does so for the radial minimum-time and minimum-power
+solves and keeps the result where it lowers the cost.
+
 Solver records: ``status`` (IPOPT return status), ``iterations``,
 ``solve_time`` (IPOPT wall time, s); ``raise_on_failure=True`` (used by
 every workflow solve) raises :class:`ReconfigurationError` naming the problem.
@@ -106,11 +112,33 @@ class Reconfiguration:
     x_nd: np.ndarray | None = None
     u_nd: np.ndarray | None = None
     tau_f: float = math.nan
+    #: LGL node count of each segment (one segment: ``(nodes,)``); a knot's node appears in both
+    segment_nodes: tuple = ()
+    #: interior segment boundaries as fractions of the final time (where the NLP put them)
+    knots: tuple = ()
+
+    def __post_init__(self):
+        if not self.segment_nodes:
+            self.segment_nodes = (self.nodes,)
+
+    @property
+    def quadrature_weights(self) -> np.ndarray:
+        """Node weights of the time average (sum 1): ∫ f dt / t_f ≈ Σ w_j f_j."""
+        return lgl.segment_mesh(self.segment_nodes, 2 * np.asarray(self.knots) - 1)[1] / 2.0
 
     @property
     def hamiltonian_mean(self) -> float:
         """Time average of the Hamiltonian by LGL quadrature (the "mean Hamiltonian" of Tables 2-4)."""
-        return float(lgl.lgl_weights(self.nodes) @ self.hamiltonian / 2.0)
+        return float(self.quadrature_weights @ self.hamiltonian)
+
+    def interpolate_nd(self, fraction):
+        """Non-dimensional (x, u) at ``fraction`` (array in [0, 1]) of the final time: the piecewise
+        Lagrange interpolant the pseudospectral solution defines; shapes (6, m), (3, m)."""
+        knots_s = 2 * np.asarray(self.knots) - 1
+        s = 2 * np.asarray(fraction, float) - 1
+        x = lgl.segment_interpolate(self.segment_nodes, knots_s, self.x_nd.T, s).T
+        u = lgl.segment_interpolate(self.segment_nodes, knots_s, self.u_nd.T, s).T
+        return x, u
 
     @property
     def hamiltonian_spread(self) -> float:
@@ -162,9 +190,117 @@ def holding_controls(x):
     return np.array([u_l, u_psi, u_th])
 
 
+#: Fewest LGL nodes in one segment of a knotted mesh.
+MIN_SEGMENT_NODES = 6
+
+
+def _check_knots(knots):
+    if knots is None:
+        return ()
+    try:
+        values = tuple(float(k) for k in knots)
+    except (TypeError, ValueError):
+        raise TypeError(f"knots must be a sequence of numbers (fractions of the final time), got {knots!r}") from None
+    if not all(math.isfinite(v) and 0 < v < 1 for v in values) or any(b <= a for a, b in zip(values, values[1:])):
+        raise ValueError(f"knots must be ascending fractions of the final time inside (0, 1), got {knots!r}")
+    return values
+
+
+def segment_node_counts(nodes, knots, min_nodes=MIN_SEGMENT_NODES):
+    """LGL node count of each segment that ``knots`` (fractions of t_f) cut: ``min_nodes`` each,
+    the remaining ``nodes`` shared by duration (largest remainders); one segment gets all."""
+    n_seg = len(knots) + 1
+    if n_seg == 1:
+        return (int(nodes),)
+    if nodes < min_nodes * n_seg:
+        raise ValueError(f"nodes must be >= {min_nodes} per segment ({min_nodes * n_seg} for {n_seg} segments), "
+                         f"got {nodes!r}")
+    share = np.diff(np.concatenate([[0.0], knots, [1.0]])) * (nodes - min_nodes * n_seg)
+    counts = np.floor(share).astype(int)
+    counts[np.argsort(counts - share, kind="stable")[: nodes - min_nodes * n_seg - counts.sum()]] += 1
+    return tuple(int(c) + min_nodes for c in counts)
+
+
+def switching_knots(result, level_tol=1e-3):
+    """Fractions of t_f where the minimum principle switches a solution's controls between bound levels.
+
+    At each node the control that minimises the Hamiltonian with the fitted
+    costate (``problem["pontryagin_control"]``: the switching function's
+    verdict, which also resolves arcs too short for the polynomial control to
+    reach its level) is classed by the level it sits on: the bounds of each
+    bounded control, and 0 where it lies between them for the L¹-type costs
+    (fuel, power: bang-off-bang), within ``level_tol`` of the control's range;
+    otherwise "between levels". Runs of equal class are arcs; one or two
+    nodes between levels are a transition and belong to no arc. A knot goes
+    midway between consecutive arcs. The end nodes take their neighbour's
+    class: with the end states fixed their control is poorly determined.
+    """
+    box = np.asarray(result.problem["control_box"], float)
+    U = result.problem["pontryagin_control"]
+    frac = (lgl.segment_mesh(result.segment_nodes, 2 * np.asarray(result.knots) - 1)[0] + 1) / 2
+    levels = [(i, np.array([lo, hi] + ([0.0] if lo < 0 < hi and result.cost in ("fuel", "power") else [])),
+               level_tol * (hi - lo))
+              for i, (lo, hi) in enumerate(box) if np.isfinite(lo) and np.isfinite(hi) and hi > lo]
+    if not levels:
+        return ()
+    labels = []
+    for j in range(U.shape[1]):
+        hits = [np.flatnonzero(np.abs(U[i, j] - lv) <= tol) for i, lv, tol in levels]
+        labels.append(tuple(int(h[0]) if h.size else -1 for h in hits))
+    labels[0], labels[-1] = labels[1], labels[-2]
+    runs = []  # [label, first node, last node]
+    for j, lab in enumerate(labels):
+        if runs and runs[-1][0] == lab:
+            runs[-1][2] = j
+        else:
+            runs.append([lab, j, j])
+    arcs = []
+    for r in runs:
+        if -1 in r[0] and r[2] - r[1] < 2:
+            continue  # a transition
+        if arcs and arcs[-1][0] == r[0]:
+            arcs[-1][2] = r[2]
+        else:
+            arcs.append(list(r))
+    knots = []
+    for a, b in zip(arcs[:-1], arcs[1:]):
+        k = float((frac[a[2]] + frac[b[1]]) / 2)
+        if 1e-3 < k < 1 - 1e-3 and (not knots or k - knots[-1] > 1e-3):  # no vanishing segment
+            knots.append(k)
+    return tuple(knots)
+
+
+def refine_at_switches(result, name=None):
+    """Re-solve with free knots at the solution's switching times; the better of the two solutions.
+
+    Pseudospectral knotting (Ross & Fahroo 2004, the method DIDO is built
+    on): one global polynomial cannot follow a bang-bang control's jumps, and
+    the nodes across a switch leave a ripple in the state and costate. With
+    a segment per arc the jumps can sit on knots, which the NLP moves to the
+    switching times. One pass, warm started from ``result``, with its total
+    node count and settings. The knotted solution is returned only if IPOPT
+    converged and its cost is no higher than ``result``'s (on the radial
+    contraction's minimum power it falls into a worse local minimum, and on
+    the along-track problems it does not lower the cost); otherwise
+    ``result`` is (an optional refinement that did not converge does not fail
+    the caller: ``result`` converged). Knots need :data:`MIN_SEGMENT_NODES`
+    nodes a segment; a solution with more switches than that allows is
+    returned as it is.
+    """
+    knots = switching_knots(result)
+    if not knots or result.nodes < MIN_SEGMENT_NODES * (len(knots) + 1):
+        return result
+    knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
+                          knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)",
+                          **result.problem["reconfigure_kwargs"])
+    if knotted.success and knotted.objective <= result.objective:
+        return knotted
+    return result
+
+
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
                 mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
-                specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, guess=None,
+                specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, knots=None, guess=None,
                 final_time_guess=None, hessian="exact", tol=1e-8, acceptable_tol=1e-5, max_iter=1000, name=None, raise_on_failure=False,
                 verbose=False):
     """Optimal reconfiguration between two equilibria (§IV-V), LGL pseudospectral + IPOPT.
@@ -199,6 +335,14 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         Upper bound on the separation along the maneuver (m); default 20 initial
         separations (500 m from 25 m). The paper prints none; the minimum-fuel
         optimum runs to it (see the module notes).
+    knots : sequence of float, optional
+        Split the maneuver into segments at these fractions of the final time
+        (ascending in (0, 1)): each segment has its own LGL nodes, the state is
+        continuous across a knot and the control may jump there (pseudospectral
+        knotting, Ross & Fahroo 2004). The knot times are free: the values
+        given are the initial guess. ``nodes`` is then the total node count,
+        at least :data:`MIN_SEGMENT_NODES` a segment, shared by duration. See
+        :func:`refine_at_switches`. Default: one segment.
     guess : Reconfiguration, optional
         Warm start (interpolated onto the new nodes).
     final_time_guess : float, optional
@@ -242,8 +386,11 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     if cost == "power" and not (isinstance(power_constant, (int, float)) and power_constant > 0):
         raise ValueError(f"power_constant must be a positive number (W N^-1 m^-2), got {power_constant!r}")
     name = name or f"{cost} {initial} -> {final}"
+    knot_guess = _check_knots(knots)
 
     n = int(nodes)
+    seg_n = segment_node_counts(n, knot_guess)
+    n_seg = len(seg_n)
     m = mass1 * mass2 / (mass1 + mass2)
     length_ref = float(initial.get("separation", 25.0)) if isinstance(initial, dict) else 25.0
     x0 = _endpoint("initial", initial, length_ref)
@@ -276,9 +423,10 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
                              f"|F_psi|, |F_theta| <= {ep_limit:.3g} N")
     ul_min = 0.0 if radial else -ul_max
 
-    D = lgl.lgl_differentiation_matrix(n)
-    w = lgl.lgl_weights(n)
-    s = lgl.lgl_nodes(n)
+    # per segment: LGL differentiation matrix and weights; the columns of X, U run over all segments
+    D_seg = [lgl.lgl_differentiation_matrix(k) for k in seg_n]
+    w = np.concatenate([lgl.lgl_weights(k) for k in seg_n])  # local weights: λ = -ν / w
+    s, _, slices = lgl.segment_mesh(seg_n, 2 * np.asarray(knot_guess) - 1)  # nodes of the initial guess
 
     # ---- NLP: the dynamics are one SX function mapped over the nodes, the collocation graph is MX.
     # An all-SX graph evaluates a little faster but writes the dense D X product out term by term,
@@ -291,29 +439,45 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     Uvar = ca.MX.sym("U", nu_ctrl, n)
     U = Uvar[:3, :] - Uvar[3:, :] if split else Uvar
     free_time = final_time is None
-    tau_sym = ca.MX.sym("tauf") if free_time else None
-    tauf = tau_sym if free_time else final_time * omega
+    # time variables: τ_f (one segment; none if fixed) or the segment durations δ_k (knotted)
+    if n_seg == 1:
+        tau_sym = ca.MX.sym("tauf") if free_time else None
+        tauf = tau_sym if free_time else final_time * omega
+        half = [tauf / 2]
+    else:
+        tau_sym = ca.MX.sym("delta", n_seg)
+        tauf = ca.sum1(tau_sym)
+        half = [tau_sym[k] / 2 for k in range(n_seg)]
     F = f_node.map(n)(X, U)
-    defect = X @ ca.DM(D.T) - tauf / 2 * F  # (6, n): column j = node j
-    wq = ca.DM(w).T
+    if n_seg == 1:
+        defect = X @ ca.DM(D_seg[0].T) - half[0] * F  # (6, n): column j = node j
+    else:
+        defect = ca.horzcat(*[X[:, sl] @ ca.DM(Dk.T) - hk * F[:, sl] for sl, Dk, hk in zip(slices, D_seg, half)])
     if cost == "time":
-        J = tauf
         running = ca.MX.zeros(1, n)
     elif cost == "acceleration":
         running = F[3, :] ** 2
-        J = tauf / 2 * ca.dot(wq, running)
     elif cost == "fuel":
         running = ca.sum1(Uvar[[1, 2, 4, 5], :])
-        J = tauf / 2 * ca.dot(wq, running)
     else:
         Ls = X[2, :] * length_ref
         fabs = (Uvar[0, :] + Uvar[3, :]) * force_scale
         p_cp = power_constant * power.coulomb_power_shape(fabs, Ls, debye_length, lib=ca)
         p_ep = ca.sum1(Uvar[[1, 2, 4, 5], :]) * force_scale * power.ep_power_per_newton(specific_impulse)
         running = p_cp + p_ep
-        J = tauf / 2 * ca.dot(wq, running)
-    z = ca.vertcat(ca.vec(X), ca.vec(Uvar), *( [tau_sym] if free_time else []))
-    g = ca.vec(defect)
+    if cost == "time":
+        J = tauf
+    elif n_seg == 1:
+        J = half[0] * ca.dot(ca.DM(w).T, running)
+    else:
+        J = ca.sum1(ca.vertcat(*[hk * ca.dot(ca.DM(w[sl]).T, running[:, sl]) for sl, hk in zip(slices, half)]))
+    timed = free_time or n_seg > 1
+    z = ca.vertcat(ca.vec(X), ca.vec(Uvar), *([tau_sym] if timed else []))
+    # knots: the state is continuous (the control may jump); a fixed final time fixes Σ δ_k
+    links = [X[:, a.stop - 1] - X[:, b.start] for a, b in zip(slices[:-1], slices[1:])]
+    if n_seg > 1 and not free_time:
+        links.append(tauf - final_time * omega)
+    g = ca.vertcat(ca.vec(defect), *links)
 
     # ---- bounds: boundary states, separation/roll box, controls (Eq. 22), τ_f
     lbX = np.tile(np.array([-4 * np.pi, -50, 0.1, -50, -1.4, -50])[:, None], (1, n))
@@ -328,14 +492,17 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     else:
         lbU = lims_lo[:, None] * np.ones((1, n))
         ubU = lims_hi[:, None] * np.ones((1, n))
-    lbz = np.concatenate([lbX.T.ravel(), lbU.T.ravel(), [0.05] if free_time else []])
-    ubz = np.concatenate([ubX.T.ravel(), ubU.T.ravel(), [100.0] if free_time else []])
+    if n_seg == 1:
+        lb_time, ub_time = ([0.05], [100.0]) if free_time else ([], [])
+    else:
+        lb_time, ub_time = [1e-3] * n_seg, [100.0] * n_seg
+    lbz = np.concatenate([lbX.T.ravel(), lbU.T.ravel(), lb_time])
+    ubz = np.concatenate([ubX.T.ravel(), ubU.T.ravel(), ub_time])
     lbz, ubz = np.where(np.isinf(lbz), -1e20, lbz), np.where(np.isinf(ubz), 1e20, ubz)
 
     # ---- initial guess
     if guess is not None:
-        xg = lgl.lagrange_interpolate(lgl.lgl_nodes(guess.nodes), guess.x_nd.T, s).T
-        ug = lgl.lagrange_interpolate(lgl.lgl_nodes(guess.nodes), guess.u_nd.T, s).T
+        xg, ug = guess.interpolate_nd((s + 1) / 2)
         # map the guess onto this problem's boundary values
         xg = xg + np.outer(x0 - xg[:, 0], (1 - s) / 2) + np.outer(xf - xg[:, -1], (1 + s) / 2)
         tau_guess = guess.tau_f
@@ -350,7 +517,11 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         tau_guess = final_time * omega
     ug = np.clip(ug, lims_lo[:, None], lims_hi[:, None])
     ugz = np.concatenate([np.maximum(ug, 0), np.maximum(-ug, 0)]) if split else ug
-    z0 = np.concatenate([xg.T.ravel(), ugz.T.ravel(), [tau_guess] if free_time else []])
+    if n_seg == 1:
+        time_guess = [tau_guess] if free_time else []
+    else:
+        time_guess = list(np.diff(np.concatenate([[0.0], knot_guess, [1.0]])) * tau_guess)
+    z0 = np.concatenate([xg.T.ravel(), ugz.T.ravel(), time_guess])
     z0 = np.clip(z0, lbz, ubz)
 
     # the smooth fixed-t_f min-acceleration problem converges in about half the iterations with a
@@ -375,12 +546,19 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     Xv = zv[: 6 * n].reshape(n, 6).T
     Uz = zv[6 * n: 6 * n + nu_ctrl * n].reshape(n, nu_ctrl).T
     Uv = Uz[:3] - Uz[3:] if split else Uz
-    tau_f = float(zv[-1]) if free_time else float(tauf)
+    if n_seg == 1:
+        tau_f = float(zv[-1]) if free_time else float(tauf)
+        knots_out = ()
+    else:
+        deltas = zv[-n_seg:]
+        tau_f = float(deltas.sum())
+        knots_out = tuple(float(v) for v in np.cumsum(deltas)[:-1] / tau_f)
+    s = lgl.segment_mesh(seg_n, 2 * np.asarray(knots_out) - 1)[0]  # where the solved knots put the nodes
     Fv = np.array([np.asarray(f_node(Xv[:, j], Uv[:, j])).ravel() for j in range(n)]).T
     run_fn = ca.Function("run", [z], [running])
     run_v = np.asarray(run_fn(zv)).ravel()
     J_value = float(sol["f"])
-    nu = np.asarray(sol["lam_g"]).ravel().reshape(n, 6).T
+    nu = np.asarray(sol["lam_g"]).ravel()[: 6 * n].reshape(n, 6).T
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
@@ -401,9 +579,10 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     f_sym = f_node(xs, us)
     adjoint_fn = ca.Function("adjoint", [xs, us], [ca.jacobian(f_sym, xs), ca.gradient(run_u, xs), f_sym])
     box = np.array([lims_lo, lims_hi]).T
-    X_prop, lam_fit = adjoint_costate(s, Xv, Uv, tau_f, lam, w, adjoint_fn)
-    h_min, h_nlp = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
-    perr = propagate_final_error(s, Xv, Uv, tau_f, xf)
+    mesh = (seg_n, 2 * np.asarray(knots_out) - 1)
+    X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_fn)
+    h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
+    perr = propagate_final_error(mesh, Xv, Uv, tau_f, xf)
 
     t = (s + 1) / 2 * tau_f / omega
     return Reconfiguration(
@@ -417,6 +596,12 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,
-                 "lam_raw": lam, "length_ref": length_ref, "debye_length": debye_length, "radial": radial},
-        x_nd=Xv, u_nd=Uv, tau_f=tau_f,
+                 "lam_raw": lam, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
+                 "control_box": box, "pontryagin_control": u_min,
+                 "reconfigure_kwargs": dict(
+                     coulomb_limit=coulomb_limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
+                     omega=omega, debye_length=debye_length, specific_impulse=specific_impulse,
+                     power_constant=power_constant, max_separation=max_separation, hessian=hessian, tol=tol,
+                     acceptable_tol=acceptable_tol, max_iter=max_iter)},
+        x_nd=Xv, u_nd=Uv, tau_f=tau_f, segment_nodes=tuple(seg_n), knots=knots_out,
     )

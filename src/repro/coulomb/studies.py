@@ -15,6 +15,10 @@ Documented formulation choices (see also :mod:`repro.coulomb.ocp`):
   Coulomb bound (the text: its thrust exceeds the equilibrium value by 1 µN);
 * contraction: Coulomb limit 30.9027 µN, the text's own maximum thrust (the
   stated rule, 29.9059 µN, cannot start the contraction from equilibrium);
+* radial minimum time and power are refined once with free knots at their
+  switching times (:func:`repro.coulomb.ocp.refine_at_switches`), kept where
+  that lowers the cost; the along-track solves are not (it does not lower
+  their cost);
 * expansion: with the stated limit (41.87 µN, the 35 m equilibrium force)
   the problem is degenerate -- it is solved by continuation in the limit and
   is slower than published; the calibrated limit 42.08 µN gives 0.74 orbits.
@@ -26,15 +30,14 @@ import math
 
 import numpy as np
 
-from repro.coulomb import lgl
-from repro.coulomb.ocp import HAMILTONIAN_THEORY, reconfigure
+from repro.coulomb.ocp import HAMILTONIAN_THEORY, reconfigure, refine_at_switches
 from repro.coulomb.power import coulomb_power, ep_power
 
 
 def _common(cfg):
     return dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
                 specific_impulse=cfg["specific_impulse"], power_constant=cfg["power_constant"],
-                ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"], raise_on_failure=True)
+                ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"])
 
 
 def expansion(cfg, nodes):
@@ -43,12 +46,14 @@ def expansion(cfg, nodes):
     a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
     tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
     out = {}
-    out["time_calibrated"] = reconfigure(a, b, "time", nodes, coulomb_limit=ex["calibrated_coulomb_limit"],
-                                         name="expansion min time (calibrated limit)", **c)
+    out["time_calibrated"] = refine_at_switches(
+        reconfigure(a, b, "time", nodes, coulomb_limit=ex["calibrated_coulomb_limit"],
+                    name="expansion min time (calibrated limit)", **c))
     out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
                                       name="expansion min acceleration", **c)
-    out["power_calibrated"] = reconfigure(a, b, "power", nodes, coulomb_limit=ex["calibrated_coulomb_limit"],
-                                          guess=out["time_calibrated"], name="expansion min power (calibrated limit)", **c)
+    out["power_calibrated"] = refine_at_switches(
+        reconfigure(a, b, "power", nodes, coulomb_limit=ex["calibrated_coulomb_limit"], guess=out["time_calibrated"],
+                    name="expansion min power (calibrated limit)", **c))
     out["time_stated"] = continuation(a, b, "time", nodes, out["time_calibrated"], "expansion min time (stated limit)", c)
     return out
 
@@ -76,11 +81,13 @@ def contraction(cfg, nodes):
     a, b = {"separation": co["initial_separation"]}, {"separation": co["final_separation"]}
     tf_acc = co["acceleration_final_time_tau"] / cfg["omega"]
     out = {}
-    out["time"] = reconfigure(a, b, "time", nodes, coulomb_limit=co["coulomb_limit"], name="contraction min time", **c)
+    out["time"] = refine_at_switches(
+        reconfigure(a, b, "time", nodes, coulomb_limit=co["coulomb_limit"], name="contraction min time", **c))
     out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
                                       name="contraction min acceleration", **c)
-    out["power"] = reconfigure(a, b, "power", nodes, coulomb_limit=co["coulomb_limit"], guess=out["time"],
-                               name="contraction min power", **c)
+    out["power"] = refine_at_switches(
+        reconfigure(a, b, "power", nodes, coulomb_limit=co["coulomb_limit"], guess=out["time"],
+                    name="contraction min power", **c))
     return out
 
 
@@ -116,16 +123,17 @@ def family(cfg, nodes, separations, costs=("time", "power")):
 
 def solution_metrics(r, power_constant, specific_impulse, debye_length):
     """Tables 2-4 columns of one solution (SI; RMS are time RMS by LGL quadrature)."""
-    w = lgl.lgl_weights(r.nodes)
+    w = r.quadrature_weights
 
     def rms(v):
-        return float(np.sqrt(w @ (np.asarray(v) ** 2) / 2.0))
+        return float(np.sqrt(w @ (np.asarray(v) ** 2)))
 
     p_cp = coulomb_power(r.coulomb_force, r.separation, power_constant, debye_length)
     p_ep = ep_power(np.abs(r.ep_force_psi) + np.abs(r.ep_force_theta), specific_impulse)
     theory = HAMILTONIAN_THEORY[r.cost]
     return {
         "status": r.status, "iterations": r.iterations, "solve_time_s": r.solve_time, "nodes": r.nodes,
+        "segments": len(r.segment_nodes),
         "final_time_s": r.final_time, "final_time_orbits": r.final_time_orbits,
         "max_separation_acceleration_m_s2": float(np.max(np.abs(r.separation_acceleration))),
         "rms_coulomb_force_N": rms(r.coulomb_force), "rms_ep_force_N": rms(np.hypot(r.ep_force_psi, r.ep_force_theta)),

@@ -41,10 +41,11 @@ def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
             "hamiltonian_spread": m["hamiltonian_spread"], "hamiltonian_nlp_spread": m["hamiltonian_nlp_spread"], "hamiltonian_raw_spread": m["hamiltonian_raw_spread"],
             "propagation_error": m["propagation_error"], "coulomb_limit_uN": m["coulomb_limit_N"] * 1e6,
             "ipopt_status": m["status"], "iterations": int(m["iterations"]), "solve_time_s": m["solve_time_s"],
-            "nodes": int(m["nodes"]),
+            "nodes": int(m["nodes"]), "segments": int(m["segments"]),
         })
         rows.append(row)
     units = ("final time in orbits, max L'' in m/s^2, RMS thrust in uN, powers in W; Hamiltonian mean (quadrature) and "
              "spread max|H - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; with the NLP control and the raw multiplier map beside it); propagation error = "
-             "max final-state error of the DOP853 re-propagation (non-dimensional, = separation error / L_ref)")
+             "max final-state error of the DOP853 re-propagation (non-dimensional, = separation error / L_ref); segments > 1: "
+             "knotted at the switching times (repro.coulomb.ocp.refine_at_switches)")
     return pd.DataFrame(rows), f"{title} ({units})."
