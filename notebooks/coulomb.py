@@ -26,6 +26,7 @@ import numpy as np
 
 from repro.config import load_config
 from repro.coulomb import equilibrium_charge, equilibrium_force, lgl, reconfigure
+from repro.coulomb.ocp import refine_at_switches
 from repro.figstyle import apply_style, new_figure
 
 apply_style()
@@ -75,6 +76,25 @@ ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
 # %%
 print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
       f"min {r.hamiltonian.min():.4f}, max {r.hamiltonian.max():.4f} (theory -1)")
+
+# %% [markdown]
+# ## Knotting at the switches
+# One polynomial cannot jump between two nodes, so near a switch the
+# Hamiltonian misses −1 by more than 0.05. `refine_at_switches` re-solves
+# with one LGL segment per arc. The knots start at the switching times of
+# the minimum principle and stay free, so IPOPT moves them onto the jumps.
+# The knotted solution is kept only if its cost is lower.
+
+# %%
+knotted = refine_at_switches(r)
+for label, sol in (("one polynomial", r), ("knotted", knotted)):
+    print(f"{label:15s} segments {sol.segment_nodes}, t_f = {sol.final_time_orbits:.4f} orbits, "
+          f"max |H + 1| = {np.max(np.abs(sol.hamiltonian + 1)):.3f}")
+fig, ax = new_figure()
+for label, sol in (("one polynomial", r), ("knotted", knotted)):
+    ax.plot(sol.t * cfg["omega"] / (2 * np.pi), sol.coulomb_force * 1e6, ".-", label=label)
+ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
+ax.legend()
 
 # %% [markdown]
 # ## Radial → along-track at 25 m (Table 4)

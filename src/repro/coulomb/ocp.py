@@ -273,8 +273,8 @@ def switching_knots(result, level_tol=1e-3):
 def refine_at_switches(result, name=None):
     """Re-solve with free knots at the solution's switching times; the better of the two solutions.
 
-    Pseudospectral knotting (Ross & Fahroo 2004, the method DIDO is built
-    on): one global polynomial cannot follow a bang-bang control's jumps, and
+    Pseudospectral knotting (Ross & Fahroo 2004): one global polynomial
+    cannot follow a bang-bang control's jumps, and
     the nodes across a switch leave a ripple in the state and costate. With
     a segment per arc the jumps can sit on knots, which the NLP moves to the
     switching times. One pass, warm started from ``result``, with its total
