@@ -174,3 +174,11 @@ def test_coulomb_knotting_keeps_the_single_polynomial_where_it_costs_more():
     fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=30.9027e-6)
     single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=30.9027e-6, guess=fast)
     assert refine_at_switches(single) is single
+
+
+def test_coulomb_workflow_solves_fail_loudly(config):
+    """Every study solve (the workflow's) raises on non-convergence; only the optional knotted re-solve
+    falls back to the converged solution it refines."""
+    from repro.coulomb import studies
+
+    assert studies._common(config["coulomb"])["raise_on_failure"] is True

@@ -1,7 +1,8 @@
 """Optimality certificates of a pseudospectral solution (issue item 5).
 
 * Feasibility: propagate the LGL Lagrange interpolant of the optimal
-  controls (the pseudospectral control itself) with
+  controls (the pseudospectral control itself; segment by segment on a
+  knotted mesh) with
   ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-12) from the
   initial state; report the largest final-state error (non-dimensional,
   i.e. separation error / L_ref). Piecewise-linear controls miss by far more
@@ -28,12 +29,14 @@
   H is evaluated on the re-propagated path too. The adjoint equation has
   no state-constraint term, so the fit does not apply where a state bound
   is active (the paper profile's minimum-fuel solution, on its separation
-  bound). Six numbers cannot absorb a wrong solution: where the spread stays large
-  (bang-bang solutions on coarse grids) the fitted costate is as good as
-  the earlier Legendre-smoothed one (0.175 vs 0.180 for the 40-node
-  expansion, 0.064 vs 0.062 contraction), so the primal polynomial is the
-  limit there; where the multipliers' noise was the limit it is not (30-node
-  Table 4 min power: 0.029 vs 0.079).
+  bound). Six numbers cannot absorb a wrong solution: where the spread stays
+  large (bang-bang solutions on one coarse polynomial) the fitted costate is
+  as good as the earlier Legendre-smoothed one (0.175 vs 0.180 for the
+  40-node expansion, 0.064 vs 0.062 contraction), so the primal polynomial
+  is the limit there -- what knotting at the switches
+  (:func:`repro.coulomb.ocp.refine_at_switches`) addresses; where the
+  multipliers' noise was the limit it is not (30-node Table 4 min power:
+  0.029 vs 0.079).
 """
 
 from __future__ import annotations

@@ -37,7 +37,8 @@ from repro.coulomb.power import coulomb_power, ep_power
 def _common(cfg):
     return dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
                 specific_impulse=cfg["specific_impulse"], power_constant=cfg["power_constant"],
-                ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"])
+                ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"],
+                raise_on_failure=True)
 
 
 def expansion(cfg, nodes):
