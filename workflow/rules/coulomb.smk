@@ -34,6 +34,9 @@ for _study in COULOMB_STUDIES:
             csv=f"results/coulomb/{_study}_summary.csv",
         log:
             f"logs/coulomb/coulomb_solve_{_study}.log",
+        # the family is the longest solve job (22 warm-started solves in the paper profile):
+        # started first, the other four run beside it instead of ahead of it
+        priority: 1 if _study == "family" else 0
         params:
             study=_study,
             cfg=COULOMB,
