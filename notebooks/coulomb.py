@@ -83,7 +83,7 @@ print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
 # Hamiltonian misses −1 by more than 0.05. `refine_at_switches` re-solves
 # with one LGL segment per arc. The knots start at the switching times of
 # the minimum principle and stay free, so IPOPT moves them onto the jumps.
-# The knotted solution is kept only if its cost is lower.
+# The knotted solution is kept only if its cost is no higher.
 
 # %%
 knotted = refine_at_switches(r)
