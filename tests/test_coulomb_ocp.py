@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from repro.coulomb import ReconfigurationError, reconfigure
-from repro.coulomb.ocp import MIN_SEGMENT_NODES, refine_at_switches, segment_node_counts
+from repro.coulomb.ocp import MIN_SEGMENT_NODES, refine_at_switches, segment_node_counts, switching_knots
 
 A, B = {"separation": 25.0}, {"separation": 15.0}
 
@@ -174,6 +174,8 @@ def test_coulomb_knotting_keeps_the_single_polynomial_where_it_costs_more():
     fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=30.9027e-6)
     single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=30.9027e-6, guess=fast)
     assert refine_at_switches(single) is single
+    with pytest.raises(ValueError, match="level_tol"):
+        switching_knots(single, level_tol=0.0)
 
 
 def test_coulomb_workflow_solves_fail_loudly(config):

@@ -235,6 +235,8 @@ def switching_knots(result, level_tol=1e-3):
     midway between consecutive arcs. The end nodes take their neighbour's
     class: with the end states fixed their control is poorly determined.
     """
+    if isinstance(level_tol, bool) or not isinstance(level_tol, (int, float)) or not 0 < level_tol < 0.5:
+        raise ValueError(f"level_tol must be a fraction of the control range in (0, 0.5), got {level_tol!r}")
     box = np.asarray(result.problem["control_box"], float)
     U = result.problem["pontryagin_control"]
     frac = (lgl.segment_mesh(result.segment_nodes, 2 * np.asarray(result.knots) - 1)[0] + 1) / 2
