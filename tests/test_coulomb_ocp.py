@@ -152,6 +152,23 @@ def test_coulomb_table_4_min_fuel_has_no_bounded_minimum():
     assert coarse.objective > bounded[35.0].objective > bounded[50.0].objective
 
 
+def test_coulomb_state_bound_multiplier_enters_the_adjoint_fit():
+    """On a separation bound the costate carries the bound's multiplier (λ' = -∂H/∂x - η).
+
+    The 40-node min fuel held to L <= 28 m rides its bound; with the multiplier term the minimised
+    Hamiltonian is 0 within 0.05 at every node (without it the spread was 0.074).
+    """
+    b = {"separation": 25.0, "psi": -math.pi / 2}
+    r = reconfigure(A, b, cost="fuel", nodes=40, guess=reconfigure(A, b, cost="time", nodes=30),
+                    max_separation=28.0, raise_on_failure=True, name="min fuel, L <= 28 m")
+    on_bound = r.separation > 28.0 * (1 - 1e-6)
+    eta = r.problem["state_multipliers"]
+    assert on_bound.any()
+    assert np.all(eta[2, on_bound] > 1e-3) and np.all(np.abs(eta[2, ~on_bound]) < 1e-6)
+    assert np.all(np.abs(np.delete(eta, 2, axis=0)) < 1e-6)
+    assert r.hamiltonian_spread <= 0.05
+
+
 def test_coulomb_segment_node_counts_share_the_nodes_by_duration():
     counts = segment_node_counts(40, (0.05, 0.25, 0.3))
     assert sum(counts) == 40 and min(counts) >= MIN_SEGMENT_NODES

@@ -26,10 +26,15 @@
   to that, and H with the NLP control (``hamiltonian_nlp``) and the raw map
   (``hamiltonian_raw``) are reported beside it. Spread = max_j |H_j - H_theory|.
 
-  H is evaluated on the re-propagated path too. The adjoint equation has
-  no state-constraint term, so the fit does not apply where a state bound
-  is active (the paper profile's minimum-fuel solution, on its separation
-  bound). Six numbers cannot absorb a wrong solution: where the spread stays
+  H is evaluated on the re-propagated path too. Where a state bound is
+  active (the paper profile's minimum-fuel solution rides its 500 m
+  separation bound) the adjoint equation carries the bound's multiplier
+  (direct adjoining, Hartl, Sethi & Vickson 1995, SIAM Review 37:181):
+  λ' = -∂H/∂x - η, with η_j = (2/δ_k) μ_j / w_j from IPOPT's multiplier μ_j
+  of node j's state bound (δ_k the node's segment duration), the same
+  Gauss-quadrature map as the costate's. Without that term the 75-node
+  minimum-fuel spread was 1.49; with it, 0.020.
+  Six numbers cannot absorb a wrong solution: where the spread stays
   large (bang-bang solutions on one coarse polynomial) the fitted costate is
   as good as the earlier Legendre-smoothed one (0.175 vs 0.180 for the
   40-node expansion, 0.064 vs 0.062 contraction), so the primal polynomial
@@ -100,15 +105,19 @@ def propagate_final_error(mesh, X, U, tau_f, xf):
     return float(np.max(np.abs(y[:, -1] - xf)))
 
 
-def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs):
+def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None):
     """Costate fitted as an exact adjoint solution; returns (x, λ) at the nodes (non-dimensional).
 
     Integrates the state (Eq. 17 with the interpolated controls), the adjoint
     fundamental matrix Φ' = -f_xᵀ Φ (Φ(0) = I) and the particular solution
-    p' = -f_xᵀ p - F_x (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12),
-    segment by segment, so that λ(τ) = Φ(τ) λ₀ + p(τ) solves λ' = -∂H/∂x
-    for any λ₀; λ₀ minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|² (w the mesh's
-    quadrature weights; SVD least squares). ``adjoint_rhs(y, u)`` is the
+    p' = -f_xᵀ p - F_x - η (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12),
+    segment by segment, so that λ(τ) = Φ(τ) λ₀ + p(τ) solves
+    λ' = -∂H/∂x - η for any λ₀. ``state_multipliers`` η (6, n) is the
+    state-bound term at the nodes (zero, the default, where no bound is
+    active); it is held constant on each node's quadrature cell, so that its
+    integral there, (τ_f/2) w_j η_j, is the bound multiplier itself. λ₀
+    minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|² (w the mesh's quadrature
+    weights; SVD least squares). ``adjoint_rhs(y, u)`` is the
     derivative of y = (x, Φ row-major, p) (48): (f, -f_xᵀ Φ, -f_xᵀ p - F_x),
     F the running cost (one compiled function: the integrator calls it a few
     thousand times a solve).
@@ -116,11 +125,17 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs):
     w = lgl.segment_mesh(*mesh)[1]
     y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
     states, phis, parts = [], [], []
+    eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
     for sl, s, a, b in _segments(mesh, tau_f):
         control = control_interpolant(s, U[:, sl], tau_f)
+        # η is constant on each node's quadrature cell, so that its integral there is the bound multiplier
+        cells = a + np.cumsum(w[sl])[:-1] / 2 * tau_f
+        eta_seg = np.ascontiguousarray(eta[:, sl].T)
 
-        def rhs(tau, y, control=control):
-            return np.asarray(adjoint_rhs(y, control(tau))).ravel()
+        def rhs(tau, y, control=control, cells=cells, eta_seg=eta_seg):
+            dy = np.asarray(adjoint_rhs(y, control(tau))).ravel()
+            dy[42:] -= eta_seg[np.searchsorted(cells, tau)]
+            return dy
 
         out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12,
                         t_eval=np.clip((s + 1) / 2 * tau_f, a, b))

@@ -649,7 +649,13 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     adjoint_rhs = ca.Function("adjoint", [ys, us], [ca.vertcat(y_f, ca.vec((-fx.T @ phi).T), -fx.T @ ys[42:] - Fx)])
     box = np.array([lims_lo, lims_hi]).T
     mesh = (seg_n, 2 * np.asarray(knots_out) - 1)
-    X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs)
+    # state-bound multipliers -> the state-constraint term of the adjoint equation (direct adjoining):
+    # η_j = (2/δ_k) μ_j / w_j on segment k; the end nodes' bounds are the boundary conditions, not constraints
+    mu = np.asarray(sol["lam_x"]).ravel()[: 6 * n].reshape(n, 6).T.copy()
+    mu[:, [0, -1]] = 0.0
+    seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f)])
+    eta = mu / (seg_half * w)[None, :]
+    X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
     perr = propagate_final_error(mesh, Xv, Uv, tau_f, xf)
 
@@ -665,7 +671,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,
-                 "lam_raw": lam, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
+                 "lam_raw": lam, "state_multipliers": eta, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
                  "control_box": box, "pontryagin_control": u_min,
                  "reconfigure_kwargs": dict(
                      coulomb_limit=coulomb_limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
