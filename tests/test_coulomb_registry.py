@@ -16,6 +16,7 @@ from registry_cases import assert_row_reproduced, check_coverage, registry_cases
 
 from repro.config import run_sizes
 from repro.coulomb import store
+from repro.coulomb.tables import CERTIFICATE_STUDIES
 from repro.scorecard import read_computed_values
 
 PREFIX = "coulomb."
@@ -70,16 +71,36 @@ PROPAGATION_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit: the control sits on its bound at the final hold (solved 2 nN above it)",
     ("along_track", "fuel"): "bang-bang L1 controls on 30 nodes at an interior stationary point of Eq. 26 (1.9e-3 at 75 nodes, on the 500 m bound)",
 }
+#: Solves whose pointwise Hamiltonian misses the issue's 0.05 at the default profile (the Tables 2-4
+#: ones are also KNOWN_DEVIATIONS rows).
+HAMILTONIAN_EXCEPTIONS = {
+    ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
+    ("expansion", "time_calibrated"): "partly singular short arcs: knotting leaves 0.106 at 40 nodes (0.049 at 100)",
+    ("contraction", "power"): "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
+    ("non_natural", "family_time_75m"): "0.116: the H level steps across the floor contact and the switches next to it "
+                                        "on 8-node approach segments (60 nodes; 0.102 at 75)",
+}
 
 
-def test_coulomb_every_solve_re_propagates_within_1e_4_except_the_documented(default_build):
-    """Issue 5: re-propagation error below 1e-4 of the separation for every converged solve."""
-    summaries = {path.stem.removesuffix("_summary"): pd.read_csv(path)
-                 for path in (default_build / "results" / "coulomb").glob("*_summary.csv")}
-    assert set(summaries) == {"expansion", "contraction", "along_track", "non_natural", "family"}
-    misses = {(study, row.problem): row.propagation_error for study, table in summaries.items()
-              for row in table.itertuples() if not row.propagation_error < 1e-4}
-    assert set(misses) == set(PROPAGATION_EXCEPTIONS), misses
+def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_build):
+    """Issue 5: both certificates for every solve (Figs. 6-8 included); re-propagation below 1e-4 of the
+    separation for every converged solve and the pointwise Hamiltonian within 0.05, except the documented."""
+    results = default_build / "results" / "coulomb"
+    summaries = {path.stem.removesuffix("_summary"): pd.read_csv(path) for path in results.glob("*_summary.csv")}
+    assert set(summaries) == set(CERTIFICATE_STUDIES)
+    table = pd.read_csv(default_build / "tables" / "coulomb" / "coulomb_certificates.csv")
+    assert len(table) == sum(len(s) for s in summaries.values())
+    for study, summary in summaries.items():
+        rows = table[table["study"] == study].set_index("problem")
+        assert list(rows.index) == list(summary["problem"])
+        assert rows["propagation_error"].to_numpy() == pytest.approx(summary["propagation_error"].to_numpy(), rel=1e-5)
+    assert set(table["ipopt_status"]) <= {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
+    propagation_misses = {(r.study, r.problem): r.propagation_error for r in table.itertuples() if not r.propagation_within}
+    hamiltonian_misses = {(r.study, r.problem): r.hamiltonian_spread for r in table.itertuples() if not r.hamiltonian_within}
+    assert set(propagation_misses) == set(PROPAGATION_EXCEPTIONS), propagation_misses
+    assert set(hamiltonian_misses) == set(HAMILTONIAN_EXCEPTIONS), hamiltonian_misses
+    assert all((table["propagation_error"] < 1e-4) == table["propagation_within"])
+    assert all((table["hamiltonian_spread"] <= 0.05) == table["hamiltonian_within"])
 
 
 def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default_build, config):

@@ -21,6 +21,7 @@ COULOMB_TABLES = {
 }
 ALL_OUTPUTS += [f for name in COULOMB_FIGURES for f in figure_outputs("coulomb", name)]
 ALL_OUTPUTS += [f for name in COULOMB_TABLES for f in table_outputs("coulomb", name)]
+ALL_OUTPUTS += table_outputs("coulomb", "coulomb_certificates")
 COMPUTED_VALUES.append("results/computed/coulomb.csv")
 
 
@@ -85,6 +86,22 @@ for _name, _study in COULOMB_TABLES.items():
             table=_name,
         script:
             "../scripts/coulomb_table.py"
+
+
+rule coulomb_certificates:
+    input:
+        summaries=[f"results/coulomb/{study}_summary.csv" for study in COULOMB_STUDIES],
+        registry="data/published.csv",
+    output:
+        csv="tables/coulomb/coulomb_certificates.csv",
+        md="tables/coulomb/coulomb_certificates.md",
+    log:
+        "logs/coulomb/coulomb_certificates.log",
+    params:
+        table="coulomb_certificates",
+        studies=COULOMB_STUDIES,
+    script:
+        "../scripts/coulomb_table.py"
 
 
 rule coulomb_computed_values:

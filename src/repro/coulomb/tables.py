@@ -1,7 +1,10 @@
 """Tables 2-4: computed (with certificates and solver records) beside the published values.
 
-Pure function: takes the study's metrics table and the registry, returns a
-:class:`pandas.DataFrame` in printed units (orbits, m/s², µN, W).
+Pure functions: :func:`results_table` takes a study's metrics table and the
+registry and returns a :class:`pandas.DataFrame` in printed units (orbits,
+m/s², µN, W); :func:`certificates_table` lists both optimality certificates
+(issue 5 item 5) of every solve, the Figs. 6-8 families included, against
+the limits of the registry's certificate rows (:func:`certificate_limits`).
 """
 
 from __future__ import annotations
@@ -49,3 +52,79 @@ def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
              "max final-state error of the DOP853 re-propagation (non-dimensional, = separation error / L_ref); segments > 1: "
              "knotted at the switching times (repro.coulomb.ocp.refine_at_switches)")
     return pd.DataFrame(rows), f"{title} ({units})."
+
+
+#: Every Coulomb solve study of the workflow (each writes results/coulomb/<study>_summary.csv).
+CERTIFICATE_STUDIES = ("expansion", "contraction", "along_track", "non_natural", "family")
+_CERTIFICATE_COLUMNS = ("problem", "cost", "status", "iterations", "solve_time_s", "nodes", "segments",
+                        "final_time_orbits", "final_separation_m", "hamiltonian_theory", "hamiltonian_mean",
+                        "hamiltonian_spread", "propagation_error")
+
+
+def certificate_limits(registry: pd.DataFrame):
+    """(Hamiltonian tolerance, re-propagation bound), both dimensionless, of the registry's certificate rows.
+
+    The Tables 2-4 ``hamiltonian_constancy`` rows share one absolute tolerance and the
+    ``propagation_error`` rows one upper bound (issue 5: 0.05 and 1e-4); the solves with no
+    printed table (Figs. 6-8) are held to the same limits.
+
+    Raises
+    ------
+    ValueError
+        If the rows are missing or disagree.
+    """
+    ids = registry["id"]
+    ham = registry[ids.str.fullmatch(r"coulomb\.tab\d\.\w+\.hamiltonian_constancy")]
+    prop = registry[ids.str.fullmatch(r"coulomb\.tab\d\.\w+\.propagation_error")]
+    tols, bounds = set(ham["abs_tol"]), set(prop["value"])
+    if len(tols) != 1 or len(bounds) != 1 or set(prop["bound"]) != {"upper"}:
+        raise ValueError(f"registry must hold certificate rows with one Hamiltonian tolerance and one upper "
+                         f"propagation bound, got tolerances {sorted(tols)} and bounds {sorted(bounds)}")
+    return float(tols.pop()), float(bounds.pop())
+
+
+def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_bound: float):
+    """(table, title): the optimality certificates of every solve.
+
+    Parameters
+    ----------
+    summaries : dict of str to pandas.DataFrame
+        Study name (one of :data:`CERTIFICATE_STUDIES`) to its metrics table
+        (``<study>_summary.csv``, columns of ``studies.solution_metrics``).
+    hamiltonian_tol : float
+        Largest accepted max_j |H_j - H_theory| (dimensionless).
+    propagation_bound : float
+        Largest accepted re-propagation final-state error (separation error / L_ref).
+
+    Returns
+    -------
+    table : pandas.DataFrame
+        One row per solve, study by study, with ``hamiltonian_within`` and
+        ``propagation_within`` flags.
+    title : str
+    """
+    for name, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+            raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    unknown = set(summaries) - set(CERTIFICATE_STUDIES)
+    if unknown:
+        raise ValueError(f"summaries keys must be among {CERTIFICATE_STUDIES}, got {sorted(unknown)}")
+    parts = []
+    for study in (s for s in CERTIFICATE_STUDIES if s in summaries):
+        summary = summaries[study]
+        missing = [c for c in _CERTIFICATE_COLUMNS if c not in summary.columns]
+        if missing:
+            raise ValueError(f"summaries[{study!r}] lacks the columns {missing}")
+        part = summary.loc[:, list(_CERTIFICATE_COLUMNS)].rename(columns={"status": "ipopt_status"})
+        part.insert(0, "study", study)
+        parts.append(part)
+    if not parts:
+        raise ValueError("summaries must hold at least one study")
+    table = pd.concat(parts, ignore_index=True)
+    table["hamiltonian_within"] = table["hamiltonian_spread"] <= hamiltonian_tol
+    table["propagation_within"] = table["propagation_error"] < propagation_bound
+    title = (f"Optimality certificates of every Coulomb solve (issue 5 item 5): hamiltonian_spread = "
+             f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate), within {hamiltonian_tol:g}; "
+             f"propagation_error = DOP853 re-propagation final-state error / L_ref, below {propagation_bound:g}; "
+             f"the limits of the registry's Tables 2-4 certificate rows, applied to the Figs. 6-8 solves too")
+    return table, title
