@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from repro.coulomb import ReconfigurationError, reconfigure
+from repro.coulomb.certificates import propagate
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -32,6 +33,17 @@ def test_coulomb_table_3_min_time_small_solve(contraction):
     assert len(r.hamiltonian) == 40 and r.solve_time > 0 and r.iterations > 0
     for key in ("psi", "psi_rate", "separation_rate", "theta", "theta_rate", "ep_force_psi", "ep_force_theta", "t"):
         assert getattr(r, key).shape == (40,)
+
+
+def test_coulomb_propagation_error_is_the_stand_alone_re_propagation(contraction):
+    """reconfigure takes the feasibility error from the adjoint fit's state integration; the stand-alone
+    DOP853 propagation (rtol = atol = 1e-12) of the same interpolated controls gives the same error,
+    on one polynomial and on a knotted mesh."""
+    for r in (contraction, refine_at_switches(contraction)):
+        _, y = propagate((r.segment_nodes, 2 * np.asarray(r.knots) - 1), r.x_nd, r.u_nd, r.tau_f, n_eval=2)
+        stand_alone = np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
+        assert r.propagation_error == pytest.approx(stand_alone, rel=1e-2, abs=1e-10)
+    assert len(r.segment_nodes) > 1
 
 
 def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
@@ -164,9 +176,15 @@ def test_coulomb_state_bound_multiplier_enters_the_adjoint_fit():
     on_bound = r.separation > 28.0 * (1 - 1e-6)
     eta = r.problem["state_multipliers"]
     assert on_bound.any()
-    assert np.all(eta[2, on_bound] > 1e-3) and np.all(np.abs(eta[2, ~on_bound]) < 1e-6)
-    assert np.all(np.abs(np.delete(eta, 2, axis=0)) < 1e-6)
+    assert np.all(eta[2, on_bound] > 1e-3) and np.all(eta[2, ~on_bound] == 0)
+    assert np.all(np.delete(eta, 2, axis=0) == 0)
     assert r.hamiltonian_spread <= 0.05
+
+
+def test_coulomb_state_bound_term_is_zero_off_the_bounds(contraction):
+    """Off its bounds IPOPT's bound multiplier is barrier residue (≈ barrier / slack): it must not enter the
+    adjoint (at 100 nodes that residue moved the expansion min power's switching knots; H spread 0.002 -> 1.9)."""
+    assert np.all(contraction.problem["state_multipliers"] == 0)
 
 
 def test_coulomb_segment_node_counts_share_the_nodes_by_duration():

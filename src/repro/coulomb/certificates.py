@@ -2,11 +2,14 @@
 
 * Feasibility: propagate the LGL Lagrange interpolant of the optimal
   controls (the pseudospectral control itself; segment by segment on a
-  knotted mesh) with
-  ``scipy.integrate.solve_ivp`` (DOP853, rtol = atol = 1e-12) from the
+  knotted mesh) with ``scipy.integrate.solve_ivp`` (DOP853) from the
   initial state; report the largest final-state error (non-dimensional,
-  i.e. separation error / L_ref). Piecewise-linear controls miss by far more
-  because the radial dynamics are unstable.
+  i.e. separation error / L_ref). The adjoint fit below integrates that
+  same state (rtol 1e-11, atol 1e-12, with the adjoint), so
+  :func:`repro.coulomb.ocp.reconfigure` takes the error from it;
+  :func:`propagate` (rtol = atol = 1e-12) is the stand-alone check.
+  Piecewise-linear controls miss by far more because the radial dynamics
+  are unstable.
 * Pontryagin: costates from IPOPT's collocation multipliers,
   λ_j = -ν_j / w_j (Fahroo & Ross 1998, ref. 32; sign for the CasADi
   Lagrangian f + λᵀg), and the Hamiltonian H_j = F_j + λ_jᵀ f(x_j, u_j)
@@ -97,12 +100,6 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
         taus.append(out.t)
         ys.append(out.y)
     return np.concatenate(taus), np.concatenate(ys, axis=1)
-
-
-def propagate_final_error(mesh, X, U, tau_f, xf):
-    """max |x_propagated(τ_f) - x_f| (non-dimensional)."""
-    _, y = propagate(mesh, X, U, tau_f, n_eval=2)
-    return float(np.max(np.abs(y[:, -1] - xf)))
 
 
 def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None):

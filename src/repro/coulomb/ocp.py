@@ -626,7 +626,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
-    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian, propagate_final_error
+    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
@@ -653,11 +653,16 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     # η_j = (2/δ_k) μ_j / w_j on segment k; the end nodes' bounds are the boundary conditions, not constraints
     mu = np.asarray(sol["lam_x"]).ravel()[: 6 * n].reshape(n, 6).T.copy()
     mu[:, [0, -1]] = 0.0
+    # only where the state is on its bound: elsewhere μ is IPOPT's barrier residue (≈ barrier / slack)
+    on_bound = np.minimum(Xv - lbX, ubX - Xv) <= 1e-6 * (1 + np.maximum(np.abs(lbX), np.abs(ubX)))
+    mu[~on_bound] = 0.0
     seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f)])
     eta = mu / (seg_half * w)[None, :]
+    # the fit integrates the state with the interpolated controls from x0 (DOP853): that is the feasibility
+    # re-propagation too, so its final state gives the propagation error (certificates.propagate agrees)
     X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
-    perr = propagate_final_error(mesh, Xv, Uv, tau_f, xf)
+    perr = float(np.max(np.abs(X_prop[:, -1] - xf)))
 
     t = (s + 1) / 2 * tau_f / omega
     return Reconfiguration(
