@@ -74,3 +74,27 @@ def test_segment_mesh_integrates_and_interpolates_piecewise_polynomials():
 def test_segment_mesh_rejects_bad_knots(knots):
     with pytest.raises(ValueError, match="knots"):
         lgl.segment_mesh((6,) * (len(knots) + 1), knots)
+
+
+@pytest.mark.parametrize("n", [2, 10, 75, 100])
+def test_legendre_series_is_the_lgl_interpolant(n):
+    """The Legendre-series form of the interpolant (the adjoint fit's symbolic control) equals the
+    barycentric one everywhere and reproduces the nodal values."""
+    x = lgl.lgl_nodes(n)
+    values = np.stack([np.sin(3 * x), np.exp(x)], axis=1)
+    coef = lgl.legendre_coefficients(values)
+    at_nodes = np.array([lgl.legendre_series(xj, list(coef)) for xj in x])
+    assert np.max(np.abs(at_nodes - values)) < 1e-13
+    xe = np.linspace(-1, 1, 37)
+    series = np.array([lgl.legendre_series(v, list(coef)) for v in xe])
+    assert np.max(np.abs(series - lgl.lagrange_interpolate(x, values, xe))) < 1e-13
+
+
+def test_legendre_series_symbolic_and_empty():
+    import casadi
+    coef = lgl.legendre_coefficients(np.array([1.0, -2.0, 0.5]))
+    xi = casadi.SX.sym("xi")
+    f = casadi.Function("f", [xi], [lgl.legendre_series(xi, list(coef))])
+    assert float(f(0.3)) == pytest.approx(lgl.legendre_series(0.3, list(coef)), abs=1e-15)
+    with pytest.raises(ValueError, match="coefficients"):
+        lgl.legendre_series(0.0, [])

@@ -7,9 +7,11 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
 
 from repro.coulomb import ReconfigurationError, reconfigure
-from repro.coulomb.certificates import propagate
+from repro.coulomb.certificates import adjoint_costate, control_interpolant, propagate
+from repro.coulomb.lgl import segment_mesh
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -35,15 +37,59 @@ def test_coulomb_table_3_min_time_small_solve(contraction):
         assert getattr(r, key).shape == (40,)
 
 
-def test_coulomb_propagation_error_is_the_stand_alone_re_propagation(contraction):
-    """reconfigure takes the feasibility error from the adjoint fit's state integration; the stand-alone
-    DOP853 propagation (rtol = atol = 1e-12) of the same interpolated controls gives the same error,
-    on one polynomial and on a knotted mesh."""
-    for r in (contraction, refine_at_switches(contraction)):
-        _, y = propagate((r.segment_nodes, 2 * np.asarray(r.knots) - 1), r.x_nd, r.u_nd, r.tau_f, n_eval=2)
-        stand_alone = np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
-        assert r.propagation_error == pytest.approx(stand_alone, rel=1e-2, abs=1e-10)
-    assert len(r.segment_nodes) > 1
+def _adjoint_fit_by_solve_ivp(r):
+    """The adjoint fit of certificates.adjoint_costate, integrated by scipy's DOP853 (the reference)."""
+    mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
+    nodes, w, slices = segment_mesh(*mesh)
+    rhs_fn, eta = r.problem["adjoint_rhs"], r.problem["state_multipliers"]
+    edges = (np.concatenate([[-1.0], mesh[1], [1.0]]) + 1) / 2 * r.tau_f
+    y = np.concatenate([r.x_nd[:, 0], np.eye(6).ravel(), np.zeros(6)])
+    phis, parts, states = [], [], []
+    for k, sl in enumerate(slices):
+        a, b = edges[k], edges[k + 1]
+        control = control_interpolant(nodes[sl], r.u_nd[:, sl], r.tau_f)
+        cells = a + np.cumsum(w[sl])[:-1] / 2 * r.tau_f
+        eta_seg = eta[:, sl].T
+
+        def rhs(tau, y, control=control, cells=cells, eta_seg=eta_seg):
+            dy = np.asarray(rhs_fn(y, control(tau))).ravel()
+            dy[42:] -= eta_seg[np.searchsorted(cells, tau)]
+            return dy
+
+        out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12,
+                        t_eval=np.clip((nodes[sl] + 1) / 2 * r.tau_f, a, b))
+        y = out.y[:, -1]
+        states.append(out.y[:6])
+        phis.append(out.y[6:42].T.reshape(-1, 6, 6))
+        parts.append(out.y[42:].T)
+    phi, p = np.concatenate(phis), np.concatenate(parts)
+    sw = np.sqrt(w)[:, None, None]
+    lam0 = np.linalg.lstsq((sw * phi).reshape(-1, 6), (sw[:, :, 0] * (r.problem["lam_raw"].T - p)).ravel(), rcond=None)[0]
+    return np.concatenate(states, axis=1), (phi @ lam0 + p).T
+
+
+@pytest.fixture(scope="module")
+def on_bound():
+    b = {"separation": 25.0, "psi": -math.pi / 2}
+    return reconfigure(A, b, cost="fuel", nodes=40, guess=reconfigure(A, b, cost="time", nodes=30),
+                       max_separation=28.0, raise_on_failure=True, name="min fuel, L <= 28 m")
+
+
+def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bound):
+    """The adjoint fit runs in CasADi's CVODES; scipy's DOP853 on the same system gives the same costate
+    and state, on one polynomial, a knotted mesh and a state bound; the propagation certificate is DOP853's."""
+    knotted = refine_at_switches(contraction)
+    assert len(knotted.segment_nodes) > 1 and np.any(on_bound.problem["state_multipliers"] != 0)
+    for r in (contraction, knotted, on_bound):
+        mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
+        x_ref, lam_ref = _adjoint_fit_by_solve_ivp(r)
+        x_fit, lam_fit = adjoint_costate(mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"],
+                                         r.problem["state_multipliers"])
+        assert np.max(np.abs(lam_fit - lam_ref)) < 1e-7 * np.max(np.abs(lam_ref))
+        assert np.max(np.abs(x_fit - x_ref)) < 1e-8
+        assert np.allclose(lam_fit, r.costate, rtol=0, atol=1e-12 * np.max(np.abs(lam_ref)))
+        _, y = propagate(mesh, r.x_nd, r.u_nd, r.tau_f, n_eval=2)
+        assert r.propagation_error == np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
 
 
 def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
@@ -164,19 +210,17 @@ def test_coulomb_table_4_min_fuel_has_no_bounded_minimum():
     assert coarse.objective > bounded[35.0].objective > bounded[50.0].objective
 
 
-def test_coulomb_state_bound_multiplier_enters_the_adjoint_fit():
+def test_coulomb_state_bound_multiplier_enters_the_adjoint_fit(on_bound):
     """On a separation bound the costate carries the bound's multiplier (λ' = -∂H/∂x - η).
 
     The 40-node min fuel held to L <= 28 m rides its bound; with the multiplier term the minimised
     Hamiltonian is 0 within 0.05 at every node (without it the spread was 0.074).
     """
-    b = {"separation": 25.0, "psi": -math.pi / 2}
-    r = reconfigure(A, b, cost="fuel", nodes=40, guess=reconfigure(A, b, cost="time", nodes=30),
-                    max_separation=28.0, raise_on_failure=True, name="min fuel, L <= 28 m")
-    on_bound = r.separation > 28.0 * (1 - 1e-6)
+    r = on_bound
+    at_bound = r.separation > 28.0 * (1 - 1e-6)
     eta = r.problem["state_multipliers"]
-    assert on_bound.any()
-    assert np.all(eta[2, on_bound] > 1e-3) and np.all(eta[2, ~on_bound] == 0)
+    assert at_bound.any()
+    assert np.all(eta[2, at_bound] > 1e-3) and np.all(eta[2, ~at_bound] == 0)
     assert np.all(np.delete(eta, 2, axis=0) == 0)
     assert r.hamiltonian_spread <= 0.05
 

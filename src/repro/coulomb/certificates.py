@@ -3,13 +3,9 @@
 * Feasibility: propagate the LGL Lagrange interpolant of the optimal
   controls (the pseudospectral control itself; segment by segment on a
   knotted mesh) with ``scipy.integrate.solve_ivp`` (DOP853) from the
-  initial state; report the largest final-state error (non-dimensional,
-  i.e. separation error / L_ref). The adjoint fit below integrates that
-  same state (rtol 1e-11, atol 1e-12, with the adjoint), so
-  :func:`repro.coulomb.ocp.reconfigure` takes the error from it;
-  :func:`propagate` (rtol = atol = 1e-12) is the stand-alone check.
-  Piecewise-linear controls miss by far more because the radial dynamics
-  are unstable.
+  initial state (rtol = atol = 1e-12); report the largest final-state error
+  (non-dimensional, i.e. separation error / L_ref). Piecewise-linear
+  controls miss by far more because the radial dynamics are unstable.
 * Pontryagin: costates from IPOPT's collocation multipliers,
   λ_j = -ν_j / w_j (Fahroo & Ross 1998, ref. 32; sign for the CasADi
   Lagrangian f + λᵀg), and the Hamiltonian H_j = F_j + λ_jᵀ f(x_j, u_j)
@@ -49,6 +45,7 @@
 
 from __future__ import annotations
 
+import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
@@ -107,43 +104,56 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
 
     Integrates the state (Eq. 17 with the interpolated controls), the adjoint
     fundamental matrix Φ' = -f_xᵀ Φ (Φ(0) = I) and the particular solution
-    p' = -f_xᵀ p - F_x - η (p(0) = 0) with DOP853 (rtol 1e-11, atol 1e-12),
-    segment by segment, so that λ(τ) = Φ(τ) λ₀ + p(τ) solves
-    λ' = -∂H/∂x - η for any λ₀. ``state_multipliers`` η (6, n) is the
-    state-bound term at the nodes (zero, the default, where no bound is
-    active); it is held constant on each node's quadrature cell, so that its
-    integral there, (τ_f/2) w_j η_j, is the bound multiplier itself. λ₀
-    minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|² (w the mesh's quadrature
-    weights; SVD least squares). ``adjoint_rhs(y, u)`` is the
-    derivative of y = (x, Φ row-major, p) (48): (f, -f_xᵀ Φ, -f_xᵀ p - F_x),
-    F the running cost (one compiled function: the integrator calls it a few
-    thousand times a solve).
+    p' = -f_xᵀ p - F_x - η (p(0) = 0), segment by segment, so that
+    λ(τ) = Φ(τ) λ₀ + p(τ) solves λ' = -∂H/∂x - η for any λ₀.
+    ``state_multipliers`` η (6, n) is the state-bound term at the nodes (zero,
+    the default, where no bound is active), held constant on each node's
+    quadrature cell, so that its integral there, (τ_f/2) w_j η_j, is the
+    bound multiplier itself. λ₀ minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|²
+    (w the mesh's quadrature weights; SVD least squares).
+
+    ``adjoint_rhs(y, u)`` is the derivative of y = (x, Φ row-major, p) (48):
+    (f, -f_xᵀ Φ, -f_xᵀ p - F_x), F the running cost, a CasADi function. The
+    integration is CasADi's CVODES (Adams, rtol 1e-11, atol 1e-12) with the
+    control written as each segment's Legendre series
+    (:func:`repro.coulomb.lgl.legendre_series`), so that it runs in compiled
+    code: about 0.1 s a 75-node solve, where ``solve_ivp`` (DOP853, same
+    tolerances) took 0.6-1.5 s; the two agree to 1e-10 relative in λ
+    (tests/test_coulomb_ocp.py).
     """
     w = lgl.segment_mesh(*mesh)[1]
-    y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
-    states, phis, parts = [], [], []
     eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
+    y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
+    tau, ys = ca.SX.sym("tau"), ca.SX.sym("y", 48)
+    states, phis, parts = [], [], []
     for sl, s, a, b in _segments(mesh, tau_f):
-        control = control_interpolant(s, U[:, sl], tau_f)
-        # η is constant on each node's quadrature cell, so that its integral there is the bound multiplier
-        cells = a + np.cumsum(w[sl])[:-1] / 2 * tau_f
-        eta_seg = np.ascontiguousarray(eta[:, sl].T)
-
-        def rhs(tau, y, control=control, cells=cells, eta_seg=eta_seg):
-            dy = np.asarray(adjoint_rhs(y, control(tau))).ravel()
-            dy[42:] -= eta_seg[np.searchsorted(cells, tau)]
-            return dy
-
-        out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12,
-                        t_eval=np.clip((s + 1) / 2 * tau_f, a, b))
-        y = out.y[:, -1]
-        states.append(out.y[:6])
-        phis.append(out.y[6:42].T.reshape(-1, 6, 6))
-        parts.append(out.y[42:].T)
+        xi = (2 * tau - (a + b)) / (b - a)  # the segment's own [-1, 1]
+        coef = lgl.legendre_coefficients(U[:, sl].T)
+        u = lgl.legendre_series(xi, [ca.DM(row) for row in coef])
+        cells = np.concatenate([[a], a + np.cumsum(w[sl])[:-1] / 2 * tau_f, [b]])
+        forcing = ca.SX.zeros(6)
+        for j in np.flatnonzero(np.any(eta[:, sl] != 0, axis=0)):
+            forcing += ca.DM(eta[:, sl][:, j]) * ca.logic_and(tau >= cells[j], tau < cells[j + 1])
+        ode = adjoint_rhs(ys, u) - ca.vertcat(ca.SX.zeros(42), forcing)
+        times = np.clip((s + 1) / 2 * tau_f, a, b)
+        integrate = ca.integrator("adjoint_fit", "cvodes", {"t": tau, "x": ys, "ode": ode}, float(times[0]), list(times[1:]),
+                                  {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 100000,
+                                   "linear_multistep_method": "adams", "nonlinear_solver_iteration": "functional"})
+        out = np.concatenate([y[:, None], np.asarray(integrate(x0=y)["xf"])], axis=1)
+        y = out[:, -1]
+        states.append(out[:6])
+        phis.append(out[6:42].T.reshape(-1, 6, 6))
+        parts.append(out[42:].T)
     phi, p = np.concatenate(phis), np.concatenate(parts)
     sw = np.sqrt(w)[:, None, None]
     lam0 = np.linalg.lstsq((sw * phi).reshape(-1, 6), (sw[:, :, 0] * (lam_nodes.T - p)).ravel(), rcond=None)[0]
     return np.concatenate(states, axis=1), (phi @ lam0 + p).T
+
+
+def propagate_final_error(mesh, X, U, tau_f, xf):
+    """max |x_propagated(τ_f) - x_f| (non-dimensional)."""
+    _, y = propagate(mesh, X, U, tau_f, n_eval=2)
+    return float(np.max(np.abs(y[:, -1] - xf)))
 
 
 def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):

@@ -106,6 +106,34 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     return out
 
 
+def legendre_coefficients(values):
+    """Legendre-series coefficients of the interpolant through ``values`` (n,) or (n, k) at the n LGL nodes.
+
+    Returns c of the same shape with Σ_i c_i P_i(x_j) = values_j: the Lagrange interpolant in a
+    basis that :func:`legendre_series` can evaluate anywhere, symbolic arguments included (the
+    barycentric form is 0/0 at a node).
+    """
+    values = np.asarray(values, float)
+    n = _check_n(len(values))
+    return np.linalg.solve(leg.legvander(lgl_nodes(n), n - 1), values)
+
+
+def legendre_series(x, coefficients):
+    """Σ_i c_i P_i(x) by the three-term recurrence; ``x`` a number or a CasADi symbol.
+
+    ``coefficients`` is a sequence c_0, c_1, ... of numbers, arrays or CasADi matrices (one
+    row of :func:`legendre_coefficients` each); the result has their shape.
+    """
+    if len(coefficients) == 0:
+        raise ValueError("coefficients must hold at least one term")
+    p_prev, p = 1.0, x
+    out = coefficients[0] * p_prev
+    for i in range(1, len(coefficients)):
+        out = out + coefficients[i] * p
+        p_prev, p = p, ((2 * i + 1) * x * p - i * p_prev) / (i + 1)
+    return out
+
+
 def segment_mesh(segment_nodes, knots=()):
     """Concatenated multi-segment LGL mesh on [-1, 1] (knotting, Ross & Fahroo 2004).
 

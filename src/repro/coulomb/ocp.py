@@ -626,7 +626,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
-    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian
+    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian, propagate_final_error
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
@@ -658,11 +658,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     mu[~on_bound] = 0.0
     seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f)])
     eta = mu / (seg_half * w)[None, :]
-    # the fit integrates the state with the interpolated controls from x0 (DOP853): that is the feasibility
-    # re-propagation too, so its final state gives the propagation error (certificates.propagate agrees)
     X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
-    perr = float(np.max(np.abs(X_prop[:, -1] - xf)))
+    perr = propagate_final_error(mesh, Xv, Uv, tau_f, xf)
 
     t = (s + 1) / 2 * tau_f / omega
     return Reconfiguration(
@@ -676,7 +674,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,
-                 "lam_raw": lam, "state_multipliers": eta, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
+                 "lam_raw": lam, "state_multipliers": eta, "adjoint_rhs": adjoint_rhs, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
                  "control_box": box, "pontryagin_control": u_min,
                  "reconfigure_kwargs": dict(
                      coulomb_limit=coulomb_limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
