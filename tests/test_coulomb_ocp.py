@@ -7,11 +7,9 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 
 from repro.coulomb import ReconfigurationError, reconfigure
-from repro.coulomb.certificates import adjoint_costate, control_interpolant, propagate
-from repro.coulomb.lgl import segment_mesh
+from repro.coulomb.certificates import adjoint_costate, propagate
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -37,37 +35,6 @@ def test_coulomb_table_3_min_time_small_solve(contraction):
         assert getattr(r, key).shape == (40,)
 
 
-def _adjoint_fit_by_solve_ivp(r):
-    """The adjoint fit of certificates.adjoint_costate, integrated by scipy's DOP853 (the reference)."""
-    mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
-    nodes, w, slices = segment_mesh(*mesh)
-    rhs_fn, eta = r.problem["adjoint_rhs"], r.problem["state_multipliers"]
-    edges = (np.concatenate([[-1.0], mesh[1], [1.0]]) + 1) / 2 * r.tau_f
-    y = np.concatenate([r.x_nd[:, 0], np.eye(6).ravel(), np.zeros(6)])
-    phis, parts, states = [], [], []
-    for k, sl in enumerate(slices):
-        a, b = edges[k], edges[k + 1]
-        control = control_interpolant(nodes[sl], r.u_nd[:, sl], r.tau_f)
-        cells = a + np.cumsum(w[sl])[:-1] / 2 * r.tau_f
-        eta_seg = eta[:, sl].T
-
-        def rhs(tau, y, control=control, cells=cells, eta_seg=eta_seg):
-            dy = np.asarray(rhs_fn(y, control(tau))).ravel()
-            dy[42:] -= eta_seg[np.searchsorted(cells, tau)]
-            return dy
-
-        out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12,
-                        t_eval=np.clip((nodes[sl] + 1) / 2 * r.tau_f, a, b))
-        y = out.y[:, -1]
-        states.append(out.y[:6])
-        phis.append(out.y[6:42].T.reshape(-1, 6, 6))
-        parts.append(out.y[42:].T)
-    phi, p = np.concatenate(phis), np.concatenate(parts)
-    sw = np.sqrt(w)[:, None, None]
-    lam0 = np.linalg.lstsq((sw * phi).reshape(-1, 6), (sw[:, :, 0] * (r.problem["lam_raw"].T - p)).ravel(), rcond=None)[0]
-    return np.concatenate(states, axis=1), (phi @ lam0 + p).T
-
-
 @pytest.fixture(scope="module")
 def on_bound():
     b = {"separation": 25.0, "psi": -math.pi / 2}
@@ -82,14 +49,16 @@ def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bou
     assert len(knotted.segment_nodes) > 1 and np.any(on_bound.problem["state_multipliers"] != 0)
     for r in (contraction, knotted, on_bound):
         mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
-        x_ref, lam_ref = _adjoint_fit_by_solve_ivp(r)
-        x_fit, lam_fit = adjoint_costate(mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"],
-                                         r.problem["state_multipliers"])
+        args = (mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"], r.problem["state_multipliers"])
+        x_ref, lam_ref = adjoint_costate(*args, integrator="dop853")
+        x_fit, lam_fit = adjoint_costate(*args)
         assert np.max(np.abs(lam_fit - lam_ref)) < 1e-7 * np.max(np.abs(lam_ref))
         assert np.max(np.abs(x_fit - x_ref)) < 1e-8
         assert np.allclose(lam_fit, r.costate, rtol=0, atol=1e-12 * np.max(np.abs(lam_ref)))
         _, y = propagate(mesh, r.x_nd, r.u_nd, r.tau_f, n_eval=2)
         assert r.propagation_error == np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
+    with pytest.raises(ValueError, match="integrator"):
+        adjoint_costate(*args, integrator="rk4")
 
 
 def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():

@@ -99,7 +99,7 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
     return np.concatenate(taus), np.concatenate(ys, axis=1)
 
 
-def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None):
+def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None, integrator="cvodes"):
     """Costate fitted as an exact adjoint solution; returns (x, λ) at the nodes (non-dimensional).
 
     Integrates the state (Eq. 17 with the interpolated controls), the adjoint
@@ -113,33 +113,48 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     (w the mesh's quadrature weights; SVD least squares).
 
     ``adjoint_rhs(y, u)`` is the derivative of y = (x, Φ row-major, p) (48):
-    (f, -f_xᵀ Φ, -f_xᵀ p - F_x), F the running cost, a CasADi function. The
-    integration is CasADi's CVODES (Adams, rtol 1e-11, atol 1e-12) with the
-    control written as each segment's Legendre series
-    (:func:`repro.coulomb.lgl.legendre_series`), so that it runs in compiled
-    code: about 0.1 s a 75-node solve, where ``solve_ivp`` (DOP853, same
-    tolerances) took 0.6-1.5 s; the two agree to 1e-10 relative in λ
-    (tests/test_coulomb_ocp.py).
+    (f, -f_xᵀ Φ, -f_xᵀ p - F_x), F the running cost, a CasADi function.
+    ``integrator``: ``"cvodes"`` (default) integrates in CasADi's CVODES
+    (Adams, rtol 1e-11, atol 1e-12) with the control written as each
+    segment's Legendre series (:func:`repro.coulomb.lgl.legendre_series`), so
+    that the whole integration runs in compiled code; ``"dop853"`` is
+    ``scipy.integrate.solve_ivp`` (same tolerances) with the barycentric
+    interpolant, calling ``adjoint_rhs`` from Python a few thousand times.
+    They agree (tests/test_coulomb_ocp.py); benchmarks/coulomb_adjoint_fit.py
+    measures the speed ratio.
     """
+    if integrator not in ("cvodes", "dop853"):
+        raise ValueError(f"integrator must be 'cvodes' or 'dop853', got {integrator!r}")
     w = lgl.segment_mesh(*mesh)[1]
     eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
     y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
     tau, ys = ca.SX.sym("tau"), ca.SX.sym("y", 48)
     states, phis, parts = [], [], []
     for sl, s, a, b in _segments(mesh, tau_f):
-        xi = (2 * tau - (a + b)) / (b - a)  # the segment's own [-1, 1]
-        coef = lgl.legendre_coefficients(U[:, sl].T)
-        u = lgl.legendre_series(xi, [ca.DM(row) for row in coef])
-        cells = np.concatenate([[a], a + np.cumsum(w[sl])[:-1] / 2 * tau_f, [b]])
-        forcing = ca.SX.zeros(6)
-        for j in np.flatnonzero(np.any(eta[:, sl] != 0, axis=0)):
-            forcing += ca.DM(eta[:, sl][:, j]) * ca.logic_and(tau >= cells[j], tau < cells[j + 1])
-        ode = adjoint_rhs(ys, u) - ca.vertcat(ca.SX.zeros(42), forcing)
+        cells = np.concatenate([[a], a + np.cumsum(w[sl])[:-1] / 2 * tau_f, [b]])  # node j's quadrature cell
         times = np.clip((s + 1) / 2 * tau_f, a, b)
-        integrate = ca.integrator("adjoint_fit", "cvodes", {"t": tau, "x": ys, "ode": ode}, float(times[0]), list(times[1:]),
-                                  {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 100000,
-                                   "linear_multistep_method": "adams", "nonlinear_solver_iteration": "functional"})
-        out = np.concatenate([y[:, None], np.asarray(integrate(x0=y)["xf"])], axis=1)
+        if integrator == "cvodes":
+            coef = lgl.legendre_coefficients(U[:, sl].T)
+            u = lgl.legendre_series((2 * tau - (a + b)) / (b - a), [ca.DM(row) for row in coef])
+            forcing = ca.SX.zeros(6)
+            for j in np.flatnonzero(np.any(eta[:, sl] != 0, axis=0)):
+                forcing += ca.DM(eta[:, sl][:, j]) * ca.logic_and(tau >= cells[j], tau < cells[j + 1])
+            ode = adjoint_rhs(ys, u) - ca.vertcat(ca.SX.zeros(42), forcing)
+            integrate = ca.integrator("adjoint_fit", "cvodes", {"t": tau, "x": ys, "ode": ode}, float(times[0]),
+                                      list(times[1:]), {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 100000,
+                                                        "linear_multistep_method": "adams",
+                                                        "nonlinear_solver_iteration": "functional"})
+            out = np.concatenate([y[:, None], np.asarray(integrate(x0=y)["xf"])], axis=1)
+        else:
+            control = control_interpolant(s, U[:, sl], tau_f)
+            eta_seg = np.ascontiguousarray(eta[:, sl].T)
+
+            def rhs(t, y, control=control, edges=cells[1:-1], eta_seg=eta_seg):
+                dy = np.asarray(adjoint_rhs(y, control(t))).ravel()
+                dy[42:] -= eta_seg[np.searchsorted(edges, t)]
+                return dy
+
+            out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=times).y
         y = out[:, -1]
         states.append(out[:6])
         phis.append(out[6:42].T.reshape(-1, 6, 6))
