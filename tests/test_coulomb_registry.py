@@ -77,8 +77,8 @@ HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
     ("expansion", "time_calibrated"): "partly singular short arcs: knotting leaves 0.106 at 40 nodes (0.049 at 100)",
     ("contraction", "power"): "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
-    ("non_natural", "family_time_75m"): "0.116: the H level steps across the floor contact and the switches next to it "
-                                        "on 8-node approach segments (60 nodes; 0.102 at 75)",
+    ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): approach segments on their duration bound "
+                                        "(segment_ratio; free knots collapse) make H piecewise level",
 }
 
 

@@ -183,6 +183,17 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     also its cold-start chain (the natural family's first member starts cold
     too). Problems: ``time`` (25 m) and ``family_time_<L>m``.
 
+    Their Hamiltonian certificate (tables/coulomb/coulomb_certificates) is
+    met at 25 and 35 m and missed further out (paper profile: 0.06-0.22).
+    The cause is the held segments: a knotted min-time solve is stationary
+    in each segment duration, so each segment's mean H is -1 only while its
+    duration is free, and the approach segments here sit on their
+    ``segment_ratio`` bound (they shrink as far as it lets them, as free
+    knots collapse), which makes H piecewise level. It is not resolution:
+    the 105 m member re-solved on the same knots at 100 and 150 nodes gives
+    0.13, and knots held at fixed fractions of t_f give 0.19-0.55 with
+    re-propagation errors of 1e-4 and more.
+
     The other three costs are not drawn: warm started from the 30-node
     solution, min power drifts to t_f ≈ 1.56 orbits and min fuel to 12.9
     orbits, both with re-propagation errors > 1 (no finite optimum, as for
