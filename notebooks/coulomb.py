@@ -145,6 +145,12 @@ ax.legend()
 # the maneuver: the optimum sits on whatever separation bound is imposed
 # (the paper prints none). A coarse grid stops at an interior stationary
 # point, the kind of solution the paper reports (0.4419 orbits).
+# Where the path rides the bound, the costate carries the bound's
+# multiplier (λ' = -∂H/∂x - η, η from IPOPT's bound multipliers), so the
+# Hamiltonian certificate still applies there. On these 40-node grids it
+# misses 0.05, as does the re-propagation 1e-4: the L¹ controls are
+# bang-off-bang and ring between the nodes. The paper profile's 75-node
+# solve on the 500 m bound meets it (0.020; without the bound's term 1.49).
 
 # %%
 coarse = reconfigure(a, b, cost="fuel", nodes=30, guess=fast)
@@ -155,8 +161,11 @@ fig, ax = new_figure()
 ax.plot(coarse.t * cfg["omega"] / (2 * np.pi), coarse.separation, label="30 nodes (interior)")
 for bound in (35.0, 50.0):
     fuel = reconfigure(a, b, cost="fuel", nodes=40, guess=start, max_separation=bound)
+    on_bound = int(np.count_nonzero(fuel.problem["state_multipliers"][2]))
     print(f"40 nodes, L <= {bound:.0f} m: t_f = {fuel.final_time_orbits:.4f} orbits, "
-          f"max L = {fuel.separation.max():.1f} m, J = {fuel.objective:.4f}")
+          f"max L = {fuel.separation.max():.1f} m, J = {fuel.objective:.4f}; "
+          f"{on_bound} nodes on the bound, max |H| = {fuel.hamiltonian_spread:.3f}, "
+          f"propagation error {fuel.propagation_error:.1e}")
     ax.plot(fuel.t * cfg["omega"] / (2 * np.pi), fuel.separation, label=f"40 nodes, L ≤ {bound:.0f} m")
 ax.set(xlabel="time (orbits)", ylabel="separation (m)")
 ax.legend()
