@@ -656,7 +656,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     # only where the state is on its bound: elsewhere μ is IPOPT's barrier residue (≈ barrier / slack)
     on_bound = np.minimum(Xv - lbX, ubX - Xv) <= 1e-6 * (1 + np.maximum(np.abs(lbX), np.abs(ubX)))
     mu[~on_bound] = 0.0
-    seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f)])
+    seg_durations = np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f
+    seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, seg_durations)])
     eta = mu / (seg_half * w)[None, :]
     X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
@@ -674,7 +675,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,
-                 "lam_raw": lam, "state_multipliers": eta, "adjoint_rhs": adjoint_rhs, "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
+                 "lam_raw": lam, "state_multipliers": eta, "adjoint_rhs": adjoint_rhs,
+                 "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
                  "control_box": box, "pontryagin_control": u_min,
                  "reconfigure_kwargs": dict(
                      coulomb_limit=coulomb_limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
