@@ -184,7 +184,8 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     too). Problems: ``time`` (25 m) and ``family_time_<L>m``.
 
     Their Hamiltonian certificate (tables/coulomb/coulomb_certificates) is
-    met at 25 and 35 m and missed further out (paper profile: 0.06-0.22).
+    met at 25 and 35 m in the paper profile and missed from 45 m on
+    (0.06-0.22); in the default profile the 75 m member misses (0.12).
     The cause is the held segments: a knotted min-time solve is stationary
     in each segment duration, so each segment's mean H is -1 only while its
     duration is free, and the approach segments here sit on their
