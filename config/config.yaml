@@ -409,3 +409,7 @@ coulomb:
     # Omega t_f of min acceleration (dimensionless): 2 pi x 0.5440 orbits, Table 4 (an INPUT:
     # the along-track min-acceleration problem is ill-posed with a free final time)
     acceleration_final_time_tau: 3.41805
+    # Fig. 6's other three costs with psi_f = +pi/2 have no finite optimum with a free final time;
+    # they are solved with t_f FIXED at the natural maneuver's printed value of the same cost
+    # (orbits, Table 4), an ASSUMPTION: the paper prints no non-natural final time
+    non_natural_fixed_final_time_orbits: {acceleration: 0.544, fuel: 0.4419, power: 0.397}

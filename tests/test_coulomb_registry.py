@@ -79,6 +79,8 @@ HAMILTONIAN_EXCEPTIONS = {
     ("contraction", "power"): "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
     ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): approach segments on their duration bound "
                                         "(segment_ratio; free knots collapse) make H piecewise level",
+    ("non_natural", "power"): "fixed t_f, H constant to 0.072 about its mean (-1.16; 0.074 at 75 nodes): the path rides "
+                              "the 2.5 m floor on held approach segments",
 }
 
 
@@ -96,11 +98,12 @@ def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_bui
         assert rows["propagation_error"].to_numpy() == pytest.approx(summary["propagation_error"].to_numpy(), rel=1e-5)
     assert set(table["ipopt_status"]) <= {"Solve_Succeeded", "Solved_To_Acceptable_Level"}
     propagation_misses = {(r.study, r.problem): r.propagation_error for r in table.itertuples() if not r.propagation_within}
-    hamiltonian_misses = {(r.study, r.problem): r.hamiltonian_spread for r in table.itertuples() if not r.hamiltonian_within}
+    hamiltonian_misses = {(r.study, r.problem): r.hamiltonian_check for r in table.itertuples() if not r.hamiltonian_within}
     assert set(propagation_misses) == set(PROPAGATION_EXCEPTIONS), propagation_misses
     assert set(hamiltonian_misses) == set(HAMILTONIAN_EXCEPTIONS), hamiltonian_misses
     assert all((table["propagation_error"] < 1e-4) == table["propagation_within"])
-    assert all((table["hamiltonian_spread"] <= 0.05) == table["hamiltonian_within"])
+    check = table["hamiltonian_constancy"].where(table["final_time_fixed"], table["hamiltonian_spread"])
+    assert all((check <= 0.05) == table["hamiltonian_within"])
 
 
 def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default_build, config):
@@ -108,7 +111,8 @@ def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default
     approach, longer than the natural one, and passing the other craft at the separation floor."""
     sizes = run_sizes(config, "coulomb")
     results = default_build / "results" / "coulomb"
-    non_natural = pd.read_csv(results / "non_natural_summary.csv").set_index("final_separation_m")
+    summary = pd.read_csv(results / "non_natural_summary.csv")
+    non_natural = summary.query("cost == 'time'").set_index("final_separation_m")
     natural = pd.read_csv(results / "family_summary.csv").query("cost == 'time'").set_index("final_separation_m")
     seps = [float(v) for v in sizes["family_separations"]]
     assert sorted(non_natural.index) == pytest.approx(seps)
@@ -117,4 +121,19 @@ def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default
         assert non_natural.loc[sep, "final_time_orbits"] > natural.loc[sep, "final_time_orbits"]
     study = store.read_study(results / "non_natural.npz")
     floor = 0.1 * config["coulomb"]["along_track"]["separation"]  # reconfigure's default min_separation
-    assert all(arrays["separation_m"].min() == pytest.approx(floor, rel=1e-6) for arrays in study.values())
+    assert all(study[name]["separation_m"].min() == pytest.approx(floor, rel=1e-6)
+               for name in summary.query("cost == 'time'")["problem"])
+
+
+def test_coulomb_non_natural_other_costs_at_their_fixed_final_times(default_build, config):
+    """Fig. 6's min acceleration, fuel and power (ψ_f = +π/2): solved at the configured fixed t_f, knotted at the
+    close approach; H constant about a non-zero mean (H = -∂J*/∂t_f)."""
+    fixed = config["coulomb"]["along_track"]["non_natural_fixed_final_time_orbits"]
+    rows = pd.read_csv(default_build / "results" / "coulomb" / "non_natural_summary.csv").set_index("problem")
+    for cost, orbits in fixed.items():
+        row = rows.loc[cost]
+        assert row["cost"] == cost and bool(row["final_time_fixed"])
+        assert row["final_time_orbits"] == pytest.approx(orbits, rel=1e-9)
+        assert row["segments"] >= 5 and row["propagation_error"] < 1e-4
+        assert abs(row["hamiltonian_mean"]) > 0.3 and row["hamiltonian_constancy"] < 0.1
+    assert not rows.loc["time", "final_time_fixed"]

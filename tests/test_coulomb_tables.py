@@ -9,13 +9,15 @@ from repro.coulomb.tables import certificate_limits, certificates_table
 from repro.published import load_registry
 
 
-def _summary(spreads, errors):
+def _summary(spreads, errors, fixed=None, constancy=None):
     n = len(spreads)
     return pd.DataFrame({
         "problem": [f"p{i}" for i in range(n)], "cost": ["time"] * n, "status": ["Solve_Succeeded"] * n,
         "iterations": [10] * n, "solve_time_s": [1.0] * n, "nodes": [40] * n, "segments": [1] * n,
-        "final_time_orbits": [0.5] * n, "final_separation_m": [25.0] * n, "hamiltonian_theory": [-1.0] * n,
-        "hamiltonian_mean": [-1.0] * n, "hamiltonian_spread": spreads, "propagation_error": errors,
+        "final_time_orbits": [0.5] * n, "final_separation_m": [25.0] * n,
+        "final_time_fixed": fixed or [False] * n, "hamiltonian_theory": [-1.0] * n,
+        "hamiltonian_mean": [-1.0] * n, "hamiltonian_spread": spreads, "hamiltonian_constancy": constancy or spreads,
+        "propagation_error": errors,
     })
 
 
@@ -38,6 +40,14 @@ def test_coulomb_certificates_table_flags_each_limit():
     assert list(table["hamiltonian_within"]) == [False, True, False, True]
     assert list(table["propagation_within"]) == [True, True, True, False]
     assert "0.05" in title and "0.0001" in title
+
+
+def test_coulomb_certificates_table_holds_a_fixed_final_time_to_constancy():
+    """With t_f fixed, H is constant but not -1 / 0: the check is the spread about the mean."""
+    summary = _summary([0.5, 0.5, 0.01], [1e-6] * 3, fixed=[True, True, False], constancy=[0.01, 0.07, 0.5])
+    table, _ = certificates_table({"non_natural": summary}, 0.05, 1e-4)
+    assert list(table["hamiltonian_check"]) == [0.01, 0.07, 0.01]
+    assert list(table["hamiltonian_within"]) == [True, False, True]
 
 
 @pytest.mark.parametrize("summaries, tol, bound, match", [

@@ -79,9 +79,10 @@ def coulomb_fig05_along_track(study, summary, cfg):
 
 
 def coulomb_fig06_non_natural(study, summary, cfg):
-    """Fig. 6 (min time only): radial -> along-track at 25 m, ψ_f = +π/2 (non-natural)."""
-    return _maneuver(study, summary, cfg, "Fig. 6 -- radial → along-track at 25 m, non-natural ψ_f = +π/2 (min time only)",
-                     ["time"])
+    """Fig. 6: radial -> along-track at 25 m, ψ_f = +π/2 (non-natural); min time free, the other costs at a fixed t_f."""
+    return _maneuver(study, summary, cfg, "Fig. 6 -- radial → along-track at 25 m, non-natural ψ_f = +π/2 "
+                     "(min time free; acceleration, fuel, power at fixed t_f)",
+                     [name for name in ("time", "acceleration", "fuel", "power") if name in study])
 
 
 def _non_natural_family(study, summary):

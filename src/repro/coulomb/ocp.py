@@ -119,6 +119,8 @@ class Reconfiguration:
     segment_nodes: tuple = ()
     #: interior segment boundaries as fractions of the final time (where the NLP put them)
     knots: tuple = ()
+    #: the final time was given (``final_time``): then H is constant but not -1 / 0 (H = -∂J*/∂t_f)
+    final_time_fixed: bool = False
 
     def __post_init__(self):
         if not self.segment_nodes:
@@ -147,6 +149,12 @@ class Reconfiguration:
     def hamiltonian_spread(self) -> float:
         """max |H - H_theory| over the nodes (dimensionless)."""
         return float(np.max(np.abs(self.hamiltonian - HAMILTONIAN_THEORY[self.cost])))
+
+    @property
+    def hamiltonian_constancy(self) -> float:
+        """max |H - mean H| over the nodes (dimensionless): Pontryagin's H is constant along any extremal
+        of this autonomous problem; with a free final time it is also -1 / 0 (:attr:`hamiltonian_spread`)."""
+        return float(np.max(np.abs(self.hamiltonian - self.hamiltonian_mean)))
 
 
 def _endpoint(name, spec, length_ref):
@@ -684,5 +692,5 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
                      power_constant=power_constant, max_separation=max_separation, min_separation=min_separation,
                      hessian=hessian, tol=tol,
                      acceptable_tol=acceptable_tol, max_iter=max_iter)},
-        x_nd=Xv, u_nd=Uv, tau_f=tau_f, segment_nodes=tuple(seg_n), knots=knots_out,
+        x_nd=Xv, u_nd=Uv, tau_f=tau_f, segment_nodes=tuple(seg_n), knots=knots_out, final_time_fixed=not free_time,
     )

@@ -141,8 +141,10 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "rms_coulomb_force_N": rms(r.coulomb_force), "rms_ep_force_N": rms(np.hypot(r.ep_force_psi, r.ep_force_theta)),
         "rms_cp_power_W": rms(p_cp), "rms_ep_power_W": rms(p_ep),
         "max_coulomb_force_N": float(np.max(np.abs(r.coulomb_force))),
+        "final_time_fixed": r.final_time_fixed,
         "hamiltonian_theory": theory,
         "hamiltonian_mean": r.hamiltonian_mean,
+        "hamiltonian_constancy": r.hamiltonian_constancy,
         "hamiltonian_spread": float(np.max(np.abs(r.hamiltonian - theory))),
         # the node value farthest from the theory: the scorecard's constancy check (within 0.05)
         "hamiltonian_extreme": float(r.hamiltonian[np.argmax(np.abs(r.hamiltonian - theory))]),
@@ -195,18 +197,22 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     0.13, and knots held at fixed fractions of t_f give 0.19-0.55 with
     re-propagation errors of 1e-4 and more.
 
-    The other three costs are not drawn: warm started from the 30-node
-    solution, min power drifts to t_f ≈ 1.56 orbits and min fuel to 12.9
-    orbits, both with re-propagation errors > 1 (no finite optimum, as for
-    the natural fuel family; warm started from the knotted 60-node min time
-    and knotted at its approach, they drift likewise, to 1.8 and 2.2 orbits
-    with errors of 9 and 31, and with the segments held within a factor 2
-    they stop on that bound); min acceleration converges at the natural
-    problem's fixed t_f (0.544 orbits, error 2e-5), but the paper prints no
-    non-natural final time to fix it to. (Fig. 7: a natural min-fuel family
-    warm started from min time drifts to t_f ≈ 1.5 orbits with
-    re-propagation errors 0.07-2.8: the L¹ cost has no finite optimum
-    there.)
+    The other three costs (problems ``acceleration``, ``fuel``, ``power``)
+    have no finite optimum with a free final time: warm started from the
+    30-node solution, min power drifts to t_f ≈ 1.56 orbits and min fuel to
+    12.9 orbits, both with re-propagation errors > 1; knotted at the
+    approach they drift likewise (1.8 and 2.2 orbits, errors 9 and 31).
+    They are solved with t_f fixed at the natural maneuver's printed value
+    of the same cost (config ``along_track.non_natural_fixed_final_time_orbits``,
+    an assumption: the paper prints none for this case), warm started from
+    and knotted at the min time's approach. They converge and re-propagate
+    within 1e-5 (min acceleration passes at 19.5 m, min fuel at 10.2 m, min
+    power rides the floor). With t_f fixed, H = -∂J*/∂t_f is constant but
+    not 0 (-0.53, -0.69, -1.17); its constancy about the mean is the
+    certificate (``Reconfiguration.hamiltonian_constancy``). (Fig. 7: a
+    natural min-fuel family warm started from min time drifts to
+    t_f ≈ 1.5 orbits with re-propagation errors 0.07-2.8: the L¹ cost has no
+    finite optimum there.)
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
@@ -220,6 +226,12 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     # from a cold start, as the natural family's first member: the chain's solves count
     out = {"time": dataclasses.replace(r, solve_time=r.solve_time + sum(p.solve_time for p in chain),
                                        iterations=r.iterations + sum(p.iterations for p in chain))}
+    # Fig. 6's other costs: t_f fixed (config, an assumption), warm started from and knotted at the min time's approach
+    knots = approach_knots(r)
+    for cost, orbits in at["non_natural_fixed_final_time_orbits"].items():
+        out[cost] = reconfigure(a, b, cost, nodes, final_time=orbits * 2 * math.pi / cfg["omega"], guess=r,
+                                knots=knots or None, segment_ratio=2.0 if knots else None,
+                                name=f"along-track (non-natural) min {cost}, fixed t_f", **c)
     prev, prev_sep = r, float(at["separation"])
     for target in sorted(float(v) for v in separations if v > at["separation"]):
         while prev_sep < target:

@@ -57,8 +57,8 @@ def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
 #: Every Coulomb solve study of the workflow (each writes results/coulomb/<study>_summary.csv).
 CERTIFICATE_STUDIES = ("expansion", "contraction", "along_track", "non_natural", "family")
 _CERTIFICATE_COLUMNS = ("problem", "cost", "status", "iterations", "solve_time_s", "nodes", "segments",
-                        "final_time_orbits", "final_separation_m", "hamiltonian_theory", "hamiltonian_mean",
-                        "hamiltonian_spread", "propagation_error")
+                        "final_time_orbits", "final_separation_m", "final_time_fixed", "hamiltonian_theory",
+                        "hamiltonian_mean", "hamiltonian_spread", "hamiltonian_constancy", "propagation_error")
 
 
 def certificate_limits(registry: pd.DataFrame):
@@ -99,8 +99,11 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
     Returns
     -------
     table : pandas.DataFrame
-        One row per solve, study by study, with ``hamiltonian_within`` and
-        ``propagation_within`` flags.
+        One row per solve, study by study. ``hamiltonian_check`` is the
+        spread about the theory (-1 / 0) with a free final time, and the
+        spread about the mean H with a fixed one (H = -∂J*/∂t_f there: constant,
+        not -1 / 0); ``hamiltonian_within`` and ``propagation_within`` flag
+        the limits.
     title : str
     """
     for name, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
@@ -121,10 +124,13 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
     if not parts:
         raise ValueError("summaries must hold at least one study")
     table = pd.concat(parts, ignore_index=True)
-    table["hamiltonian_within"] = table["hamiltonian_spread"] <= hamiltonian_tol
+    fixed = table["final_time_fixed"].astype(bool)
+    table["hamiltonian_check"] = table["hamiltonian_constancy"].where(fixed, table["hamiltonian_spread"])
+    table["hamiltonian_within"] = table["hamiltonian_check"] <= hamiltonian_tol
     table["propagation_within"] = table["propagation_error"] < propagation_bound
-    title = (f"Optimality certificates of every Coulomb solve (issue 5 item 5): hamiltonian_spread = "
-             f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate), within {hamiltonian_tol:g}; "
+    title = (f"Optimality certificates of every Coulomb solve (issue 5 item 5): hamiltonian_check = "
+             f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; H_theory = -1 / 0 with a "
+             f"free final time, the mean H with a fixed one), within {hamiltonian_tol:g}; "
              f"propagation_error = DOP853 re-propagation final-state error / L_ref, below {propagation_bound:g}; "
              f"the limits of the registry's Tables 2-4 certificate rows, applied to the Figs. 6-8 solves too")
     return table, title
