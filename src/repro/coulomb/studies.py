@@ -156,7 +156,10 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
 
 
 def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
-    """Figs. 6 and 8: radial -> along-track with ψ_f = +π/2 (non-natural), minimum time only.
+    """Figs. 6 and 8: radial -> along-track with ψ_f = +π/2 (non-natural).
+
+    Minimum time with a free final time (Figs. 6 and 8); Fig. 6's other three
+    costs with a fixed one (below).
 
     The non-natural path runs against the formation's rotation: the craft
     falls toward the other and swings past it (the paper: "collisions may
