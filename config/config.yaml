@@ -410,6 +410,7 @@ coulomb:
     # the along-track min-acceleration problem is ill-posed with a free final time)
     acceleration_final_time_tau: 3.41805
     # Fig. 6's other three costs with psi_f = +pi/2 have no finite optimum with a free final time;
-    # they are solved with t_f FIXED at the natural maneuver's printed value of the same cost
-    # (orbits, Table 4), an ASSUMPTION: the paper prints no non-natural final time
-    non_natural_fixed_final_time_orbits: {acceleration: 0.544, fuel: 0.4419, power: 0.397}
+    # they are solved with Omega t_f FIXED (dimensionless) at the natural maneuver's printed value of
+    # the same cost (Table 4: 2 pi x 0.5440, 0.4419, 0.3970 orbits), an ASSUMPTION: the paper prints
+    # no non-natural final time
+    non_natural_fixed_final_time_tau: {acceleration: 3.41805, fuel: 2.7765396, power: 2.4944246}

@@ -630,17 +630,17 @@ properties:
       along_track:
         type: object
         additionalProperties: false
-        required: [separation, natural_psi, non_natural_psi, acceleration_final_time_tau, non_natural_fixed_final_time_orbits]
+        required: [separation, natural_psi, non_natural_psi, acceleration_final_time_tau, non_natural_fixed_final_time_tau]
         properties:
           separation: {$ref: "#/$defs/positive", description: Separation at both ends (m).}
           natural_psi: {type: number, description: Final in-plane angle, natural (rad).}
           non_natural_psi: {type: number, description: Final in-plane angle, non-natural (rad).}
           acceleration_final_time_tau: {$ref: "#/$defs/positive", description: Fixed Omega t_f of min acceleration (dimensionless).}
-          non_natural_fixed_final_time_orbits:
+          non_natural_fixed_final_time_tau:
             type: object
             additionalProperties: false
             required: [acceleration, fuel, power]
-            description: Fixed t_f (orbits) of Fig. 6's non-natural min acceleration, fuel and power (an assumption).
+            description: Fixed Omega t_f (dimensionless) of Fig. 6's non-natural min acceleration, fuel and power (an assumption).
             properties:
               acceleration: {$ref: "#/$defs/positive"}
               fuel: {$ref: "#/$defs/positive"}

@@ -59,6 +59,8 @@ def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bou
         assert r.propagation_error == np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
     with pytest.raises(ValueError, match="integrator"):
         adjoint_costate(*args, integrator="rk4")
+    with pytest.raises(ValueError, match="state_multipliers"):
+        adjoint_costate(*args[:-1], state_multipliers=args[-1].T)
 
 
 def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():

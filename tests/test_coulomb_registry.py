@@ -10,6 +10,8 @@ xfails.
 
 from __future__ import annotations
 
+import math
+
 import pandas as pd
 import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
@@ -128,12 +130,12 @@ def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default
 def test_coulomb_non_natural_other_costs_at_their_fixed_final_times(default_build, config):
     """Fig. 6's min acceleration, fuel and power (ψ_f = +π/2): solved at the configured fixed t_f, knotted at the
     close approach; H constant about a non-zero mean (H = -∂J*/∂t_f)."""
-    fixed = config["coulomb"]["along_track"]["non_natural_fixed_final_time_orbits"]
+    fixed = config["coulomb"]["along_track"]["non_natural_fixed_final_time_tau"]
     rows = pd.read_csv(default_build / "results" / "coulomb" / "non_natural_summary.csv").set_index("problem")
-    for cost, orbits in fixed.items():
+    for cost, tau_f in fixed.items():
         row = rows.loc[cost]
         assert row["cost"] == cost and bool(row["final_time_fixed"])
-        assert row["final_time_orbits"] == pytest.approx(orbits, rel=1e-9)
+        assert row["final_time_orbits"] == pytest.approx(tau_f / (2 * math.pi), rel=1e-9)
         assert row["segments"] >= 5 and row["propagation_error"] < 1e-4
         assert abs(row["hamiltonian_mean"]) > 0.3 and row["hamiltonian_constancy"] < 0.1
     assert not rows.loc["time", "final_time_fixed"]

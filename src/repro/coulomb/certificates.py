@@ -127,6 +127,8 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
         raise ValueError(f"integrator must be 'cvodes' or 'dop853', got {integrator!r}")
     w = lgl.segment_mesh(*mesh)[1]
     eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
+    if eta.shape != X.shape:
+        raise ValueError(f"state_multipliers must have the states' shape {X.shape}, got {eta.shape}")
     y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
     tau, ys = ca.SX.sym("tau"), ca.SX.sym("y", 48)
     states, phis, parts = [], [], []

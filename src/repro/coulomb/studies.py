@@ -206,7 +206,7 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     12.9 orbits, both with re-propagation errors > 1; knotted at the
     approach they drift likewise (1.8 and 2.2 orbits, errors 9 and 31).
     They are solved with t_f fixed at the natural maneuver's printed value
-    of the same cost (config ``along_track.non_natural_fixed_final_time_orbits``,
+    of the same cost (config ``along_track.non_natural_fixed_final_time_tau``, Ω t_f,
     an assumption: the paper prints none for this case), warm started from
     and knotted at the min time's approach. They converge and re-propagate
     within 1e-5 (min acceleration passes at 19.5 m, min fuel at 10.2 m, min
@@ -231,8 +231,8 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
                                        iterations=r.iterations + sum(p.iterations for p in chain))}
     # Fig. 6's other costs: t_f fixed (config, an assumption), warm started from and knotted at the min time's approach
     knots = approach_knots(r)
-    for cost, orbits in at["non_natural_fixed_final_time_orbits"].items():
-        out[cost] = reconfigure(a, b, cost, nodes, final_time=orbits * 2 * math.pi / cfg["omega"], guess=r,
+    for cost, tau_f in at["non_natural_fixed_final_time_tau"].items():
+        out[cost] = reconfigure(a, b, cost, nodes, final_time=tau_f / cfg["omega"], guess=r,
                                 knots=knots or None, segment_ratio=2.0 if knots else None,
                                 name=f"along-track (non-natural) min {cost}, fixed t_f", **c)
     prev, prev_sep = r, float(at["separation"])
