@@ -383,7 +383,7 @@ coulomb:
   # CALIBRATED Coulomb power constant C_p = 4 pi k_c J_e0 e/(k T_e) (W N^-1 m^-2) of the
   # high-voltage limit of Eqs. 28-31 (the GEO plasma values of King et al. 2002 are not
   # printed): fitted once to Table 3's minimum-time RMS CP power (3.0155 W); see repro.coulomb.power
-  power_constant: 209.36              # W N^-1 m^-2 (100-node contraction min-time solve, time-RMS)
+  power_constant: 208.32              # W N^-1 m^-2 (100-node knotted contraction min-time solve, time-RMS)
   ipopt_tol: 1.0e-08          # IPOPT convergence tolerance (dimensionless)
   # IPOPT's "acceptable" level (dimensionless; its default is 1e-6). Minimum-time solves with
   # bang-bang controls stall there: the dual infeasibility sits at ~2e-6 while t_f creeps by

@@ -81,9 +81,13 @@ print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
 # ## Knotting at the switches
 # One polynomial cannot jump between two nodes, so near a switch the
 # Hamiltonian misses −1 by more than 0.05. `refine_at_switches` re-solves
-# with one LGL segment per arc. The knots start at the switching times of
-# the minimum principle and stay free, so IPOPT moves them onto the jumps.
-# The knotted solution is kept only if its cost is no higher.
+# with one LGL segment per arc. The knots start at the switching times (of
+# the minimum principle, and of the NLP control: they differ on a singular
+# arc) and IPOPT moves them onto the jumps, with each segment held within a
+# factor 2 of its guess: free knots fall into the knotted NLP's own local
+# minima (a knot stuck off its switch, or segments collapsed to nothing).
+# The lowest cost is kept, and only if it is no higher than the one
+# polynomial's.
 
 # %%
 knotted = refine_at_switches(r)

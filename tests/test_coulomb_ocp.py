@@ -217,7 +217,7 @@ def test_coulomb_reconfigure_bad_knots(knots, error):
 
 
 def test_coulomb_knotting_at_the_switches_makes_the_hamiltonian_constant():
-    """Table 2 min power, 40 nodes: one polynomial misses H = 0 by 0.23 across the switches; knotted, 0.014."""
+    """Table 2 min power, 40 nodes: one polynomial misses H = 0 by 0.23 across the switches; knotted, 0.004."""
     b = {"separation": 35.0}
     fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=42.08e-6)
     single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=42.08e-6, guess=fast)
@@ -232,13 +232,58 @@ def test_coulomb_knotting_at_the_switches_makes_the_hamiltonian_constant():
 
 
 def test_coulomb_knotting_keeps_the_single_polynomial_where_it_costs_more():
-    """Table 3 min power, 40 nodes: the knotted re-solve lands in a worse local minimum, so it is not taken."""
+    """Table 3 min power, 40 nodes: the knotted re-solves land in worse local minima, so neither is taken."""
     b = {"separation": 15.0}
     fast = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=30.9027e-6)
     single = reconfigure(A, b, cost="power", nodes=40, coulomb_limit=30.9027e-6, guess=fast)
     assert refine_at_switches(single) is single
     with pytest.raises(ValueError, match="level_tol"):
         switching_knots(single, level_tol=0.0)
+
+
+def test_coulomb_switching_knots_of_a_singular_arc():
+    """Table 3 min power has a singular arc (the Coulomb force between its bounds from ~0.55 t_f to
+    ~0.93 t_f): the minimum principle's verdict chatters there, the NLP control's does not."""
+    fast = reconfigure(A, B, cost="time", nodes=40, coulomb_limit=30.9027e-6)
+    single = reconfigure(A, B, cost="power", nodes=40, coulomb_limit=30.9027e-6, guess=fast)
+    chattering = switching_knots(single)
+    arcs = switching_knots(single, verdict="solution")
+    assert len(chattering) >= 4 and len(arcs) == 2
+    assert 0.45 < arcs[0] < 0.6 and 0.9 < arcs[1] < 0.95
+    with pytest.raises(ValueError, match="verdict"):
+        switching_knots(single, verdict="costate")
+
+
+def test_coulomb_knotting_holds_the_segments_near_their_guess():
+    """Table 2 min time, 40 nodes: free knots from the minimum principle's switching times stop with a
+    knot off its switch (H off -1 by 0.11); held within a factor 2 of their guess they reach the
+    switches, at a lower cost, with H -1 to 0.01."""
+    b = {"separation": 35.0}
+    single = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=42.08e-6)
+    settings = single.problem["reconfigure_kwargs"]
+    free = reconfigure(A, b, "time", 40, knots=switching_knots(single), guess=single, **settings)
+    held = refine_at_switches(single)
+    assert len(held.segment_nodes) == 4 and held.objective < free.objective < single.objective
+    assert held.hamiltonian_spread < 0.01 < 0.05 < free.hamiltonian_spread
+    assert held.final_time_orbits == pytest.approx(0.7437, rel=0.01) and held.propagation_error < 1e-6
+    durations = np.diff([0.0, *held.knots, 1.0]) * held.tau_f
+    guessed = np.diff([0.0, *switching_knots(single), 1.0]) * single.tau_f
+    assert np.all(durations <= 2 * guessed * (1 + 1e-7)) and np.all(durations >= guessed / 2 * (1 - 1e-7))
+    with pytest.raises(ValueError, match="segment_ratio"):
+        refine_at_switches(single, segment_ratio=1.0)
+
+
+def test_coulomb_power_constant_reproduces_its_calibration(config):
+    """config coulomb.power_constant is the one fit of the power model: the 100-node contraction min time
+    (knotted, as the workflow solves it) with it gives Table 3's printed 3.0155 W RMS CP power to 1e-4."""
+    from repro.coulomb.studies import solution_metrics
+
+    cfg = config["coulomb"]
+    settings = {k: cfg[k] for k in ("mass1", "mass2", "omega", "debye_length")}
+    single = reconfigure(A, B, cost="time", nodes=100, coulomb_limit=cfg["contraction"]["coulomb_limit"],
+                         tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"], **settings)
+    metrics = solution_metrics(refine_at_switches(single), cfg["power_constant"], cfg["specific_impulse"], cfg["debye_length"])
+    assert metrics["rms_cp_power_W"] == pytest.approx(3.0155, rel=1e-4)
 
 
 def test_coulomb_segment_ratio_keeps_each_segment_near_its_guess():

@@ -27,7 +27,7 @@ pytestmark = pytest.mark.dag
 #: Understood misses; the registry note of each row explains it.
 KNOWN_DEVIATIONS = {
     "coulomb.tab2.min_time.final_time": "stated Coulomb limit (41.87 uN) is degenerate: 1.33 orbits, not 0.7437",
-    "coulomb.tab2.min_power.final_time": "min power follows min time here (0.7428 vs 0.7554 orbits)",
+    "coulomb.tab2.min_power.final_time": "min power follows min time here (0.7427 vs 0.7554 orbits)",
     "coulomb.tab2.min_power.max_accel": "the printed value is the 25 m free drift: the paper's solution brakes less than ours",
     "coulomb.tab4.min_acceleration.max_accel": "ill-posed: u_l cancels L'' exactly, max L'' -> 0",
     "coulomb.tab4.min_acceleration.rms_cp_power": "ill-posed problem: controls not unique",
@@ -39,8 +39,7 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
     "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
     "coulomb.tab2.min_time.hamiltonian_constancy": "degenerate stated limit (solved 2 nN above it)",
-    "coulomb.tab2.min_time_calibrated.hamiltonian_constancy": "partly singular short arcs: knotting leaves 0.106 at 40 nodes (0.049 at 100)",
-    "coulomb.tab3.min_power.hamiltonian_constancy": "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
+    "coulomb.tab3.min_power.hamiltonian_constancy": "one 40-node polynomial; both knotted re-solves find worse minima (0.005 at 100)",
     "coulomb.tab2.min_time.propagation_error": "degenerate stated limit: long final approach on the bound (5.5e-5 at 100 nodes)",
     "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
 }
@@ -77,11 +76,10 @@ PROPAGATION_EXCEPTIONS = {
 #: ones are also KNOWN_DEVIATIONS rows).
 HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
-    ("expansion", "time_calibrated"): "partly singular short arcs: knotting leaves 0.106 at 40 nodes (0.049 at 100)",
-    ("contraction", "power"): "one 40-node polynomial; knotting finds a worse minimum (0.005 at 100)",
+    ("contraction", "power"): "one 40-node polynomial; both knotted re-solves find worse minima (0.005 at 100)",
     ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): approach segments on their duration bound "
                                         "(segment_ratio; free knots collapse) make H piecewise level",
-    ("non_natural", "power"): "fixed t_f, H constant to 0.072 about its mean (-1.16; 0.074 at 75 nodes): the path rides "
+    ("non_natural", "power"): "fixed t_f, H constant to 0.071 about its mean (-1.15; 0.074 at 75 nodes): the path rides "
                               "the 2.5 m floor on held approach segments",
 }
 

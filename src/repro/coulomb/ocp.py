@@ -40,13 +40,14 @@ Bounds (documented choices that reproduce the paper, §V):
   needs the calibrated limit.
 
 Knotting (:func:`refine_at_switches`): a solution can be re-solved on
-several LGL segments with free knot times placed at its switching times
+several LGL segments with knot times placed at its switching times
 (Ross & Fahroo 2004), so a bang-bang control's jumps need not fall between
-nodes; the workflow does so for the radial minimum-time and minimum-power
-solves and keeps the result where it lowers the cost. The non-natural
-maneuvers are knotted at their close approach instead
-(:func:`approach_knots`), where ψ swings too fast for one polynomial, with
-the segment durations held near their guess (``segment_ratio``).
+nodes; the NLP moves the knots, free or with each segment's duration held
+near its guess (``segment_ratio``: free knots can collapse segments or stop
+off a switch). The workflow does so for the radial minimum-time and
+minimum-power solves and keeps the result where it lowers the cost. The
+non-natural maneuvers are knotted at their close approach instead
+(:func:`approach_knots`), where ψ swings too fast for one polynomial.
 
 Solver records: ``status`` (IPOPT return status), ``iterations``,
 ``solve_time`` (IPOPT wall time, s); ``raise_on_failure=True`` (used by
@@ -217,6 +218,12 @@ def _check_knots(knots):
     return values
 
 
+def _check_segment_ratio(segment_ratio):
+    if segment_ratio is not None and (isinstance(segment_ratio, bool) or not isinstance(segment_ratio, (int, float))
+                                      or not 1 < segment_ratio < math.inf):
+        raise ValueError(f"segment_ratio must be a finite number > 1 or None, got {segment_ratio!r}")
+
+
 def _separation_bound(label, value, default, length_ref, accept, requirement):
     """A separation bound (m, or None for ``default`` initial separations) as l = L / L_ref, checked."""
     if value is None:
@@ -243,13 +250,18 @@ def segment_node_counts(nodes, knots, min_nodes=MIN_SEGMENT_NODES):
     return tuple(int(c) + min_nodes for c in counts)
 
 
-def switching_knots(result, level_tol=1e-3):
-    """Fractions of t_f where the minimum principle switches a solution's controls between bound levels.
+def switching_knots(result, level_tol=1e-3, verdict="pontryagin"):
+    """Fractions of t_f where a solution's controls switch between bound levels.
 
-    At each node the control that minimises the Hamiltonian with the fitted
-    costate (``problem["pontryagin_control"]``: the switching function's
-    verdict, which also resolves arcs too short for the polynomial control to
-    reach its level) is classed by the level it sits on: the bounds of each
+    At each node a control is classed by the level it sits on. With
+    ``verdict="pontryagin"`` the control is the one that minimises the
+    Hamiltonian with the fitted costate (``problem["pontryagin_control"]``:
+    the switching function's verdict, which also resolves arcs too short for
+    the polynomial control to reach its level). With ``verdict="solution"``
+    it is the NLP's own control: on a singular arc, where the switching
+    function is ≈ 0 and the Pontryagin verdict chatters between the bounds
+    from node to node, the NLP control lies between them for the whole arc
+    (the contraction's minimum power has one). The levels are the bounds of each
     bounded control, and 0 where it lies between them for the L¹-type costs
     (fuel, power: bang-off-bang), within ``level_tol`` of the control's range;
     otherwise "between levels". Runs of equal class are arcs; one or two
@@ -259,8 +271,10 @@ def switching_knots(result, level_tol=1e-3):
     """
     if isinstance(level_tol, bool) or not isinstance(level_tol, (int, float)) or not 0 < level_tol < 0.5:
         raise ValueError(f"level_tol must be a fraction of the control range in (0, 0.5), got {level_tol!r}")
+    if verdict not in ("pontryagin", "solution"):
+        raise ValueError(f"verdict must be 'pontryagin' or 'solution', got {verdict!r}")
     box = np.asarray(result.problem["control_box"], float)
-    U = result.problem["pontryagin_control"]
+    U = result.problem["pontryagin_control"] if verdict == "pontryagin" else np.asarray(result.u_nd)
     frac = (lgl.segment_mesh(result.segment_nodes, 2 * np.asarray(result.knots) - 1)[0] + 1) / 2
     levels = [(i, np.array([lo, hi] + ([0.0] if lo < 0 < hi and result.cost in ("fuel", "power") else [])),
                level_tol * (hi - lo))
@@ -325,32 +339,46 @@ def approach_knots(result, fraction=0.5, pieces=3):
     return tuple(float(v) for v in frac[lo] + (frac[hi] - frac[lo]) * np.arange(pieces + 1) / pieces)
 
 
-def refine_at_switches(result, name=None):
-    """Re-solve with free knots at the solution's switching times; the better of the two solutions.
+def refine_at_switches(result, name=None, segment_ratio=2.0):
+    """Re-solve with knots at the solution's switching times; the best converged solution.
 
     Pseudospectral knotting (Ross & Fahroo 2004): one global polynomial
     cannot follow a bang-bang control's jumps, and
     the nodes across a switch leave a ripple in the state and costate. With
     a segment per arc the jumps can sit on knots, which the NLP moves to the
-    switching times. One pass, warm started from ``result``, with its total
-    node count and settings. The knotted solution is returned only if IPOPT
+    switching times. The knots are placed by both verdicts of
+    :func:`switching_knots` (the minimum principle's and the NLP control's;
+    they differ on a singular arc), and each distinct set is solved once,
+    warm started from ``result`` with its total node count and settings,
+    with each segment's duration held within ``segment_ratio`` of its guess
+    (:func:`reconfigure`; None leaves the knots free). Free knots fall into
+    the knotted NLP's own local minima: on the 40-node expansion's minimum
+    time they stop with a knot off its switch (cost 4.685, H off -1 by
+    0.11), and released from a held solution they collapse segments into
+    a few 1e-4 of t_f (4.83 at 40 nodes, 4.67 after 993 iterations at 100);
+    held within a factor 2 the knots reach the switches (4.661, H within
+    0.003). The knotted solution with the lowest cost is returned if IPOPT
     converged and its cost is no higher than ``result``'s (on the radial
-    contraction's minimum power it falls into a worse local minimum, and on
-    the along-track problems it does not lower the cost); otherwise
-    ``result`` is (an optional refinement that did not converge does not fail
-    the caller: ``result`` converged). Knots need :data:`MIN_SEGMENT_NODES`
-    nodes a segment; a solution with more switches than that allows is
-    returned as it is.
+    contraction's minimum power at 40 nodes both fall into worse local
+    minima); otherwise ``result`` is (an optional refinement that did not
+    converge does not fail the caller: ``result`` converged). Knots need
+    :data:`MIN_SEGMENT_NODES` nodes a segment; a knot set with more switches
+    than that allows is skipped.
     """
-    knots = switching_knots(result)
-    if not knots or result.nodes < MIN_SEGMENT_NODES * (len(knots) + 1):
-        return result
-    knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
-                          knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)",
-                          **result.problem["reconfigure_kwargs"])
-    if knotted.success and knotted.objective <= result.objective:
-        return knotted
-    return result
+    _check_segment_ratio(segment_ratio)
+    best = result
+    knot_sets = []
+    for verdict in ("pontryagin", "solution"):
+        knots = switching_knots(result, verdict=verdict)
+        if knots and knots not in knot_sets and result.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1):
+            knot_sets.append(knots)
+    for knots in knot_sets:
+        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio}
+        knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
+                              knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)", **kwargs)
+        if knotted.success and knotted.objective <= best.objective:
+            best = knotted
+    return best
 
 
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
@@ -452,9 +480,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         raise ValueError(f"power_constant must be a positive number (W N^-1 m^-2), got {power_constant!r}")
     name = name or f"{cost} {initial} -> {final}"
     knot_guess = _check_knots(knots)
-    if segment_ratio is not None and (isinstance(segment_ratio, bool) or not isinstance(segment_ratio, (int, float))
-                                      or not 1 < segment_ratio < math.inf):
-        raise ValueError(f"segment_ratio must be a finite number > 1 or None, got {segment_ratio!r}")
+    _check_segment_ratio(segment_ratio)
     if segment_ratio is not None and not knot_guess:
         raise ValueError("segment_ratio bounds the segments that knots cut: give knots too, or segment_ratio=None")
 

@@ -60,4 +60,4 @@ def _debye(debye_length):
 #: CALIBRATED Coulomb power constant C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²) of the high-voltage
 #: limit of Eqs. 28-31, fitted once to Table 3's minimum-time RMS CP power (the GEO plasma values of
 #: King et al. 2002 are not printed). See repro.coulomb.power; the workflow reads config instead.
-POWER_CONSTANT = 209.36
+POWER_CONSTANT = 208.32

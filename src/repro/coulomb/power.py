@@ -16,8 +16,9 @@ charged craft (e V_sc ≫ k T_e, electron collection dominates,
 J_p ≈ J_e0 e V_sc / (k T_e)) the power is
 P_cp = 4π k_c (J_e0 e/(k T_e)) · |F| L² e^{L/λ} λ/(L+λ): r_sc cancels and one
 constant C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²) remains. **C_p is
-calibrated** (config ``coulomb.power_constant`` = 209.36, fitted once to
-one printed RMS power, Table 3 minimum time, 100 nodes, time RMS) and
+calibrated** (config ``coulomb.power_constant`` = 208.32, fitted once to
+one printed RMS power, Table 3 minimum time, 100 nodes knotted at its
+switching times as the workflow solves it, time RMS; a test holds the fit) and
 labelled so in the registry; all other power rows test it.
 """
 

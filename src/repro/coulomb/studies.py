@@ -15,10 +15,10 @@ Documented formulation choices (see also :mod:`repro.coulomb.ocp`):
   Coulomb bound (the text: its thrust exceeds the equilibrium value by 1 µN);
 * contraction: Coulomb limit 30.9027 µN, the text's own maximum thrust (the
   stated rule, 29.9059 µN, cannot start the contraction from equilibrium);
-* radial minimum time and power are refined once with free knots at their
-  switching times (:func:`repro.coulomb.ocp.refine_at_switches`), kept where
-  that lowers the cost; the along-track solves are not (it does not lower
-  their cost);
+* radial minimum time and power are refined once with knots at their
+  switching times (:func:`repro.coulomb.ocp.refine_at_switches`: two knot
+  sets, segments held near their guess; kept where that lowers the cost);
+  the along-track solves are not (it does not lower their cost);
 * expansion: with the stated limit (41.87 µN, the 35 m equilibrium force)
   the problem is degenerate -- it is solved by continuation in the limit and
   is slower than published; the calibrated limit 42.08 µN gives 0.74 orbits.
@@ -145,7 +145,7 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "hamiltonian_theory": theory,
         "hamiltonian_mean": r.hamiltonian_mean,
         "hamiltonian_constancy": r.hamiltonian_constancy,
-        "hamiltonian_spread": float(np.max(np.abs(r.hamiltonian - theory))),
+        "hamiltonian_spread": r.hamiltonian_spread,
         # the node value farthest from the theory: the scorecard's constancy check (within 0.05)
         "hamiltonian_extreme": float(r.hamiltonian[np.argmax(np.abs(r.hamiltonian - theory))]),
         "hamiltonian_nlp_spread": float(np.max(np.abs(r.hamiltonian_nlp - theory))),
