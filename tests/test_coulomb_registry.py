@@ -77,8 +77,8 @@ PROPAGATION_EXCEPTIONS = {
 HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
     ("contraction", "power"): "one 40-node polynomial; both knotted re-solves find worse minima (0.005 at 100)",
-    ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): approach segments on their duration bound "
-                                        "(segment_ratio; free knots collapse) make H piecewise level",
+    ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): H steps at the EP switches, on a singular "
+                                        "psi-EP arc and across the floor contact",
     ("non_natural", "power"): "fixed t_f, H constant to 0.071 about its mean (-1.15; 0.074 at 75 nodes): the path rides "
                               "the 2.5 m floor on held approach segments",
 }

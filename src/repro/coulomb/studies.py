@@ -191,12 +191,16 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     Their Hamiltonian certificate (tables/coulomb/coulomb_certificates) is
     met at 25 and 35 m in the paper profile and missed from 45 m on
     (0.06-0.22); in the default profile the 75 m member misses (0.12).
-    The cause is the held segments: a knotted min-time solve is stationary
-    in each segment duration, so each segment's mean H is -1 only while its
-    duration is free, and the approach segments here sit on their
-    ``segment_ratio`` bound (they shrink as far as it lets them, as free
-    knots collapse), which makes H piecewise level. It is not resolution:
-    the 105 m member re-solved on the same knots at 100 and 150 nodes gives
+    It is not the held segments: in most members no segment duration ends
+    on its ``segment_ratio`` bound (paper profile: 45, 65, 85, 95, 105 and
+    125 m; default: 75 m). H is level on each arc where the controls sit on
+    their bounds, as it is for any adjoint solution, and steps where the EP
+    control switches (a step is the switching function times the jump), on
+    the singular ψ-EP arc before the approach (there H with the NLP's own
+    control stays within 0.04 of -1 while the minimised H is up to 0.2 off)
+    and across the floor contact: the six-number costate fit does not make
+    the switching functions vanish there. It is not resolution either: the
+    105 m member re-solved on the same knots at 100 and 150 nodes gives
     0.13, and knots held at fixed fractions of t_f give 0.19-0.55 with
     re-propagation errors of 1e-4 and more.
 
