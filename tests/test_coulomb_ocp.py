@@ -271,6 +271,8 @@ def test_coulomb_knotting_holds_the_segments_near_their_guess():
     assert np.all(durations <= 2 * guessed * (1 + 1e-7)) and np.all(durations >= guessed / 2 * (1 - 1e-7))
     with pytest.raises(ValueError, match="segment_ratio"):
         refine_at_switches(single, segment_ratio=1.0)
+    with pytest.raises(ValueError, match="max_iter"):
+        refine_at_switches(single, max_iter=0)
 
 
 def test_coulomb_power_constant_reproduces_its_calibration(config):

@@ -339,7 +339,7 @@ def approach_knots(result, fraction=0.5, pieces=3):
     return tuple(float(v) for v in frac[lo] + (frac[hi] - frac[lo]) * np.arange(pieces + 1) / pieces)
 
 
-def refine_at_switches(result, name=None, segment_ratio=2.0):
+def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     """Re-solve with knots at the solution's switching times; the best converged solution.
 
     Pseudospectral knotting (Ross & Fahroo 2004): one global polynomial
@@ -361,11 +361,17 @@ def refine_at_switches(result, name=None, segment_ratio=2.0):
     converged and its cost is no higher than ``result``'s (on the radial
     contraction's minimum power at 40 nodes both fall into worse local
     minima); otherwise ``result`` is (an optional refinement that did not
-    converge does not fail the caller: ``result`` converged). Knots need
-    :data:`MIN_SEGMENT_NODES` nodes a segment; a knot set with more switches
-    than that allows is skipped.
+    converge does not fail the caller: ``result`` converged). A re-solve
+    gets ``max_iter`` IPOPT iterations: the kept ones take 31-81 (40 and
+    100 nodes), and one that needs more has left the warm start's basin (the
+    100-node contraction's minimum power took 127 iterations, 5.3 s, for a
+    higher cost), so a 100-node refinement stays within the issue's 5 s a
+    solve. Knots need :data:`MIN_SEGMENT_NODES` nodes a segment; a knot set
+    with more switches than that allows is skipped.
     """
     _check_segment_ratio(segment_ratio)
+    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
+        raise ValueError(f"max_iter must be a positive integer (IPOPT iterations), got {max_iter!r}")
     best = result
     knot_sets = []
     for verdict in ("pontryagin", "solution"):
@@ -373,7 +379,7 @@ def refine_at_switches(result, name=None, segment_ratio=2.0):
         if knots and knots not in knot_sets and result.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1):
             knot_sets.append(knots)
     for knots in knot_sets:
-        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio}
+        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio, "max_iter": max_iter}
         knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
                               knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)", **kwargs)
         if knotted.success and knotted.objective <= best.objective:
