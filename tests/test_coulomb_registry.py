@@ -39,7 +39,8 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
     "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
     "coulomb.tab2.min_time.hamiltonian_constancy": "degenerate stated limit (solved 2 nN above it)",
-    "coulomb.tab3.min_power.hamiltonian_constancy": "one 40-node polynomial; both knotted re-solves find worse minima (0.005 at 100)",
+    "coulomb.tab3.min_time.max_accel": "the converged (knotted) coast is deeper than the printed one",
+    "coulomb.tab3.min_power.max_accel": "the converged (knotted) coast is deeper than the printed one",
     "coulomb.tab2.min_time.propagation_error": "degenerate stated limit: long final approach on the bound (5.5e-5 at 100 nodes)",
     "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
 }
@@ -76,7 +77,6 @@ PROPAGATION_EXCEPTIONS = {
 #: ones are also KNOWN_DEVIATIONS rows).
 HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
-    ("contraction", "power"): "one 40-node polynomial; both knotted re-solves find worse minima (0.005 at 100)",
     ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): H steps at the EP switches, on a singular "
                                         "psi-EP arc and across the floor contact",
     ("non_natural", "power"): "fixed t_f, H constant to 0.071 about its mean (-1.15; 0.074 at 75 nodes): the path rides "
