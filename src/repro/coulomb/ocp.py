@@ -362,8 +362,8 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     contraction's minimum power at 40 nodes both fall into worse local
     minima); otherwise ``result`` is (an optional refinement that did not
     converge does not fail the caller: ``result`` converged). A re-solve
-    gets ``max_iter`` IPOPT iterations: the kept ones take 31-81 (40 and
-    100 nodes), and one that needs more has left the warm start's basin (the
+    gets ``max_iter`` IPOPT iterations: the kept ones take 24-81 (40-100
+    nodes), and one that needs more has left the warm start's basin (the
     100-node contraction's minimum power took 127 iterations, 5.3 s, for a
     higher cost), so a 100-node refinement stays within the issue's 5 s a
     solve. Knots need :data:`MIN_SEGMENT_NODES` nodes a segment; a knot set
