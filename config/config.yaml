@@ -45,7 +45,7 @@ profiles:
       ideal_durations: [3600.0, 7200.0, 28800.0, 57600.0]  # s, Fig. 2-13 duration sweep (1-2 h brackets the 30 ng crossing)
       ideal_intervals: [300.0, 600.0, 1200.0]         # s, Fig. 2-13 interval sweep
     coulomb:                  # issue 5; LGL node counts (count), family separations (m)
-      # 60: the knotted radial solves agree with the 100-node ones to 4-5 digits and every one but the
+      # 60: the knotted radial solves' final times agree with the 100-node ones to 1.5e-4 and every one but the
       # degenerate stated-limit expansion meets the Hamiltonian certificate (at 40 the contraction min power misses)
       radial_nodes: 60        # Tables 2-3, Figs. 3-4 (paper: 100)
       along_track_nodes: 30   # Table 4, Fig. 5 (paper: 75)
