@@ -39,8 +39,8 @@ KNOWN_DEVIATIONS = {
     "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
     "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
     "coulomb.tab2.min_time.hamiltonian_constancy": "degenerate stated limit (solved 2 nN above it)",
-    "coulomb.tab3.min_time.max_accel": "the converged (knotted) coast is deeper than the printed one",
-    "coulomb.tab3.min_power.max_accel": "the converged (knotted) coast is deeper than the printed one",
+    "coulomb.tab3.min_time.max_accel": "the resolved coast is deeper than the printed one",
+    "coulomb.tab3.min_power.max_accel": "the resolved coast is deeper than the printed one",
     "coulomb.tab2.min_time.propagation_error": "degenerate stated limit: long final approach on the bound (5.5e-5 at 100 nodes)",
     "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
 }
