@@ -92,6 +92,8 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     ({"knots": (0.5,), "segment_ratio": 1.0}, "segment_ratio"),
     ({"knots": (0.5,), "segment_ratio": math.inf}, "segment_ratio"),
     ({"segment_ratio": 2.0}, "segment_ratio"),  # no knots to bound
+    ({"max_iter": 0}, "max_iter"),
+    ({"max_iter": 10.5}, "max_iter"),
 ])
 def test_coulomb_reconfigure_bad_input(kwargs, match):
     args = {"initial": A, "final": {"separation": 35.0}, "cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}

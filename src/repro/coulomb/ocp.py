@@ -224,6 +224,11 @@ def _check_segment_ratio(segment_ratio):
         raise ValueError(f"segment_ratio must be a finite number > 1 or None, got {segment_ratio!r}")
 
 
+def _check_max_iter(max_iter):
+    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
+        raise ValueError(f"max_iter must be a positive integer (IPOPT iterations), got {max_iter!r}")
+
+
 def _separation_bound(label, value, default, length_ref, accept, requirement):
     """A separation bound (m, or None for ``default`` initial separations) as l = L / L_ref, checked."""
     if value is None:
@@ -370,8 +375,7 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     with more switches than that allows is skipped.
     """
     _check_segment_ratio(segment_ratio)
-    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
-        raise ValueError(f"max_iter must be a positive integer (IPOPT iterations), got {max_iter!r}")
+    _check_max_iter(max_iter)
     best = result
     knot_sets = []
     for verdict in ("pontryagin", "solution"):
@@ -487,6 +491,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     name = name or f"{cost} {initial} -> {final}"
     knot_guess = _check_knots(knots)
     _check_segment_ratio(segment_ratio)
+    _check_max_iter(max_iter)
     if segment_ratio is not None and not knot_guess:
         raise ValueError("segment_ratio bounds the segments that knots cut: give knots too, or segment_ratio=None")
 

@@ -215,7 +215,7 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     and knotted at the min time's approach. They converge and re-propagate
     within 1e-5 (min acceleration passes at 19.5 m, min fuel at 10.2 m, min
     power rides the floor). With t_f fixed, H = -∂J*/∂t_f is constant but
-    not 0 (-0.53, -0.69, -1.17); its constancy about the mean is the
+    not 0 (-0.53, -0.69, -1.15 to -1.17); its constancy about the mean is the
     certificate (``Reconfiguration.hamiltonian_constancy``). (Fig. 7: a
     natural min-fuel family warm started from min time drifts to
     t_f ≈ 1.5 orbits with re-propagation errors 0.07-2.8: the L¹ cost has no
