@@ -87,13 +87,16 @@ print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
 # factor 2 of its guess: free knots fall into the knotted NLP's own local
 # minima (a knot stuck off its switch, or segments collapsed to nothing).
 # The lowest cost is kept, and only if it is no higher than the one
-# polynomial's.
+# polynomial's. The NLP holds the force limit at the nodes only: between
+# them the one polynomial's interpolated force, which the re-propagation
+# flies, overshoots it near the jumps; knotted, the jumps sit on the knots.
 
 # %%
 knotted = refine_at_switches(r)
 for label, sol in (("one polynomial", r), ("knotted", knotted)):
     print(f"{label:15s} segments {sol.segment_nodes}, t_f = {sol.final_time_orbits:.4f} orbits, "
-          f"max |H + 1| = {np.max(np.abs(sol.hamiltonian + 1)):.3f}")
+          f"max |H + 1| = {np.max(np.abs(sol.hamiltonian + 1)):.3f}, "
+          f"force above its limit between nodes by {sol.control_bound_excess:.1%} of it")
 fig, ax = new_figure()
 for label, sol in (("one polynomial", r), ("knotted", knotted)):
     ax.plot(sol.t * cfg["omega"] / (2 * np.pi), sol.coulomb_force * 1e6, ".-", label=label)

@@ -8,8 +8,8 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from repro.coulomb import ReconfigurationError, reconfigure
-from repro.coulomb.certificates import adjoint_costate, propagate
+from repro.coulomb import ReconfigurationError, lgl, reconfigure
+from repro.coulomb.certificates import adjoint_costate, control_bound_excess, control_interpolant, propagate
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -56,11 +56,44 @@ def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bou
         assert np.max(np.abs(x_fit - x_ref)) < 1e-8
         assert np.allclose(lam_fit, r.costate, rtol=0, atol=1e-12 * np.max(np.abs(lam_ref)))
         _, y = propagate(mesh, r.x_nd, r.u_nd, r.tau_f, n_eval=2)
-        assert r.propagation_error == np.max(np.abs(y[:, -1] - r.x_nd[:, -1]))
+        assert r.propagation_error == pytest.approx(np.max(np.abs(y[:, -1] - r.x_nd[:, -1])), rel=1e-6, abs=1e-14)
     with pytest.raises(ValueError, match="integrator"):
         adjoint_costate(*args, integrator="rk4")
     with pytest.raises(ValueError, match="state_multipliers"):
         adjoint_costate(*args[:-1], state_multipliers=args[-1].T)
+
+
+def test_coulomb_control_bound_excess_is_the_interpolants_overshoot_between_nodes():
+    """A jump inside one segment: the Lagrange interpolant overshoots the bound between the nodes (Gibbs);
+    a control held on its bound, an unbounded one and a jump on a knot leave no excess."""
+    n = 20
+    s = lgl.lgl_nodes(n)
+    U = np.vstack([np.where(s < 0, 0.5, -0.5), np.full(n, 0.5), 10 * s])
+    box = np.array([[-0.5, 0.5], [-0.5, 0.5], [-np.inf, np.inf]])
+    control = control_interpolant(s, U, 2.0)  # τ_f = 2: τ = s + 1
+    dense = np.array([control(v + 1) for v in np.linspace(-1, 1, 4000)])
+    expected = max(np.max(dense[:, 0]) - 0.5, -0.5 - np.min(dense[:, 0])) / 0.5
+    assert expected > 0.05
+    assert control_bound_excess(((n,), ()), U, box) == pytest.approx(expected, rel=1e-6)
+    assert control_bound_excess(((n,), ()), U[1:], box[1:]) == pytest.approx(0.0, abs=1e-12)
+    knotted = np.concatenate([np.full(n, 0.5), np.full(n, -0.5)])
+    assert control_bound_excess(((n, n), (0.0,)), np.vstack([knotted] * 2), box[:2]) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_coulomb_bound_excess_between_the_nodes(contraction, on_bound):
+    """The NLP holds its bounds at the nodes only. The 40-node bang-bang contraction's interpolated Coulomb
+    force overshoots its limit by 4 % of it on one polynomial and by under 1 % knotted at the switches; the
+    40-node min fuel's bang-off-bang EP force on one polynomial, by more than half its limit, and its path
+    crosses its 28 m separation bound between two nodes on it."""
+    knotted = refine_at_switches(contraction)
+    assert 0.02 < contraction.control_bound_excess and knotted.control_bound_excess < 0.01
+    assert contraction.separation_bound_excess == 0.0 and knotted.separation_bound_excess == 0.0
+    assert on_bound.control_bound_excess > 0.5
+    mesh = (on_bound.segment_nodes, 2 * np.asarray(on_bound.knots) - 1)
+    _, y = propagate(mesh, on_bound.x_nd, on_bound.u_nd, on_bound.tau_f, n_eval=20000)
+    crossing = (y[2].max() * 25.0 - 28.0) / 28.0
+    assert 0 < crossing < 0.01
+    assert on_bound.separation_bound_excess == pytest.approx(crossing, rel=0.01)
 
 
 def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
@@ -78,7 +79,8 @@ PROPAGATION_EXCEPTIONS = {
 HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
     ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): H steps at the EP switches, on a singular "
-                                        "psi-EP arc and across the floor contact",
+                                        "psi-EP arc and across the floor contact; 0.074 converged past "
+                                        "IPOPT's acceptable stop",
     ("non_natural", "power"): "fixed t_f, H constant to 0.071 about its mean (-1.15; 0.074 at 75 nodes): the path rides "
                               "the 2.5 m floor (no segment on its duration bound)",
 }
@@ -104,6 +106,12 @@ def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_bui
     assert all((table["propagation_error"] < 1e-4) == table["propagation_within"])
     check = table["hamiltonian_constancy"].where(table["final_time_fixed"], table["hamiltonian_spread"])
     assert all((check <= 0.05) == table["hamiltonian_within"])
+    # bounds between the nodes (reported, not flagged): the knotted radial min times keep the Coulomb force
+    # within 2 % of its limit there; the along-track min fuel's one polynomial overshoots the EP limit by > 10 %
+    excess = table.set_index(["study", "problem"])[["control_bound_excess", "separation_bound_excess"]]
+    assert (excess.to_numpy() >= 0).all() and np.isfinite(excess.to_numpy()).all()
+    assert excess.loc[[("expansion", "time_calibrated"), ("contraction", "time")], "control_bound_excess"].max() < 0.02
+    assert excess.loc[("along_track", "fuel"), "control_bound_excess"] > 0.1
 
 
 def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default_build, config):
@@ -123,6 +131,8 @@ def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default
     floor = 0.1 * config["coulomb"]["along_track"]["separation"]  # reconfigure's default min_separation
     assert all(study[name]["separation_m"].min() == pytest.approx(floor, rel=1e-6)
                for name in summary.query("cost == 'time'")["problem"])
+    # the floor holds at the nodes; between two floor nodes the re-propagated path dips under it, by < 2 %
+    assert (non_natural["separation_bound_excess"] < 0.02).all()
 
 
 def test_coulomb_non_natural_other_costs_at_their_fixed_final_times(default_build, config):

@@ -17,7 +17,7 @@ def _summary(spreads, errors, fixed=None, constancy=None):
         "final_time_orbits": [0.5] * n, "final_separation_m": [25.0] * n,
         "final_time_fixed": fixed or [False] * n, "hamiltonian_theory": [-1.0] * n,
         "hamiltonian_mean": [-1.0] * n, "hamiltonian_spread": spreads, "hamiltonian_constancy": constancy or spreads,
-        "propagation_error": errors,
+        "propagation_error": errors, "control_bound_excess": [0.0] * n, "separation_bound_excess": [0.0] * n,
     })
 
 

@@ -6,6 +6,17 @@
   initial state (rtol = atol = 1e-12); report the largest final-state error
   (non-dimensional, i.e. separation error / L_ref). Piecewise-linear
   controls miss by far more because the radial dynamics are unstable.
+  The NLP holds its bounds at the nodes only, so the interpolated controls
+  and the propagated path are also checked between them
+  (:func:`control_bound_excess`, :func:`propagate_path`). Where a control
+  jumps inside a segment its interpolant overshoots the limit (40-node
+  contraction min time: 4 % of the limit on one polynomial, 0.6 % knotted
+  at the switches; 40-node bang-off-bang min fuel: 66 %), and a path on a
+  separation bound crosses it between two nodes on it. These are reported,
+  not corrected: flying the controls clipped to their bounds instead moves
+  the final state by 3e-5 to 0.3 (/ L_ref; default-profile solves, 3 on the
+  degenerate stated-limit expansion), because the radial dynamics amplify
+  any control difference.
 * Pontryagin: costates from IPOPT's collocation multipliers,
   λ_j = -ν_j / w_j (Fahroo & Ross 1998, ref. 32; sign for the CasADi
   Lagrangian f + λᵀg), and the Hamiltonian H_j = F_j + λ_jᵀ f(x_j, u_j)
@@ -167,10 +178,34 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     return np.concatenate(states, axis=1), (phi @ lam0 + p).T
 
 
-def propagate_final_error(mesh, X, U, tau_f, xf):
-    """max |x_propagated(τ_f) - x_f| (non-dimensional)."""
-    _, y = propagate(mesh, X, U, tau_f, n_eval=2)
-    return float(np.max(np.abs(y[:, -1] - xf)))
+def propagate_path(mesh, X, U, tau_f, xf, n_eval=4000):
+    """Re-propagation certificate; returns (final-state error, (smallest, largest) l along the path).
+
+    The error is max |x(τ_f) - x_f| over the six states (non-dimensional);
+    l = L / L_ref is the separation at ``n_eval`` points of the propagated
+    path. The NLP holds its separation bounds at the nodes only, and between
+    two nodes on a bound the path can cross it.
+    """
+    _, y = propagate(mesh, X, U, tau_f, n_eval=n_eval)
+    return float(np.max(np.abs(y[:, -1] - xf))), (float(y[2].min()), float(y[2].max()))
+
+
+def control_bound_excess(mesh, U, box, n_eval=4000):
+    """Largest excess of the interpolated controls over their bounds, as a fraction of the bound (0: within).
+
+    The NLP holds the control bounds ``box`` (3, 2) at the nodes only; the
+    piecewise Lagrange interpolant that :func:`propagate` flies overshoots them
+    between nodes where a control jumps inside a segment (Gibbs). Evaluated at
+    ``n_eval`` points of [-1, 1]; each control's excess is divided by the larger
+    magnitude of its two bounds (its limit). Unbounded controls are skipped.
+    """
+    u = lgl.segment_interpolate(mesh[0], mesh[1], np.asarray(U, float).T, np.linspace(-1.0, 1.0, n_eval))
+    excess = 0.0
+    for i, (lo, hi) in enumerate(np.asarray(box, float)):
+        if np.isfinite(lo) and np.isfinite(hi) and hi > lo:
+            over = max(float(np.max(u[:, i] - hi)), float(np.max(lo - u[:, i])), 0.0)
+            excess = max(excess, over / max(abs(lo), abs(hi)))
+    return excess
 
 
 def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):

@@ -122,6 +122,12 @@ class Reconfiguration:
     knots: tuple = ()
     #: the final time was given (``final_time``): then H is constant but not -1 / 0 (H = -∂J*/∂t_f)
     final_time_fixed: bool = False
+    #: largest excess of the re-propagated (interpolated) controls over their bounds between the nodes,
+    #: as a fraction of the bound (0: within; :func:`repro.coulomb.certificates.control_bound_excess`)
+    control_bound_excess: float = math.nan
+    #: largest excess of the re-propagated separation over its bounds (``min_separation``,
+    #: ``max_separation``), as a fraction of the bound (0: within)
+    separation_bound_excess: float = math.nan
 
     def __post_init__(self):
         if not self.segment_nodes:
@@ -671,7 +677,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
-    from repro.coulomb.certificates import adjoint_costate, minimised_hamiltonian, propagate_final_error
+    from repro.coulomb.certificates import adjoint_costate, control_bound_excess, minimised_hamiltonian, propagate_path
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
@@ -706,7 +712,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     eta = mu / (seg_half * w)[None, :]
     X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
-    perr = propagate_final_error(mesh, Xv, Uv, tau_f, xf)
+    perr, (l_low, l_high) = propagate_path(mesh, Xv, Uv, tau_f, xf)
+    separation_excess = max(0.0, (l_min - l_low) / l_min, (l_high - l_max) / l_max)
 
     t = (s + 1) / 2 * tau_f / omega
     return Reconfiguration(
@@ -730,4 +737,5 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
                      hessian=hessian, tol=tol,
                      acceptable_tol=acceptable_tol, max_iter=max_iter)},
         x_nd=Xv, u_nd=Uv, tau_f=tau_f, segment_nodes=tuple(seg_n), knots=knots_out, final_time_fixed=not free_time,
+        control_bound_excess=control_bound_excess(mesh, Uv, box), separation_bound_excess=separation_excess,
     )

@@ -151,6 +151,8 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "hamiltonian_nlp_spread": float(np.max(np.abs(r.hamiltonian_nlp - theory))),
         "hamiltonian_raw_spread": float(np.max(np.abs(r.hamiltonian_raw - theory))),
         "propagation_error": r.propagation_error,
+        "control_bound_excess": r.control_bound_excess,
+        "separation_bound_excess": r.separation_bound_excess,
         "coulomb_limit_N": r.coulomb_limit,
     }
 
@@ -199,10 +201,22 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     the singular ψ-EP arc before the approach (there H with the NLP's own
     control stays within 0.04 of -1 while the minimised H is up to 0.2 off)
     and across the floor contact: the six-number costate fit does not make
-    the switching functions vanish there. It is not resolution either: the
+    the switching functions vanish there. Resolution alone does not fix it: the
     105 m member re-solved on the same knots at 100 and 150 nodes gives
     0.13, and knots held at fixed fractions of t_f give 0.19-0.55 with
-    re-propagation errors of 1e-4 and more.
+    re-propagation errors of 1e-4 and more. IPOPT's acceptable stop
+    (``acceptable_tol`` 1e-5) is part of it: the default 75 m member re-solved
+    on its knots to ``tol`` (Solve_Succeeded, 712 iterations, 9 s) gives 0.074
+    for 0.116, and from there 0.11, 0.046 and 0.053 at 75, 100 and 150 nodes
+    (1266 iterations and 50 s at 100): fully converged it falls, but not
+    steadily with the node count (below 0.05 once, at 100 nodes), and at a
+    cost the DAG's 3-minute budget cannot carry. Knots added
+    at the EP switches (``switching_knots``, default 25 and 75 m) give
+    0.07-0.52, in other local minima or unconverged after 300 iterations.
+    The floor is held at the nodes only: between two floor
+    nodes the re-propagated path dips under it, by up to 1.1 % (3 cm) on the
+    min-time paths and 1.3 % on the fixed-t_f min power
+    (``Reconfiguration.separation_bound_excess``).
 
     The other three costs (problems ``acceleration``, ``fuel``, ``power``)
     have no finite optimum with a free final time: warm started from the

@@ -58,7 +58,8 @@ def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
 CERTIFICATE_STUDIES = ("expansion", "contraction", "along_track", "non_natural", "family")
 _CERTIFICATE_COLUMNS = ("problem", "cost", "status", "iterations", "solve_time_s", "nodes", "segments",
                         "final_time_orbits", "final_separation_m", "final_time_fixed", "hamiltonian_theory",
-                        "hamiltonian_mean", "hamiltonian_spread", "hamiltonian_constancy", "propagation_error")
+                        "hamiltonian_mean", "hamiltonian_spread", "hamiltonian_constancy", "propagation_error",
+                        "control_bound_excess", "separation_bound_excess")
 
 
 def certificate_limits(registry: pd.DataFrame):
@@ -103,7 +104,10 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
         spread about the theory (-1 / 0) with a free final time, and the
         spread about the mean H with a fixed one (H = -∂J*/∂t_f there: constant,
         not -1 / 0); ``hamiltonian_within`` and ``propagation_within`` flag
-        the limits.
+        the limits. ``control_bound_excess`` and ``separation_bound_excess``
+        say how far the re-propagated controls and path leave their bounds
+        between the nodes (fractions of the bound; the issue sets no limit on
+        them, so they are reported, not flagged).
     title : str
     """
     for name, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
@@ -132,5 +136,7 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
              f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; H_theory = -1 / 0 with a "
              f"free final time, the mean H with a fixed one), within {hamiltonian_tol:g}; "
              f"propagation_error = DOP853 re-propagation final-state error / L_ref, below {propagation_bound:g}; "
+             f"control_bound_excess, separation_bound_excess = how far the re-propagated controls and separation "
+             f"leave their bounds between the nodes, as fractions of the bound; "
              f"the limits of the registry's Tables 2-4 certificate rows, applied to the Figs. 6-8 solves too")
     return table, title
