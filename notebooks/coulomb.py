@@ -157,7 +157,8 @@ ax.legend()
 # Hamiltonian certificate still applies there. On these 40-node grids it
 # misses 0.05, as does the re-propagation 1e-4: the L¹ controls are
 # bang-off-bang and ring between the nodes. The paper profile's 75-node
-# solve on the 500 m bound meets it (0.020; without the bound's term 1.49).
+# solve, which touches the 500 m bound twice, meets it (0.039; without the
+# bound's term 1.49).
 
 # %%
 coarse = reconfigure(a, b, cost="fuel", nodes=30, guess=fast)

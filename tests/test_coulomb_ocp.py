@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from repro.coulomb import ReconfigurationError, lgl, reconfigure
-from repro.coulomb.certificates import adjoint_costate, control_bound_excess, control_interpolant, propagate
+from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, control_interpolant, propagate,
+                                       touch_points)
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -44,14 +45,18 @@ def on_bound():
 
 def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bound):
     """The adjoint fit runs in CasADi's CVODES; scipy's DOP853 on the same system gives the same costate
-    and state, on one polynomial, a knotted mesh and a state bound; the propagation certificate is DOP853's."""
+    and state, on one polynomial, a knotted mesh and a state bound (its multipliers at touch points: costate
+    jumps); the propagation certificate is DOP853's."""
     knotted = refine_at_switches(contraction)
     assert len(knotted.segment_nodes) > 1 and np.any(on_bound.problem["state_multipliers"] != 0)
+    assert on_bound.problem["touch_impulses"]
     for r in (contraction, knotted, on_bound):
         mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
-        args = (mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"], r.problem["state_multipliers"])
-        x_ref, lam_ref = adjoint_costate(*args, integrator="dop853")
-        x_fit, lam_fit = adjoint_costate(*args)
+        cells = np.where(r.problem["touched"], 0.0, r.problem["state_multipliers"])
+        args = (mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"], cells)
+        jumps = r.problem["touch_impulses"]
+        x_ref, lam_ref = adjoint_costate(*args, impulses=jumps, integrator="dop853")
+        x_fit, lam_fit = adjoint_costate(*args, impulses=jumps)
         assert np.max(np.abs(lam_fit - lam_ref)) < 1e-7 * np.max(np.abs(lam_ref))
         assert np.max(np.abs(x_fit - x_ref)) < 1e-8
         assert np.allclose(lam_fit, r.costate, rtol=0, atol=1e-12 * np.max(np.abs(lam_ref)))
@@ -61,6 +66,28 @@ def test_coulomb_adjoint_fit_in_cvodes_agrees_with_solve_ivp(contraction, on_bou
         adjoint_costate(*args, integrator="rk4")
     with pytest.raises(ValueError, match="state_multipliers"):
         adjoint_costate(*args[:-1], state_multipliers=args[-1].T)
+    with pytest.raises(ValueError, match="impulses"):
+        adjoint_costate(*args, impulses=[(2 * r.tau_f, np.zeros(6))])
+
+
+def test_coulomb_touch_points_move_a_bound_multiplier_to_the_rate_zero():
+    """A path that swings past a lower bound between two nodes on it: both node multipliers move to the
+    path's minimum, where the rate is 0 (a touch point); a node the path crosses monotonically keeps its cell,
+    and an upper bound's positive multiplier goes to the highest zero."""
+    tau = np.linspace(0.0, 1.0, 20001)
+    x = np.zeros((6, tau.size))
+    x[2], x[3] = 2.5 + (tau - 0.5) ** 2, 2 * (tau - 0.5)  # l and its rate, lowest at τ = 0.5
+    x[4], x[5] = np.sin(6 * np.pi * tau), 6 * np.pi * np.cos(6 * np.pi * tau)  # θ: maxima at 1/12, 5/12, 9/12
+    node_times = np.array([0.0, 0.2, 0.45, 0.55, 0.7, 0.9, 1.0])
+    masses = np.zeros((6, 7))
+    masses[2, [2, 3]] = -0.3, -0.1
+    masses[2, 1] = -0.05  # its neighbours' window [0, 0.45] holds no zero of the rate
+    masses[4, 4] = 0.2  # window [0.55, 0.9]: θ' is 0 at 7/12 (a minimum) and 9/12 (a maximum)
+    moved, impulses = touch_points(tau, x, node_times, masses)
+    assert moved[2, 2] and moved[2, 3] and not moved[2, 1] and moved[4, 4] and moved.sum() == 3
+    times = sorted(t for t, _ in impulses)
+    assert times[:2] == pytest.approx([0.5, 0.5], abs=1e-8) and times[2] == pytest.approx(0.75, abs=1e-8)
+    assert sum(nu for _, nu in impulses) == pytest.approx(masses[:, 2] + masses[:, 3] + masses[:, 4])
 
 
 def test_coulomb_control_bound_excess_is_the_interpolants_overshoot_between_nodes():

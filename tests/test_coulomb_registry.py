@@ -78,11 +78,6 @@ PROPAGATION_EXCEPTIONS = {
 #: ones are also KNOWN_DEVIATIONS rows).
 HAMILTONIAN_EXCEPTIONS = {
     ("expansion", "time_stated"): "degenerate stated limit (solved 2 nN above it)",
-    ("non_natural", "family_time_75m"): "0.116 (0.102 at 75 nodes): H steps at the EP switches, on a singular "
-                                        "psi-EP arc and across the floor contact; 0.074 converged past "
-                                        "IPOPT's acceptable stop",
-    ("non_natural", "power"): "fixed t_f, H constant to 0.071 about its mean (-1.15; 0.074 at 75 nodes): the path rides "
-                              "the 2.5 m floor (no segment on its duration bound)",
 }
 
 

@@ -8,8 +8,8 @@
   controls miss by far more because the radial dynamics are unstable.
   The NLP holds its bounds at the nodes only, so the interpolated controls
   and the propagated path are also checked between them
-  (:func:`control_bound_excess`, :func:`propagate_path`). Where a control
-  jumps inside a segment its interpolant overshoots the limit (40-node
+  (:func:`control_bound_excess`, ``Reconfiguration.separation_bound_excess``).
+  Where a control jumps inside a segment its interpolant overshoots the limit (40-node
   contraction min time: 4 % of the limit on one polynomial, 0.6 % knotted
   at the switches; 40-node bang-off-bang min fuel: 66 %), and a path on a
   separation bound crosses it between two nodes on it. These are reported,
@@ -42,8 +42,17 @@
   (direct adjoining, Hartl, Sethi & Vickson 1995, SIAM Review 37:181):
   λ' = -∂H/∂x - η, with η_j = (2/δ_k) μ_j / w_j from IPOPT's multiplier μ_j
   of node j's state bound (δ_k the node's segment duration), the same
-  Gauss-quadrature map as the costate's. Without that term the 75-node
-  minimum-fuel spread was 1.49; with it, 0.020.
+  Gauss-quadrature map as the costate's. Where the path touches a bound
+  at an isolated point rather than riding it, the multiplier acts at the
+  touch, as a jump of the costate there (:func:`touch_points`): the NLP
+  holds the bound at its nodes only, and a path that swings past the bound
+  between two nodes leaves the multiplier at nodes where the state's rate
+  is not 0, where spread over their cells it steps H. Without the bound's
+  term the 75-node minimum-fuel spread (two touches of its 500 m bound) was
+  1.49; with it spread over the cells 0.020, at the touches 0.039. The
+  non-natural minimum-time paths touch their 2.5 m floor: the default
+  75 m member's spread was 0.116 over the cells and is 0.045 at the touch,
+  and in the paper profile 9 of the 11 members missed 0.05 and 3 do.
   Six numbers cannot absorb a wrong solution: where the spread stays
   large (bang-bang solutions on one coarse polynomial) the fitted costate is
   as good as the earlier Legendre-smoothed one (0.175 vs 0.180 for the
@@ -110,7 +119,8 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
     return np.concatenate(taus), np.concatenate(ys, axis=1)
 
 
-def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None, integrator="cvodes"):
+def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers=None, impulses=(),
+                    integrator="cvodes"):
     """Costate fitted as an exact adjoint solution; returns (x, λ) at the nodes (non-dimensional).
 
     Integrates the state (Eq. 17 with the interpolated controls), the adjoint
@@ -120,7 +130,9 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     ``state_multipliers`` η (6, n) is the state-bound term at the nodes (zero,
     the default, where no bound is active), held constant on each node's
     quadrature cell, so that its integral there, (τ_f/2) w_j η_j, is the
-    bound multiplier itself. λ₀ minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|²
+    bound multiplier itself. ``impulses`` are the bound multipliers of touch
+    points instead (:func:`touch_points`): pairs (τ_c, ν) with ν (6,), the
+    jump p(τ_c+) = p(τ_c-) - ν. λ₀ minimises Σ_j w_j |λ(τ_j) - λ_nodes_j|²
     (w the mesh's quadrature weights; SVD least squares).
 
     ``adjoint_rhs(y, u)`` is the derivative of y = (x, Φ row-major, p) (48):
@@ -140,10 +152,16 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
     if eta.shape != X.shape:
         raise ValueError(f"state_multipliers must have the states' shape {X.shape}, got {eta.shape}")
+    jumps = {}
+    for t_c, nu in impulses:
+        if not 0 <= t_c <= tau_f or np.shape(nu) != (6,):
+            raise ValueError(f"impulses must be pairs (τ in [0, τ_f = {tau_f:g}], 6 masses), got {(t_c, nu)!r}")
+        jumps[float(t_c)] = jumps.get(float(t_c), 0.0) + np.asarray(nu, float)
     y = np.concatenate([X[:, 0], np.eye(6).ravel(), np.zeros(6)])
     tau, ys = ca.SX.sym("tau"), ca.SX.sym("y", 48)
     states, phis, parts = [], [], []
-    for sl, s, a, b in _segments(mesh, tau_f):
+    segments = _segments(mesh, tau_f)
+    for k, (sl, s, a, b) in enumerate(segments):
         cells = np.concatenate([[a], a + np.cumsum(w[sl])[:-1] / 2 * tau_f, [b]])  # node j's quadrature cell
         times = np.clip((s + 1) / 2 * tau_f, a, b)
         if integrator == "cvodes":
@@ -152,12 +170,13 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
             forcing = ca.SX.zeros(6)
             for j in np.flatnonzero(np.any(eta[:, sl] != 0, axis=0)):
                 forcing += ca.DM(eta[:, sl][:, j]) * ca.logic_and(tau >= cells[j], tau < cells[j + 1])
-            ode = adjoint_rhs(ys, u) - ca.vertcat(ca.SX.zeros(42), forcing)
-            integrate = ca.integrator("adjoint_fit", "cvodes", {"t": tau, "x": ys, "ode": ode}, float(times[0]),
-                                      list(times[1:]), {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 100000,
-                                                        "linear_multistep_method": "adams",
-                                                        "nonlinear_solver_iteration": "functional"})
-            out = np.concatenate([y[:, None], np.asarray(integrate(x0=y)["xf"])], axis=1)
+            ode = {"t": tau, "x": ys, "ode": adjoint_rhs(ys, u) - ca.vertcat(ca.SX.zeros(42), forcing)}
+
+            def integrate(y0, t0, grid, ode=ode):
+                run = ca.integrator("adjoint_fit", "cvodes", ode, float(t0), [float(t) for t in grid],
+                                    {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 100000,
+                                     "linear_multistep_method": "adams", "nonlinear_solver_iteration": "functional"})
+                return np.asarray(run(x0=y0)["xf"])
         else:
             control = control_interpolant(s, U[:, sl], tau_f)
             eta_seg = np.ascontiguousarray(eta[:, sl].T)
@@ -167,8 +186,26 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
                 dy[42:] -= eta_seg[np.searchsorted(edges, t)]
                 return dy
 
-            out = solve_ivp(rhs, (a, b), y, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=times).y
-        y = out[:, -1]
+            def integrate(y0, t0, grid, rhs=rhs):
+                return solve_ivp(rhs, (t0, grid[-1]), y0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=grid).y
+        # a segment owns the jumps in [a, b) (the last one, [a, b]); each applies after the nodes at or before it
+        last = k == len(segments) - 1
+        stops = sorted(t for t in jumps if a <= t < b or (last and t == b))
+        columns, t0 = [y[:, None]], times[0]
+        for stop in stops + [None]:
+            grid = times[(times > t0) & (times <= (b if stop is None else stop))]
+            between = stop is not None and stop > t0 and (not grid.size or grid[-1] < stop)
+            if between:  # integrate to the jump, which is not a node: not recorded
+                grid = np.append(grid, stop)
+            if grid.size:
+                out = integrate(y, t0, grid)
+                columns.append(out[:, :-1] if between else out)
+                y = out[:, -1]
+            if stop is not None:
+                y = y.copy()
+                y[42:] -= jumps[stop]
+                t0 = stop
+        out = np.concatenate(columns, axis=1)
         states.append(out[:6])
         phis.append(out[6:42].T.reshape(-1, 6, 6))
         parts.append(out[42:].T)
@@ -178,16 +215,60 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     return np.concatenate(states, axis=1), (phi @ lam0 + p).T
 
 
-def propagate_path(mesh, X, U, tau_f, xf, n_eval=4000):
-    """Re-propagation certificate; returns (final-state error, (smallest, largest) l along the path).
+def touch_points(tau, x, node_times, masses):
+    """Move the bound multipliers of a touched bound to where the path touches it; returns (moved, impulses).
 
-    The error is max |x(τ_f) - x_f| over the six states (non-dimensional);
-    l = L / L_ref is the separation at ``n_eval`` points of the propagated
-    path. The NLP holds its separation bounds at the nodes only, and between
-    two nodes on a bound the path can cross it.
+    A bound on a position state (ψ, l, θ: rows 0, 2, 4; their rates are the
+    next rows) touched at an isolated point, as the non-natural paths touch
+    the separation floor, carries a point mass ν of multiplier there, and
+    the costate jumps by it: λ(τ_c+) = λ(τ_c-) - ν (direct adjoining; Hartl,
+    Sethi & Vickson 1995). At the touch the state's rate is 0, so the jump
+    leaves H continuous. The NLP holds the bound at its nodes only, and a
+    path that swings past the bound between two nodes leaves it active at
+    nodes where the rate is not 0 (±0.25 on the default 75 m non-natural
+    member): a mass spread over those nodes' quadrature cells steps H by
+    about ν times that rate (0.17 there). So each node multiplier goes to
+    the touch: the zero of the rate, on the propagated path between the
+    node's neighbours, nearest the bound (the lowest one for IPOPT's
+    negative multiplier of a lower bound, the highest for an upper one). A
+    node with no zero of the rate there keeps its cell.
+
+    Parameters
+    ----------
+    tau, x : numpy.ndarray
+        The re-propagated path (:func:`propagate`): times (m,) and states (6, m).
+    node_times : numpy.ndarray
+        τ of the nodes (n,).
+    masses : numpy.ndarray
+        Each node's bound multiplier (6, n), the integral of η over its cell.
+
+    Returns
+    -------
+    moved : numpy.ndarray of bool (6, n)
+        The node multipliers that become impulses.
+    impulses : list of (float, numpy.ndarray)
+        (τ_c, ν (6,)) for :func:`adjoint_costate`.
     """
-    _, y = propagate(mesh, X, U, tau_f, n_eval=n_eval)
-    return float(np.max(np.abs(y[:, -1] - xf))), (float(y[2].min()), float(y[2].max()))
+    masses = np.asarray(masses, float)
+    n = masses.shape[1]
+    moved = np.zeros(masses.shape, bool)
+    impulses = []
+    for k in (0, 2, 4):
+        for j in np.flatnonzero(masses[k] != 0):
+            near = np.flatnonzero((tau >= node_times[max(j - 1, 0)]) & (tau <= node_times[min(j + 1, n - 1)]))
+            rate = x[k + 1, near]
+            zeros = np.flatnonzero(np.sign(rate[:-1]) != np.sign(rate[1:]))
+            if not zeros.size:
+                continue
+            level = x[k, near][zeros]
+            i = zeros[np.argmin(level) if masses[k, j] < 0 else np.argmax(level)]
+            t0, t1 = tau[near[i]], tau[near[i + 1]]
+            t_c = t0 - rate[i] * (t1 - t0) / (rate[i + 1] - rate[i])  # the rate's zero, linearly between samples
+            nu = np.zeros(6)
+            nu[k] = masses[k, j]
+            impulses.append((float(t_c), nu))
+            moved[k, j] = True
+    return moved, impulses
 
 
 def control_bound_excess(mesh, U, box, n_eval=4000):

@@ -210,6 +210,8 @@ def holding_controls(x):
 
 #: Fewest LGL nodes in one segment of a knotted mesh.
 MIN_SEGMENT_NODES = 6
+#: points of the re-propagated path (over t_f) at which the bounds and the touch points are found
+PATH_SAMPLES = 20000
 
 
 def _check_knots(knots):
@@ -677,7 +679,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     lam = -nu / w[None, :]
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
-    from repro.coulomb.certificates import adjoint_costate, control_bound_excess, minimised_hamiltonian, propagate_path
+    from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, minimised_hamiltonian, propagate,
+                                             touch_points)
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
@@ -710,10 +713,14 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     seg_durations = np.diff(np.concatenate([[-1.0], mesh[1], [1.0]])) / 2 * tau_f
     seg_half = np.concatenate([np.full(k, d / 2) for k, d in zip(seg_n, seg_durations)])
     eta = mu / (seg_half * w)[None, :]
-    X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=eta)
+    # the re-propagated path: the feasibility certificate, and where a touched bound's multiplier acts
+    tau_path, x_path = propagate(mesh, Xv, Uv, tau_f, n_eval=PATH_SAMPLES)
+    perr = float(np.max(np.abs(x_path[:, -1] - xf)))
+    separation_excess = max(0.0, (l_min - x_path[2].min()) / l_min, (x_path[2].max() - l_max) / l_max)
+    moved, impulses = touch_points(tau_path, x_path, (s + 1) / 2 * tau_f, mu)  # μ_j: the mass of η on j's cell
+    X_prop, lam_fit = adjoint_costate(mesh, Xv, Uv, tau_f, lam, adjoint_rhs, state_multipliers=np.where(moved, 0.0, eta),
+                                      impulses=impulses)
     h_min, h_nlp, u_min = minimised_hamiltonian(X_prop, Uv, lam_fit, ham_fn, box)
-    perr, (l_low, l_high) = propagate_path(mesh, Xv, Uv, tau_f, xf)
-    separation_excess = max(0.0, (l_min - l_low) / l_min, (l_high - l_max) / l_max)
 
     t = (s + 1) / 2 * tau_f / omega
     return Reconfiguration(
@@ -727,7 +734,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         propagation_error=perr, propagation_separation_error=perr * length_ref,
         coulomb_limit=coulomb_limit, ep_limit=ue_max * force_scale, nodes=n,
         problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": m, "omega": omega,
-                 "lam_raw": lam, "state_multipliers": eta, "adjoint_rhs": adjoint_rhs,
+                 "lam_raw": lam, "state_multipliers": eta, "touched": moved, "touch_impulses": impulses,
+                 "adjoint_rhs": adjoint_rhs,
                  "length_ref": length_ref, "debye_length": debye_length, "radial": radial,
                  "control_box": box, "pontryagin_control": u_min,
                  "reconfigure_kwargs": dict(

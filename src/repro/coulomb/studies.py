@@ -191,31 +191,26 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     too). Problems: ``time`` (25 m) and ``family_time_<L>m``.
 
     Their Hamiltonian certificate (tables/coulomb/coulomb_certificates) is
-    met at 25 and 35 m in the paper profile and missed from 45 m on
-    (0.06-0.22); in the default profile the 75 m member misses (0.12).
-    It is not the held segments: in most members no segment duration ends
-    on its ``segment_ratio`` bound (paper profile: 45, 65, 85, 95, 105 and
-    125 m; default: 75 m). H is level on each arc where the controls sit on
-    their bounds, as it is for any adjoint solution, and steps where the EP
-    control switches (a step is the switching function times the jump), on
-    the singular ψ-EP arc before the approach (there H with the NLP's own
-    control stays within 0.04 of -1 while the minimised H is up to 0.2 off)
-    and across the floor contact: the six-number costate fit does not make
-    the switching functions vanish there. Resolution alone does not fix it: the
-    105 m member re-solved on the same knots at 100 and 150 nodes gives
-    0.13, and knots held at fixed fractions of t_f give 0.19-0.55 with
-    re-propagation errors of 1e-4 and more. IPOPT's acceptable stop
-    (``acceptable_tol`` 1e-5) is part of it: the default 75 m member re-solved
-    on its knots to ``tol`` (Solve_Succeeded, 712 iterations, 9 s) gives 0.074
-    for 0.116, and from there 0.11, 0.046 and 0.053 at 75, 100 and 150 nodes
-    (1266 iterations and 50 s at 100): fully converged it falls, but not
-    steadily with the node count (below 0.05 once, at 100 nodes), and at a
-    cost the DAG's 3-minute budget cannot carry. Knots added
-    at the EP switches (``switching_knots``, default 25 and 75 m) give
-    0.07-0.52, in other local minima or unconverged after 300 iterations.
-    The floor is held at the nodes only: between two floor
-    nodes the re-propagated path dips under it, by up to 1.1 % (3 cm) on the
-    min-time paths and 1.3 % on the fixed-t_f min power
+    met by every default member, and in the paper profile by 8 of the 11
+    (missed at 65, 105 and 125 m: 0.072-0.085). The paths swing past the
+    other craft at the floor and touch it between nodes, leaving one or two
+    nodes held on it where the separation rate is not 0 (up to ±0.3 in
+    L_ref Ω units): the floor's multiplier acts at
+    the touch, as a costate jump
+    (:func:`repro.coulomb.certificates.touch_points`). Spread over those
+    nodes' quadrature cells it stepped H by up to 0.17 (default 75 m member:
+    0.116, now 0.045; paper profile: 9 of 11 missed, up to 0.22). What is left
+    is H stepping where the EP control switches (a step is the switching
+    function times the jump) and on the singular ψ-EP arc before the
+    approach: the six-number costate fit does not make the switching
+    functions vanish there. It is not the held segments (in most members no
+    segment duration ends on its ``segment_ratio`` bound). IPOPT's
+    acceptable stop (``acceptable_tol`` 1e-5) is part of it: the default 75 m
+    member re-solved on its knots to ``tol`` (Solve_Succeeded, 712
+    iterations, 9 s) gives 0.027, at a cost the DAG's 3-minute budget
+    cannot carry for the family. The floor is held at the nodes only:
+    between two floor nodes the re-propagated path dips under it, by up to
+    1.1 % (3 cm) on the min-time paths and 1.3 % on the fixed-t_f min power
     (``Reconfiguration.separation_bound_excess``).
 
     The other three costs (problems ``acceleration``, ``fuel``, ``power``)
