@@ -9,11 +9,11 @@
   The NLP holds its bounds at the nodes only, so the interpolated controls
   and the propagated path are also checked between them
   (:func:`control_bound_excess`, ``Reconfiguration.separation_bound_excess``).
-  Where a control jumps inside a segment its interpolant overshoots the limit (40-node
-  contraction min time: 4 % of the limit on one polynomial, 0.6 % knotted
-  at the switches; 40-node bang-off-bang min fuel: 66 %), and a path on a
-  separation bound crosses it between two nodes on it. These are reported,
-  not corrected: flying the controls clipped to their bounds instead moves
+  Where a control jumps inside a segment its interpolant overshoots the
+  limit (40-node contraction min time: 4 % of the limit on one polynomial,
+  0.6 % knotted at the switches; 40-node bang-off-bang min fuel: 66 %),
+  and a path on a separation bound crosses it between two nodes on it.
+  These are reported, not corrected: flying the controls clipped to their bounds instead moves
   the final state by 3e-5 to 0.3 (/ L_ref; default-profile solves, 3 on the
   degenerate stated-limit expansion), because the radial dynamics amplify
   any control difference.
@@ -231,7 +231,11 @@ def touch_points(tau, x, node_times, masses):
     the touch: the zero of the rate, on the propagated path between the
     node's neighbours, nearest the bound (the lowest one for IPOPT's
     negative multiplier of a lower bound, the highest for an upper one). A
-    node with no zero of the rate there keeps its cell.
+    node with no zero of the rate there keeps its cell. A path riding the
+    bound over an arc bulges past it between its nodes too, so those
+    multipliers move to the bulges' tops; the rate is about 0 all along such
+    an arc, and H hardly moves (40-node min fuel held to 28 m: 0.0244,
+    0.0247 on the cells).
 
     Parameters
     ----------
