@@ -152,7 +152,7 @@ ax.legend()
 # the maneuver: the optimum sits on whatever separation bound is imposed
 # (the paper prints none). A coarse grid stops at an interior stationary
 # point, the kind of solution the paper reports (0.4419 orbits).
-# Where the path rides the bound, the costate carries the bound's
+# Where the path reaches the bound, the costate carries the bound's
 # multiplier (λ' = -∂H/∂x - η, η from IPOPT's bound multipliers), so the
 # Hamiltonian certificate still applies there. On these 40-node grids it
 # misses 0.05, as does the re-propagation 1e-4: the L¹ controls are

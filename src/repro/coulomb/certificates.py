@@ -37,8 +37,8 @@
   (``hamiltonian_raw``) are reported beside it. Spread = max_j |H_j - H_theory|.
 
   H is evaluated on the re-propagated path too. Where a state bound is
-  active (the paper profile's minimum-fuel solution rides its 500 m
-  separation bound) the adjoint equation carries the bound's multiplier
+  active (the paper profile's minimum-fuel solution touches its 500 m
+  separation bound twice) the adjoint equation carries the bound's multiplier
   (direct adjoining, Hartl, Sethi & Vickson 1995, SIAM Review 37:181):
   λ' = -∂H/∂x - η, with η_j = (2/δ_k) μ_j / w_j from IPOPT's multiplier μ_j
   of node j's state bound (δ_k the node's segment duration), the same

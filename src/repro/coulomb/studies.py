@@ -195,11 +195,11 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     (missed at 65, 105 and 125 m: 0.072-0.085). The paths swing past the
     other craft at the floor and touch it between nodes, leaving one or two
     nodes held on it where the separation rate is not 0 (up to ±0.3 in
-    L_ref Ω units): the floor's multiplier acts at
-    the touch, as a costate jump
-    (:func:`repro.coulomb.certificates.touch_points`). Spread over those
-    nodes' quadrature cells it stepped H by up to 0.17 (default 75 m member:
-    0.116, now 0.045; paper profile: 9 of 11 missed, up to 0.22). What is left
+    L_ref Ω units). The floor's multiplier acts at the touch, as a costate
+    jump (:func:`repro.coulomb.certificates.touch_points`); spread over
+    those nodes' quadrature cells instead it stepped H by up to 0.17 (the
+    default 75 m member: 0.116 against 0.045 at the touch; in the paper
+    profile 9 of the 11 members missed, up to 0.22). What is left
     is H stepping where the EP control switches (a step is the switching
     function times the jump) and on the singular ψ-EP arc before the
     approach: the six-number costate fit does not make the switching
@@ -223,7 +223,7 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     an assumption: the paper prints none for this case), warm started from
     and knotted at the min time's approach. They converge and re-propagate
     within 1e-5 (min acceleration passes at 19.5 m, min fuel at 10.2 m, min
-    power rides the floor). With t_f fixed, H = -∂J*/∂t_f is constant but
+    power touches the floor). With t_f fixed, H = -∂J*/∂t_f is constant but
     not 0 (-0.53, -0.69, -1.15 to -1.17); its constancy about the mean is the
     certificate (``Reconfiguration.hamiltonian_constancy``). (Fig. 7: a
     natural min-fuel family warm started from min time drifts to
