@@ -207,8 +207,10 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     segment duration ends on its ``segment_ratio`` bound). IPOPT's
     acceptable stop (``acceptable_tol`` 1e-5) is part of it: the default 75 m
     member re-solved on its knots to ``tol`` (Solve_Succeeded, 712
-    iterations, 9 s) gives 0.027, at a cost the DAG's 3-minute budget
-    cannot carry for the family. The floor is held at the nodes only:
+    iterations, 9 s) gives 0.027, and the paper profile's three misses give
+    0.054 (65 m, not converged in 1500 iterations), 0.028 (105 m, 1445
+    iterations, 28 s) and 0.045 (125 m, 696 iterations, 16 s): a cost the
+    DAG's 3-minute budget cannot carry. The floor is held at the nodes only:
     between two floor nodes the re-propagated path dips under it, by up to
     1.1 % (3 cm) on the min-time paths and 1.3 % on the fixed-t_f min power
     (``Reconfiguration.separation_bound_excess``).
