@@ -5,12 +5,13 @@ from __future__ import annotations
 import math
 from types import SimpleNamespace
 
+import casadi as ca
 import numpy as np
 import pytest
 
 from repro.coulomb import ReconfigurationError, lgl, reconfigure
-from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, control_interpolant, propagate,
-                                       touch_points)
+from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, control_interpolant,
+                                       minimised_hamiltonian, propagate, touch_points)
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
 
@@ -88,6 +89,33 @@ def test_coulomb_touch_points_move_a_bound_multiplier_to_the_rate_zero():
     times = sorted(t for t, _ in impulses)
     assert times[:2] == pytest.approx([0.5, 0.5], abs=1e-8) and times[2] == pytest.approx(0.75, abs=1e-8)
     assert sum(nu for _, nu in impulses) == pytest.approx(masses[:, 2] + masses[:, 3] + masses[:, 4])
+
+
+def test_coulomb_touch_point_of_a_solve_is_where_its_path_is_lowest():
+    """Table 4's min time (30 nodes) held above a 22.5 m floor swings past it between two nodes held on it
+    (rates about ±0.17): both multipliers act at the path's lowest point, between those nodes, and H is -1
+    within 0.05 there; without the floor's term it misses by more than 0.1."""
+    a, b = {"separation": 25.0}, {"separation": 25.0, "psi": -math.pi / 2}
+    r = reconfigure(a, b, cost="time", nodes=30, guess=reconfigure(a, b, cost="time", nodes=30),
+                    min_separation=22.5, raise_on_failure=True)
+    held = np.flatnonzero(r.problem["state_multipliers"][2])
+    assert len(held) == 2 and np.all(r.problem["touched"][2, held])
+    assert np.all(np.abs(r.x_nd[3, held]) > 0.1) and r.x_nd[3, held[0]] < 0 < r.x_nd[3, held[1]]
+    times = {t for t, _ in r.problem["touch_impulses"]}
+    assert len(times) == 1
+    t_touch = times.pop()
+    node_tau = r.t / r.final_time * r.tau_f
+    assert node_tau[held[0]] < t_touch < node_tau[held[1]]
+    mesh = (r.segment_nodes, 2 * np.asarray(r.knots) - 1)
+    tau, y = propagate(mesh, r.x_nd, r.u_nd, r.tau_f, n_eval=20000)
+    assert t_touch == pytest.approx(tau[np.argmin(y[2])], abs=1e-3 * r.tau_f)
+    assert r.hamiltonian_spread < 0.05
+    xs, us, ls = ca.SX.sym("x", 6), ca.SX.sym("u", 3), ca.SX.sym("l", 6)
+    f = r.problem["adjoint_rhs"](ca.vertcat(xs, ca.SX.zeros(42)), us)[:6]
+    x_fit, lam_fit = adjoint_costate(mesh, r.x_nd, r.u_nd, r.tau_f, r.problem["lam_raw"], r.problem["adjoint_rhs"])
+    h_without = minimised_hamiltonian(x_fit, r.u_nd, lam_fit, ca.Function("H", [xs, us, ls], [ca.dot(ls, f)]),
+                                      r.problem["control_box"])[0]
+    assert np.max(np.abs(h_without + 1)) > 0.1
 
 
 def test_coulomb_control_bound_excess_is_the_interpolants_overshoot_between_nodes():

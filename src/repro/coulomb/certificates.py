@@ -227,7 +227,10 @@ def touch_points(tau, x, node_times, masses):
     path that swings past the bound between two nodes leaves it active at
     nodes where the rate is not 0 (±0.25 on the default 75 m non-natural
     member): a mass spread over those nodes' quadrature cells steps H by
-    about ν times that rate (0.17 there). So each node multiplier goes to
+    about ν times that rate (0.17 there; where two nodes with like masses
+    straddle the touch their steps cancel, and the cells do as well: Table
+    4's min time held above a 22.5 m floor, 30 nodes, 0.015 on the cells and
+    0.017 at the touch). So each node multiplier goes to
     the touch: the zero of the rate, on the propagated path between the
     node's neighbours, nearest the bound (the lowest one for IPOPT's
     negative multiplier of a lower bound, the highest for an upper one). A
