@@ -13,10 +13,10 @@
   limit (40-node contraction min time: 4 % of the limit on one polynomial,
   0.6 % knotted at the switches; 40-node bang-off-bang min fuel: 66 %),
   and a path on a separation bound crosses it between two nodes on it.
-  These are reported, not corrected: flying the controls clipped to their bounds instead moves
-  the final state by 3e-5 to 0.3 (/ L_ref; default-profile solves, 3 on the
-  degenerate stated-limit expansion), because the radial dynamics amplify
-  any control difference.
+  These are reported, not corrected: flying the controls clipped to their
+  bounds instead moves the final state by 3e-5 to 0.3 (/ L_ref;
+  default-profile solves, 3 on the degenerate stated-limit expansion),
+  because the radial dynamics amplify any control difference.
 * Pontryagin: costates from IPOPT's collocation multipliers,
   λ_j = -ν_j / w_j (Fahroo & Ross 1998, ref. 32; sign for the CasADi
   Lagrangian f + λᵀg), and the Hamiltonian H_j = F_j + λ_jᵀ f(x_j, u_j)
@@ -51,8 +51,9 @@
   term the 75-node minimum-fuel spread (two touches of its 500 m bound) was
   1.49; with it spread over the cells 0.020, at the touches 0.039. The
   non-natural minimum-time paths touch their 2.5 m floor: the default
-  75 m member's spread was 0.116 over the cells and is 0.045 at the touch,
-  and in the paper profile 9 of the 11 members missed 0.05 and 3 do.
+  75 m member's spread was 0.116 over the cells and is 0.045 at the touch;
+  in the paper profile 9 of the 11 members missed 0.05 over the cells, and
+  3 miss at the touch.
   Six numbers cannot absorb a wrong solution: where the spread stays
   large (bang-bang solutions on one coarse polynomial) the fitted costate is
   as good as the earlier Legendre-smoothed one (0.175 vs 0.180 for the
