@@ -231,9 +231,9 @@ def touch_points(tau, x, node_times, masses):
     about ν times that rate (0.17 there; where two nodes with like masses
     straddle the touch their steps cancel, and the cells do as well: Table
     4's min time held above a 22.5 m floor, 30 nodes, 0.015 on the cells and
-    0.017 at the touch). So each node multiplier goes to
-    the touch: the zero of the rate, on the propagated path between the
-    node's neighbours, nearest the bound (the lowest one for IPOPT's
+    0.017 at the touch). So each node multiplier goes to the touch: the
+    zero of the rate, on the propagated path between the node's neighbours,
+    nearest the bound (the lowest one for IPOPT's
     negative multiplier of a lower bound, the highest for an upper one). A
     node with no zero of the rate there keeps its cell. A path riding the
     bound over an arc bulges past it between its nodes too, so those
