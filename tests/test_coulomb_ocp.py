@@ -14,6 +14,7 @@ from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, c
                                        minimised_hamiltonian, propagate, touch_points)
 from repro.coulomb.ocp import (MIN_SEGMENT_NODES, approach_knots, refine_at_switches, segment_node_counts,
                                 switching_knots)
+from repro.published import load_registry, published_si
 
 A, B = {"separation": 25.0}, {"separation": 15.0}
 
@@ -89,6 +90,10 @@ def test_coulomb_touch_points_move_a_bound_multiplier_to_the_rate_zero():
     times = sorted(t for t, _ in impulses)
     assert times[:2] == pytest.approx([0.5, 0.5], abs=1e-8) and times[2] == pytest.approx(0.75, abs=1e-8)
     assert sum(nu for _, nu in impulses) == pytest.approx(masses[:, 2] + masses[:, 3] + masses[:, 4])
+    with pytest.raises(ValueError, match="masses"):
+        touch_points(tau, x, node_times, masses[:, :-1])
+    with pytest.raises(ValueError, match="x must"):
+        touch_points(tau, x[:, :-1], node_times, masses)
 
 
 def test_coulomb_touch_point_of_a_solve_is_where_its_path_is_lowest():
@@ -133,6 +138,8 @@ def test_coulomb_control_bound_excess_is_the_interpolants_overshoot_between_node
     assert control_bound_excess(((n,), ()), U[1:], box[1:]) == pytest.approx(0.0, abs=1e-12)
     knotted = np.concatenate([np.full(n, 0.5), np.full(n, -0.5)])
     assert control_bound_excess(((n, n), (0.0,)), np.vstack([knotted] * 2), box[:2]) == pytest.approx(0.0, abs=1e-12)
+    with pytest.raises(ValueError, match="box"):
+        control_bound_excess(((n,), ()), U, box[:2])
 
 
 def test_coulomb_bound_excess_between_the_nodes(contraction, on_bound):
@@ -355,7 +362,8 @@ def test_coulomb_knotting_holds_the_segments_near_their_guess():
     held = refine_at_switches(single)
     assert len(held.segment_nodes) == 4 and held.objective < free.objective < single.objective
     assert held.hamiltonian_spread < 0.01 < 0.05 < free.hamiltonian_spread
-    assert held.final_time_orbits == pytest.approx(0.7437, rel=0.01) and held.propagation_error < 1e-6
+    printed = published_si(load_registry(), "coulomb.tab2.min_time_calibrated.final_time")  # orbits
+    assert held.final_time_orbits == pytest.approx(printed, rel=0.01) and held.propagation_error < 1e-6
     durations = np.diff([0.0, *held.knots, 1.0]) * held.tau_f
     guessed = np.diff([0.0, *switching_knots(single), 1.0]) * single.tau_f
     assert np.all(durations <= 2 * guessed * (1 + 1e-7)) and np.all(durations >= guessed / 2 * (1 - 1e-7))
@@ -367,7 +375,7 @@ def test_coulomb_knotting_holds_the_segments_near_their_guess():
 
 def test_coulomb_power_constant_reproduces_its_calibration(config):
     """config coulomb.power_constant is the one fit of the power model: the 100-node contraction min time
-    (knotted, as the workflow solves it) with it gives Table 3's printed 3.0155 W RMS CP power to 1e-4."""
+    (knotted, as the workflow solves it) with it gives Table 3's printed RMS CP power (3.0155 W) to 1e-4."""
     from repro.coulomb.studies import solution_metrics
 
     cfg = config["coulomb"]
@@ -375,7 +383,8 @@ def test_coulomb_power_constant_reproduces_its_calibration(config):
     single = reconfigure(A, B, cost="time", nodes=100, coulomb_limit=cfg["contraction"]["coulomb_limit"],
                          tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"], **settings)
     metrics = solution_metrics(refine_at_switches(single), cfg["power_constant"], cfg["specific_impulse"], cfg["debye_length"])
-    assert metrics["rms_cp_power_W"] == pytest.approx(3.0155, rel=1e-4)
+    printed = published_si(load_registry(), "coulomb.tab3.min_time.rms_cp_power")
+    assert metrics["rms_cp_power_W"] == pytest.approx(printed, rel=1e-4)
 
 
 def test_coulomb_segment_ratio_keeps_each_segment_near_its_guess():

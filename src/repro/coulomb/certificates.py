@@ -257,8 +257,12 @@ def touch_points(tau, x, node_times, masses):
     impulses : list of (float, numpy.ndarray)
         (τ_c, ν (6,)) for :func:`adjoint_costate`.
     """
-    masses = np.asarray(masses, float)
-    n = masses.shape[1]
+    tau, x, node_times, masses = (np.asarray(v, float) for v in (tau, x, node_times, masses))
+    if tau.ndim != 1 or x.shape != (6, tau.size):
+        raise ValueError(f"x must have the shape (6, len(tau)) = (6, {tau.size}), got {x.shape}")
+    n = node_times.size
+    if masses.shape != (6, n):
+        raise ValueError(f"masses must have the shape (6, len(node_times)) = (6, {n}), got {masses.shape}")
     moved = np.zeros(masses.shape, bool)
     impulses = []
     for k in (0, 2, 4):
@@ -288,9 +292,12 @@ def control_bound_excess(mesh, U, box, n_eval=4000):
     ``n_eval`` points of [-1, 1]; each control's excess is divided by the larger
     magnitude of its two bounds (its limit). Unbounded controls are skipped.
     """
-    u = lgl.segment_interpolate(mesh[0], mesh[1], np.asarray(U, float).T, np.linspace(-1.0, 1.0, n_eval))
+    U, box = np.asarray(U, float), np.asarray(box, float)
+    if box.shape != (U.shape[0], 2):
+        raise ValueError(f"box must hold a (lower, upper) pair per control, shape ({U.shape[0]}, 2), got {box.shape}")
+    u = lgl.segment_interpolate(mesh[0], mesh[1], U.T, np.linspace(-1.0, 1.0, n_eval))
     excess = 0.0
-    for i, (lo, hi) in enumerate(np.asarray(box, float)):
+    for i, (lo, hi) in enumerate(box):
         if np.isfinite(lo) and np.isfinite(hi) and hi > lo:
             over = max(float(np.max(u[:, i] - hi)), float(np.max(lo - u[:, i])), 0.0)
             excess = max(excess, over / max(abs(lo), abs(hi)))
