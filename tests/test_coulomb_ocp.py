@@ -209,6 +209,38 @@ def test_coulomb_reconfigure_min_separation_type(bad):
         reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=41.9e-6, min_separation=bad)
 
 
+class _Built(Exception):
+    """Raised by the captured nlpsol: the test needs the NLP, not its solve."""
+
+
+@pytest.mark.parametrize("cost, kwargs", [
+    ("time", {}),  # one segment, free t_f
+    ("power", {"knots": (0.4,)}),  # knotted (segment durations), split controls
+    ("fuel", {"knots": (0.5,), "final_time": 2.7765 / 7.2915e-5}),  # knotted, fixed t_f: a link row in τ
+    ("acceleration", {"final_time": 3.41805 / 7.2915e-5, "max_separation_acceleration": 3e-7}),  # |L''| rows
+])
+def test_coulomb_constraint_jacobian_is_casadis_own(monkeypatch, cost, kwargs):
+    # reconfigure hands IPOPT a Jacobian assembled from a constant collocation part and the dynamics'
+    # part: it must be ∂g/∂z of the NLP's own g, entry by entry, at any point
+    built = {}
+
+    def capture(name, plugin, problem, options):
+        built.update(problem=problem, options=options)
+        raise _Built
+
+    monkeypatch.setattr(ca, "nlpsol", capture)
+    with pytest.raises(_Built):
+        reconfigure(A, {"separation": 35.0, "psi": -math.pi / 2}, cost, nodes=14, **kwargs)
+    z, g = built["problem"]["x"], built["problem"]["g"]
+    point = np.random.default_rng(5).uniform(0.5, 1.5, z.shape[0])
+    expected = ca.Function("reference", [z], [ca.jacobian(g, z)])(point)
+    g_value, jacobian = built["options"]["jac_g"](point, np.zeros(0))
+    assert jacobian.shape == expected.shape == (g.shape[0], z.shape[0])
+    np.testing.assert_allclose(np.asarray(g_value).ravel(), np.asarray(ca.Function("g", [z], [g])(point)).ravel(),
+                               rtol=0, atol=0)
+    np.testing.assert_allclose(np.asarray(ca.densify(jacobian)), np.asarray(ca.densify(expected)), rtol=1e-13, atol=1e-13)
+
+
 def test_coulomb_non_converged_solve_fails_loudly_with_its_name():
     with pytest.raises(ReconfigurationError, match="my expansion"):
         reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=42.08e-6, max_iter=2,

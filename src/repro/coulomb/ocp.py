@@ -496,6 +496,26 @@ def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2,
                    remesh_passes=result.remesh_passes + kept)
 
 
+def _constraint_jacobian(z, g, linear, nonlinear):
+    """IPOPT's constraint-Jacobian function ``(x, p) -> (g, ∂g/∂x)`` for ``g = linear + nonlinear``.
+
+    ``linear`` (the collocation D X and the knot links, affine in ``z``) is
+    differentiated once, to a constant matrix; only ``nonlinear`` (the mapped
+    dynamics, block-diagonal by node) at each iterate. CasADi differentiating
+    ``g`` whole colours it as one matrix, and the dense D blocks then cost a
+    forward sweep of the mapped dynamics a colour: 11-24 ms an evaluation at
+    75 nodes against 1 ms, and a 75-node solve 1.2-1.5 times as long
+    (``benchmarks/coulomb_constraint_jacobian.py``; the iterates are the same).
+    CasADi's Hessian is left as it is. The two parts must sum to ``g``
+    (``tests/test_coulomb_ocp.py`` checks the matrix against CasADi's own).
+    """
+    import casadi as ca
+
+    constant = ca.Function("collocation_jacobian", [z], [ca.jacobian(linear, z)])(np.zeros(z.shape[0]))
+    p = ca.MX.sym("p", 0, 1)
+    return ca.Function("nlp_jac_g", [z, p], [g, constant + ca.jacobian(nonlinear, z)], ["x", "p"], ["g", "jac_g_x"])
+
+
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
                 mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                 specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, min_separation=None,
@@ -670,10 +690,13 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         tauf = ca.sum1(tau_sym)
         half = [tau_sym[k] / 2 for k in range(n_seg)]
     F = f_node.map(n)(X, U)
+    # defect = collocation - forcing, (6, n): column j = node j; the collocation D X is linear in X
     if n_seg == 1:
-        defect = X @ ca.DM(D_seg[0].T) - half[0] * F  # (6, n): column j = node j
+        collocation, forcing = X @ ca.DM(D_seg[0].T), half[0] * F
     else:
-        defect = ca.horzcat(*[X[:, sl] @ ca.DM(Dk.T) - hk * F[:, sl] for sl, Dk, hk in zip(slices, D_seg, half)])
+        collocation = ca.horzcat(*[X[:, sl] @ ca.DM(Dk.T) for sl, Dk in zip(slices, D_seg)])
+        forcing = ca.horzcat(*[hk * F[:, sl] for sl, hk in zip(slices, half)])
+    defect = collocation - forcing
     if cost == "time":
         running = ca.MX.zeros(1, n)
     elif cost == "acceleration":
@@ -699,6 +722,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     if n_seg > 1 and not free_time:
         links.append(tauf - final_time * omega)
     equalities = ca.vertcat(ca.vec(defect), *links)
+    # g's constant (linear) and nonlinear parts, row by row: see _constraint_jacobian
+    linear_rows = [ca.vec(collocation), *links]
+    nonlinear_rows = [-ca.vec(forcing), ca.MX(sum(link.shape[0] for link in links), 1)]
     if max_separation_acceleration is None:
         accel_nd, g, lbg, ubg = None, equalities, 0.0, 0.0
     else:  # |l''| <= bound at the nodes: an optional path constraint, after the equalities
@@ -706,6 +732,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         g = ca.vertcat(equalities, F[3, :].T)
         ubg = np.concatenate([np.zeros(equalities.shape[0]), np.full(n, accel_nd)])
         lbg = -ubg
+        linear_rows.append(ca.MX(n, 1))
+        nonlinear_rows.append(F[3, :].T)
 
     if not free_time:
         tau_guess = final_time * omega
@@ -765,7 +793,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
              **barrier, "hessian_approximation": hessian,
              # AMD ordering: the default (auto) ordering is an order of magnitude slower on the dense D blocks
              "mumps_pivot_order": 0}
-    solver = ca.nlpsol("coulomb", "ipopt", {"x": z, "f": J, "g": g}, {"print_time": False, "ipopt": ipopt})
+    jac_g = _constraint_jacobian(z, g, ca.vertcat(*linear_rows), ca.vertcat(*nonlinear_rows))
+    solver = ca.nlpsol("coulomb", "ipopt", {"x": z, "f": J, "g": g},
+                       {"print_time": False, "jac_g": jac_g, "ipopt": ipopt})
     start = _time.perf_counter()
     sol = solver(x0=z0, lbx=lbz, ubx=ubz, lbg=lbg, ubg=ubg)
     wall = _time.perf_counter() - start
