@@ -109,6 +109,39 @@ def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_bui
     assert excess.loc[("along_track", "fuel"), "control_bound_excess"] > 0.1
 
 
+def test_coulomb_table_1_gives_each_solves_coulomb_limit_and_its_source(default_build, config):
+    """Table 1 prints u_l,max = 30 uN; §V sets the limit per maneuver (its largest equilibrium force)."""
+    from repro.coulomb.equilibria import equilibrium_force
+
+    cfg = config["coulomb"]
+    table = pd.read_csv(default_build / "tables" / "coulomb" / "coulomb_tab01_parameters.csv")
+    limits = table[table["symbol"] == "u_l,max"]
+    kw = dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
+              coulomb_constant=cfg["coulomb_constant"])
+    rule_25, rule_35 = equilibrium_force(25.0, **kw) * 1e6, equilibrium_force(35.0, **kw) * 1e6
+    summaries = {study: pd.read_csv(default_build / "results" / "coulomb" / f"{study}_summary.csv")
+                 for study in CERTIFICATE_STUDIES}
+    # every solve is in exactly one limit row, with its own limit
+    listed = {(row.parameter.split(":")[0].removeprefix("Coulomb limit, "), p.strip()): row.value
+              for row in limits.itertuples() for p in row.parameter.split(":", 1)[1].split(",")}
+    assert set(listed) == {(study, p) for study, s in summaries.items() for p in s["problem"]}
+    for (study, problem), value in listed.items():
+        limit = summaries[study].set_index("problem").loc[problem, "coulomb_limit_N"] * 1e6
+        # (the CSV holds 6 significant digits)
+        assert value == pytest.approx(limit, rel=1e-5) or (math.isinf(value) and math.isinf(limit))
+    by_source = {row.source.split(":")[0]: row.value for row in limits.itertuples()}
+    assert by_source["CALIBRATED to Table 2's 0.7437 orbits (the stated limit is degenerate)"] == pytest.approx(42.08)
+    assert by_source["§V.A"] == pytest.approx(cfg["contraction"]["coulomb_limit"] * 1e6)
+    assert math.isinf(by_source["none"])
+    rule_rows = limits[limits["source"].str.startswith("§V rule:")]
+    assert set(rule_rows["parameter"].str.split(":").str[0]) == {f"Coulomb limit, {s}" for s in
+                                                                  ("along_track", "non_natural", "family")}
+    assert rule_rows["value"].to_numpy() == pytest.approx(rule_25, rel=1e-5)
+    stated = limits[limits["source"].str.startswith("§V rule +")]["value"]
+    assert len(stated) == 1 and 0 < stated.iloc[0] - rule_35 < 1e-4 * rule_35
+    assert "other" not in set(limits["source"])
+
+
 def test_coulomb_non_natural_family_is_solved_at_every_family_separation(default_build, config):
     """Fig. 8: a non-natural (ψ_f = +π/2) min-time solve at each family separation, knotted at its close
     approach, longer than the natural one, and passing the other craft at the separation floor."""

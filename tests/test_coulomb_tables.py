@@ -60,3 +60,49 @@ def test_coulomb_certificates_table_holds_a_fixed_final_time_to_constancy():
 def test_coulomb_certificates_table_bad_input(summaries, tol, bound, match):
     with pytest.raises(ValueError, match=match):
         certificates_table(summaries, tol, bound)
+
+
+def test_coulomb_text_maxima_take_the_largest_and_leave_out_the_min_fuel(config):
+    from repro.coulomb.computed import TEXT_MAXIMA, text_values
+    from repro.coulomb.equilibria import equilibrium_force
+
+    cfg = config["coulomb"]
+    metrics = {study: {p: {"max_cp_power_W": 1.0 + i, "max_ep_power_W": 0.1 * (1 + i), "max_coulomb_force_N": 0.0}
+                       for i, p in enumerate(problems)}
+               for _, (study, problems, _) in TEXT_MAXIMA.items()}
+    metrics["along_track"]["fuel"] = {"max_cp_power_W": 3e3, "max_ep_power_W": 9.0, "max_coulomb_force_N": 0.0}
+    metrics["expansion"]["acceleration"]["max_coulomb_force_N"] = 42.9e-6
+    values = text_values(cfg, metrics)
+    assert values["coulomb.s5_b.max_cp_power"] == 3.0  # the min fuel's 3e3 W is not a Table 4 maximum here
+    assert values["coulomb.s5_b.max_ep_power"] == pytest.approx(0.3)
+    assert values["coulomb.s5_a.expansion_max_cp_power"] == 3.0
+    hold = equilibrium_force(35.0, mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"],
+                             debye_length=cfg["debye_length"], coulomb_constant=cfg["coulomb_constant"])
+    assert values["coulomb.s5_a.min_acceleration_extra_thrust"] == pytest.approx(42.9e-6 - hold, rel=1e-12)
+    assert hold == pytest.approx(41.8682e-6, rel=1e-5)
+    # a study not solved gives no row (the scorecard then shows it "not yet")
+    del metrics["contraction"]
+    assert "coulomb.s5_a.contraction_max_cp_power" not in text_values(cfg, metrics)
+
+
+def test_coulomb_parameters_table_bad_input(config):
+    from repro.coulomb.tables import parameters_table
+
+    from repro.coulomb.equilibria import equilibrium_force
+
+    cfg = config["coulomb"]
+    rule = equilibrium_force(25.0, mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"],
+                             debye_length=cfg["debye_length"], coulomb_constant=cfg["coulomb_constant"])
+    good = pd.DataFrame({"problem": ["time"], "coulomb_limit_N": [rule]})
+    with pytest.raises(ValueError, match="summaries keys"):
+        parameters_table(cfg, {"radial": good})
+    with pytest.raises(ValueError, match="summaries keys"):
+        parameters_table(cfg, {})
+    with pytest.raises(ValueError, match="coulomb_limit_N"):
+        parameters_table(cfg, {"along_track": good.drop(columns="coulomb_limit_N")})
+    table, _ = parameters_table(cfg, {"along_track": good})
+    limit = table[table["symbol"] == "u_l,max"]
+    assert len(limit) == 1 and limit["source"].iloc[0].startswith("§V rule:")
+    # a limit no rule accounts for is labelled as such, not passed off as the rule's
+    odd = parameters_table(cfg, {"along_track": good.assign(coulomb_limit_N=31e-6)})[0]
+    assert odd.loc[odd["symbol"] == "u_l,max", "source"].iloc[0] == "other"

@@ -28,6 +28,7 @@ COULOMB_TABLES = {
 }
 ALL_OUTPUTS += [f for name in COULOMB_FIGURES for f in figure_outputs("coulomb", name)]
 ALL_OUTPUTS += [f for name in COULOMB_TABLES for f in table_outputs("coulomb", name)]
+ALL_OUTPUTS += table_outputs("coulomb", "coulomb_tab01_parameters")
 ALL_OUTPUTS += table_outputs("coulomb", "coulomb_certificates")
 ALL_OUTPUTS += table_outputs("coulomb", "coulomb_power_model")
 COMPUTED_VALUES.append("results/computed/coulomb.csv")
@@ -101,6 +102,22 @@ for _name, _study in COULOMB_TABLES.items():
             table=_name,
         script:
             "../scripts/coulomb_table.py"
+
+
+rule coulomb_tab01_parameters:
+    input:
+        summaries=[f"results/coulomb/{study}_summary.csv" for study in COULOMB_STUDIES],
+    output:
+        csv="tables/coulomb/coulomb_tab01_parameters.csv",
+        md="tables/coulomb/coulomb_tab01_parameters.md",
+    log:
+        "logs/coulomb/coulomb_tab01_parameters.log",
+    params:
+        table="coulomb_tab01_parameters",
+        studies=COULOMB_STUDIES,
+        cfg=COULOMB,
+    script:
+        "../scripts/coulomb_table.py"
 
 
 rule coulomb_certificates:

@@ -73,6 +73,40 @@ INPUT_ROWS = {
 }
 
 
+#: §V sentences that quote the largest power of a maneuver's solutions: registry id -> (study,
+#: problems, metric). Table 2's are the calibrated-limit solves (the stated-limit one is
+#: degenerate); Table 4's leave out the min fuel, which has no bounded minimum and runs to the
+#: separation bound (Table 4 notes; paper profile: 500 m, at an RMS Coulomb power of 3.4e3 W).
+TEXT_MAXIMA = {
+    "coulomb.s5_a.expansion_max_cp_power": ("expansion", ("time_calibrated", "acceleration", "power_calibrated"),
+                                            "max_cp_power_W"),
+    "coulomb.s5_a.contraction_max_cp_power": ("contraction", ("time", "acceleration", "power"), "max_cp_power_W"),
+    "coulomb.s5_b.max_cp_power": ("along_track", ("time", "acceleration", "power"), "max_cp_power_W"),
+    "coulomb.s5_b.max_ep_power": ("along_track", ("time", "acceleration", "power"), "max_ep_power_W"),
+}
+
+
+def text_values(cfg: dict, metrics: dict[str, dict[str, dict]]) -> dict[str, float]:
+    """SI values of the §V sentences that quote numbers of the Tables 2-4 solutions.
+
+    The largest powers of :data:`TEXT_MAXIMA` (W), and how far the expansion's
+    min-acceleration Coulomb thrust rises above the 35 m equilibrium force
+    ("1 µN greater than the radial equilibrium value of 41.8682 µN", N).
+    """
+    out = {}
+    for row_id, (study, problems, metric) in TEXT_MAXIMA.items():
+        if study in metrics and all(p in metrics[study] for p in problems):
+            out[row_id] = max(float(metrics[study][p][metric]) for p in problems)
+    if "acceleration" in metrics.get("expansion", {}):
+        ex = cfg["expansion"]
+        hold = equilibrium_force(float(ex["final_separation"]), mass1=cfg["mass1"], mass2=cfg["mass2"],
+                                 omega=cfg["omega"], debye_length=cfg["debye_length"],
+                                 coulomb_constant=cfg["coulomb_constant"])
+        out["coulomb.s5_a.min_acceleration_extra_thrust"] = (
+            float(metrics["expansion"]["acceleration"]["max_coulomb_force_N"]) - hold)
+    return out
+
+
 def table_values(metrics: dict[str, dict[str, dict]]) -> dict[str, float]:
     """Registry values of Tables 2-4 from ``metrics[study][problem][metric]``."""
     out = {}
@@ -105,9 +139,10 @@ def solve_all(cfg: dict, sizes: dict) -> dict[str, dict[str, dict]]:
 
 
 def computed_values(config: dict, metrics: dict | None = None) -> dict[str, float]:
-    """SI values keyed by registry id: equilibria always, Tables 2-4 when ``metrics`` is given."""
+    """SI values keyed by registry id: equilibria always, Tables 2-4 and the §V maxima when ``metrics`` is given."""
     cfg = config["coulomb"]
     out = equilibrium_values(cfg)
     if metrics is not None:
         out.update(table_values(metrics))
+        out.update(text_values(cfg, metrics))
     return out

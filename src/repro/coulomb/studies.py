@@ -228,6 +228,8 @@ def solution_metrics(r, power_constant, specific_impulse, debye_length):
         "rms_coulomb_force_N": rms(r.coulomb_force), "rms_ep_force_N": rms(np.hypot(r.ep_force_psi, r.ep_force_theta)),
         "rms_cp_power_W": rms(p_cp), "rms_ep_power_W": rms(p_ep),
         "max_coulomb_force_N": float(np.max(np.abs(r.coulomb_force))),
+        # node maxima, as max L'' (the §V text quotes the largest powers of each maneuver)
+        "max_cp_power_W": float(np.max(p_cp)), "max_ep_power_W": float(np.max(p_ep)),
         "final_time_fixed": r.final_time_fixed,
         "hamiltonian_theory": theory,
         "hamiltonian_mean": r.hamiltonian_mean,

@@ -213,3 +213,77 @@ def power_model_table(studies: dict, registry: pd.DataFrame, spacecraft_radii, d
              f"(0: the high-voltage limit the workflow uses), T_e and n_e as implied by C_p with lambda_d = "
              f"{debye_length:g} m the electron Debye length; deviations = computed / printed - 1 on our solutions")
     return pd.DataFrame(rows), title
+
+
+#: Study -> the config keys of its radial end separations: the §V rule sets the Coulomb limit at the
+#: largest equilibrium force of the maneuver, which is the radial one at the larger of them (the
+#: along-track equilibrium needs no Coulomb force).
+_RADIAL_ENDS = {"expansion": ("expansion", ("initial_separation", "final_separation")),
+                "contraction": ("contraction", ("initial_separation", "final_separation")),
+                "along_track": ("along_track", ("separation",)),
+                "non_natural": ("along_track", ("separation",)),
+                "family": ("along_track", ("separation",))}
+
+
+def parameters_table(cfg: dict, summaries: dict):
+    """(table, title): Table 1's simulation parameters as the workflow uses them.
+
+    Table 1 prints one Coulomb limit, u_l,max = 30 µN; §V fixes it per maneuver
+    at the maneuver's largest equilibrium force (``NOTES.md``). So beside the
+    configured parameters (``cfg``, the config's ``coulomb`` section) the
+    table lists the limit each solve was made with (``summaries``: study ->
+    its metrics table, column ``coulomb_limit_N``), grouped by value, and
+    says where it comes from: the §V rule (computed from Eqs. 15 and 18a),
+    the expansion's calibrated limit, the contraction's quoted maximum thrust,
+    or none (the min-acceleration solves, whose printed thrust exceeds the
+    rule's limit). Values are in Table 1's units (kg, m, µN, s, N m²/C², rad/s).
+    """
+    from repro.coulomb.equilibria import equilibrium_force
+
+    unknown = set(summaries) - set(_RADIAL_ENDS)
+    if unknown or not summaries:
+        raise ValueError(f"summaries keys must be among {sorted(_RADIAL_ENDS)} (at least one), got {sorted(summaries)}")
+    for study, summary in summaries.items():
+        if not {"problem", "coulomb_limit_N"} <= set(summary.columns):
+            raise ValueError(f"summaries[{study!r}] lacks the columns problem and coulomb_limit_N")
+    m1, m2 = cfg["mass1"], cfg["mass2"]
+    rows = [
+        ("craft 1 mass", "m_1", m1, "kg", "Table 1"),
+        ("craft 2 mass", "m_2", m2, "kg", "Table 1"),
+        ("reduced mass", "m", m1 * m2 / (m1 + m2), "kg", "m_1 m_2 / (m_1 + m_2), Eqs. 14-18"),
+        ("initial separation", "L_initial", cfg["along_track"]["separation"], "m", "Table 1"),
+        ("EP limit, each axis", "u_psi,max = u_theta,max", cfg["ep_limit"] * 1e6, "µN", "Table 1"),
+        ("EP specific impulse", "I_sp", cfg["specific_impulse"], "s", "Table 1"),
+        ("Coulomb constant", "k_c", cfg["coulomb_constant"], "N m^2/C^2", "Table 1"),
+        ("orbit rate (GEO)", "Omega", cfg["omega"], "rad/s", "Table 1"),
+        ("Debye length", "lambda_d", cfg["debye_length"], "m", "§III (not in Table 1): reproduces the §V charges"),
+        ("Coulomb power constant", "C_p", cfg["power_constant"], "W N^-1 m^-2",
+         "CALIBRATED to Table 3's min-time RMS CP power (Eqs. 28-31, high-voltage limit)"),
+    ]
+    force = dict(mass1=m1, mass2=m2, omega=cfg["omega"], debye_length=cfg["debye_length"],
+                 coulomb_constant=cfg["coulomb_constant"])
+    for study in (s for s in _RADIAL_ENDS if s in summaries):
+        section, keys = _RADIAL_ENDS[study]
+        rule = max(equilibrium_force(float(cfg[section][k]), **force) for k in keys)
+        quoted = {"CALIBRATED to Table 2's 0.7437 orbits (the stated limit is degenerate)":
+                  cfg["expansion"]["calibrated_coulomb_limit"] if study == "expansion" else None,
+                  "§V.A: the contraction's quoted maximum thrust (1 µN above the 25 m equilibrium)":
+                  cfg["contraction"]["coulomb_limit"] if study == "contraction" else None}
+        summary = summaries[study]
+        for limit in sorted(set(summary["coulomb_limit_N"])):
+            problems = ", ".join(summary.loc[summary["coulomb_limit_N"] == limit, "problem"])
+            if not math.isfinite(limit):
+                source = "none: min acceleration (its printed maximum thrust exceeds the rule's limit)"
+            elif math.isclose(limit, rule, rel_tol=1e-9):
+                source = "§V rule: the maneuver's largest equilibrium force (Eqs. 15, 18a), not Table 1's 30 µN"
+            elif 0 < limit - rule <= 1e-4 * rule:  # studies.continuation's last step
+                source = (f"§V rule + {(limit - rule) * 1e9:.1f} nN: at the exact rule the solve is degenerate "
+                          f"and IPOPT stalls (the stated-limit row)")
+            else:
+                source = next((label for label, value in quoted.items()
+                               if value is not None and math.isclose(limit, value, rel_tol=1e-9)), "other")
+            rows.append((f"Coulomb limit, {study}: {problems}", "u_l,max", limit * 1e6, "µN", source))
+    table = pd.DataFrame(rows, columns=["parameter", "symbol", "value", "unit", "source"])
+    title = ("Table 1 -- simulation parameters as the workflow uses them; the Coulomb limit of each solve "
+             "(§V: the maneuver's largest equilibrium force, where Table 1 prints 30 µN)")
+    return table, title
