@@ -236,7 +236,8 @@ def parameters_table(cfg: dict, summaries: dict):
     says where it comes from: the §V rule (computed from Eqs. 15 and 18a),
     the expansion's calibrated limit, the contraction's quoted maximum thrust,
     or none (the min-acceleration solves, whose printed thrust exceeds the
-    rule's limit). Values are in Table 1's units (kg, m, µN, s, N m²/C², rad/s).
+    rule's limit). Values are in Table 1's units (kg, m, µN, s, N m²/C², rad/s;
+    C_p in W N⁻¹ m⁻²).
     """
     from repro.coulomb.equilibria import equilibrium_force
 
@@ -271,9 +272,12 @@ def parameters_table(cfg: dict, summaries: dict):
                   cfg["contraction"]["coulomb_limit"] if study == "contraction" else None}
         summary = summaries[study]
         for limit in sorted(set(summary["coulomb_limit_N"])):
-            problems = ", ".join(summary.loc[summary["coulomb_limit_N"] == limit, "problem"])
+            group = summary[summary["coulomb_limit_N"] == limit]
+            problems = ", ".join(group["problem"])
             if not math.isfinite(limit):
-                source = "none: min acceleration (its printed maximum thrust exceeds the rule's limit)"
+                accel = "cost" in group.columns and set(group["cost"]) == {"acceleration"}
+                source = ("none: min acceleration (its printed maximum thrust exceeds the rule's limit)" if accel
+                          else "none")
             elif math.isclose(limit, rule, rel_tol=1e-9):
                 source = "§V rule: the maneuver's largest equilibrium force (Eqs. 15, 18a), not Table 1's 30 µN"
             elif 0 < limit - rule <= 1e-4 * rule:  # studies.continuation's last step
