@@ -86,9 +86,8 @@ def test_coulomb_text_maxima_take_the_largest_and_leave_out_the_min_fuel(config)
 
 
 def test_coulomb_parameters_table_bad_input(config):
-    from repro.coulomb.tables import parameters_table
-
     from repro.coulomb.equilibria import equilibrium_force
+    from repro.coulomb.tables import parameters_table
 
     cfg = config["coulomb"]
     rule = equilibrium_force(25.0, mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"],
