@@ -27,6 +27,7 @@ import numpy as np
 from repro.config import load_config
 from repro.coulomb import equilibrium_charge, equilibrium_force, lgl, reconfigure
 from repro.coulomb.ocp import approach_knots, refine_at_switches
+from repro.coulomb.studies import solution_metrics
 from repro.figstyle import apply_style, new_figure
 
 apply_style()
@@ -53,7 +54,10 @@ print("∫x^20 error:", w @ x**20 - 2 / 21, "  d/dx x^11 error:", np.abs(D @ x**
 # %% [markdown]
 # ## Radial contraction 25 → 15 m, minimum time (Table 3)
 # The Coulomb limit is the text's maximum thrust, 30.9027 µN; the control is
-# attraction-only and bang-bang.
+# attraction-only and bang-bang. (Table 1 prints u_l,max = 30 µN, but §V fixes
+# the limit per maneuver at its largest equilibrium force;
+# `tables/coulomb/coulomb_tab01_parameters.md` lists the limit of every solve
+# and where it comes from.)
 
 # %%
 r = reconfigure({"separation": 25.0}, {"separation": 15.0}, cost="time", nodes=40,
@@ -76,6 +80,17 @@ ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
 # %%
 print(f"propagation error {r.propagation_error:.1e}; Hamiltonian at the nodes: "
       f"min {r.hamiltonian.min():.4f}, max {r.hamiltonian.max():.4f} (theory -1)")
+
+# %% [markdown]
+# ## The largest power the text quotes
+# §V says the contraction needs "about 4 Watts" of Coulomb power at most. The
+# node maximum of the power model (high-voltage limit of Eqs. 28-31 with the
+# calibrated constant, below) sits where the force is at its limit at 25 m:
+
+# %%
+m = solution_metrics(r, cfg["power_constant"], cfg["specific_impulse"], cfg["debye_length"])
+print(f"largest CP power {m['max_cp_power_W']:.2f} W (text: about 4 W); "
+      f"largest force {m['max_coulomb_force_N'] * 1e6:.4f} µN")
 
 # %% [markdown]
 # ## Knotting at the switches
