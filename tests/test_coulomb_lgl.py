@@ -98,3 +98,16 @@ def test_legendre_series_symbolic_and_empty():
     assert float(f(0.3)) == pytest.approx(lgl.legendre_series(0.3, list(coef)), abs=1e-15)
     with pytest.raises(ValueError, match="coefficients"):
         lgl.legendre_series(0.0, [])
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: lgl.lagrange_interpolate([0.0, 1.0], [1.0, 2.0, 3.0], 0.5), "values must have shape"),
+    (lambda: lgl.lagrange_interpolate([0.0, 0.0, 1.0], [1.0, 2.0, 3.0], 0.5), "distinct"),
+    (lambda: lgl.barycentric_weights([0.5]), "at least 2"),
+    (lambda: lgl.barycentric_weights([0.0, np.nan]), "finite"),
+    (lambda: lgl.segment_interpolate((4, 4), (0.0,), np.ones(7), 0.5), "n_total"),
+])
+def test_lgl_interpolation_bad_input(call, match):
+    """A shape mismatch or repeated node is named, not a reshape error or an inf weight."""
+    with pytest.raises(ValueError, match=match):
+        call()

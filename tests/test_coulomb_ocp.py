@@ -176,6 +176,10 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     ({"nodes": 9}, "nodes"),
     ({"final": {"separation": 0.0}}, "separation"),
     ({"final": {"separation": -5.0}}, "separation"),
+    ({"final": {"separation": 35.0, "psi": math.inf}}, "psi"),
+    ({"final": {"separation": 35.0, "psi": 5 * math.pi}}, "psi"),  # outside the NLP's ψ box
+    ({"final": {"separation": 35.0, "theta": math.nan}}, "theta"),
+    ({"final": {"separation": 35.0, "theta": 1.45}}, "theta"),  # inside ±π/2, outside the NLP's θ box
     ({"final": {"separation": 40.0}}, "Coulomb bound"),  # the 40 m equilibrium needs 47.85 µN > 41.9 µN
     ({"final": {"separation": 75.0, "psi": 0.7}, "coulomb_limit": 1e-3}, "EP bound"),  # not an equilibrium
     ({"cost": "acceleration"}, "final_time"),
@@ -195,6 +199,12 @@ def test_coulomb_reconfigure_bad_input(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         reconfigure(**args)
+
+
+@pytest.mark.parametrize("key, bad", [("psi", "0.5"), ("theta", True), ("psi", None)])
+def test_coulomb_reconfigure_angle_type(key, bad):
+    with pytest.raises(TypeError, match=key):
+        reconfigure(A, {"separation": 35.0, key: bad}, cost="time", nodes=12, coulomb_limit=41.9e-6)
 
 
 @pytest.mark.parametrize("bad", ["500", True])

@@ -143,3 +143,25 @@ def test_equal_and_opposite_charge_inverts_eq_15(force):
         assert q == pytest.approx(equilibria.equilibrium_charge(25.0), rel=1e-12)
     with pytest.raises(ValueError, match="separation"):
         dynamics.equal_and_opposite_charge(force, 0.0)
+
+
+_STATE = [0.1, 0.0, 25.0, 0.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: dynamics.eom_dimensional([0.1, 0.0, 0.0, 0.0, 0.0, 0.0], 1e-6, 0.0, 0.0, M), ValueError, "separation"),
+    (lambda: dynamics.eom_dimensional([0.1, 0.0, 25.0, 0.0, math.pi / 2, 0.0], 1e-6, 0.0, 0.0, M), ValueError, "theta"),
+    (lambda: dynamics.eom_dimensional(_STATE[:5], 1e-6, 0.0, 0.0, M), ValueError, "shape"),
+    (lambda: dynamics.eom_dimensional(_STATE, 1e-6, 0.0, 0.0, 0.0), ValueError, "mass"),
+    (lambda: dynamics.eom_dimensional(_STATE, math.nan, 0.0, 0.0, M), ValueError, "coulomb"),
+    (lambda: dynamics.eom_dimensional(_STATE, 1e-6, "0", 0.0, M), TypeError, "ep_psi"),
+    (lambda: dynamics.jacobi_energy(_STATE, -M), ValueError, "mass"),
+    (lambda: dynamics.jacobi_energy(_STATE, M, 1e-6, -1e-6, debye_length=0.0), ValueError, "debye_length"),
+    (lambda: dynamics.kinetic_energy_relative(M, -1.0, 0.0, 0.0, 0.0, 0.0), ValueError, "separation"),
+    (lambda: dynamics.gravity_gradient_potential(M, 25.0, math.inf, 0.0), ValueError, "psi"),
+    (lambda: dynamics.to_nondimensional(_STATE, [1e-6, 0.0, 0.0], M, 0.0), ValueError, "length_ref"),
+])
+def test_coulomb_dynamics_bad_input(call, error, name):
+    """The dimensional equations and energies name a bad argument instead of returning NaN or inf."""
+    with pytest.raises(error, match=name):
+        call()

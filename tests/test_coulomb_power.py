@@ -12,8 +12,9 @@ from scipy import constants
 
 from repro.coulomb import lgl
 from repro.coulomb.power import (coulomb_power, coulomb_power_finite_voltage, coulomb_power_shape,
-                                 electron_saturation_current_density, fit_power_constant, implied_electron_plasma,
-                                 power_constant_from_plasma)
+                                 electron_saturation_current_density, ep_power, ep_power_per_newton,
+                                 fit_power_constant, implied_electron_plasma, power_constant_from_plasma,
+                                 thruster_efficiency)
 from repro.coulomb.tables import POWER_MODEL_ROWS, power_model_table
 from repro.published import load_registry
 
@@ -110,3 +111,30 @@ def test_coulomb_printed_powers_want_the_high_voltage_limit(default_build, confi
     assert table["max_abs_deviation_percent"].iloc[0] < 3.0 < table["max_abs_deviation_percent"].iloc[-1]
     assert table["power_constant_W_per_N_m2"].iloc[0] == pytest.approx(config["coulomb"]["power_constant"], rel=0.01)
     assert {f"{key}_deviation_percent" for key in POWER_MODEL_ROWS[1:]} <= set(table.columns)
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: ep_power(-1e-6), ValueError, "force_magnitude"),
+    (lambda: ep_power(math.nan), ValueError, "force_magnitude"),
+    (lambda: ep_power_per_newton(0.0), ValueError, "specific_impulse"),
+    (lambda: thruster_efficiency(2000.0, b=1.5), ValueError, r"^b must be in"),
+    (lambda: coulomb_power(1e-6, -3.0, 208.32), ValueError, "separation"),
+    (lambda: coulomb_power(1e-6, 25.0, -208.32), ValueError, "power_constant"),
+    (lambda: coulomb_power(math.nan, 25.0, 208.32), ValueError, "force"),
+    (lambda: coulomb_power(1e-6, 25.0, 208.32, debye_length=0.0), ValueError, "debye_length"),
+    (lambda: coulomb_power("1e-6", 25.0, 208.32), TypeError, "force"),
+])
+def test_coulomb_power_bad_input(call, error, name):
+    """Eqs. 28-33 name a bad argument instead of returning a NaN or a negative power."""
+    with pytest.raises(error, match=name):
+        call()
+
+
+def test_coulomb_power_shape_without_shielding_and_symbolic():
+    """λ_d = inf: no shielding (the numpy form must not return inf/inf = NaN); the casadi form is the numpy one."""
+    import casadi as ca
+
+    assert coulomb_power_shape(-2e-6, 25.0, math.inf) == pytest.approx(2e-6 * 25.0**2, rel=1e-15)
+    f, L = ca.SX.sym("f"), ca.SX.sym("L")
+    symbolic = ca.Function("s", [f, L], [coulomb_power_shape(f, L, 180.0, lib=ca)])
+    assert float(symbolic(3e-5, 40.0)) == pytest.approx(coulomb_power_shape(3e-5, 40.0, 180.0), rel=1e-14)

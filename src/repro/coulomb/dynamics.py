@@ -27,6 +27,18 @@ from repro.coulomb.parameters import _debye, COULOMB_CONSTANT, DEBYE_LENGTH, OME
 _NP = {"cos": np.cos, "sin": np.sin}
 
 
+def _state(state):
+    """(ψ, ψ̇, L, L̇, θ, θ̇) rows of ``state`` (shape (6,) or (6, n)), checked: finite, L > 0, cos θ ≠ 0."""
+    x = finite("state", state)
+    if x.ndim not in (1, 2) or x.shape[0] != 6:
+        raise ValueError(f"state must have shape (6,) or (6, n): (psi, psi_rate, L, L_rate, theta, theta_rate), "
+                         f"got shape {x.shape}")
+    positive("state[2] (separation L)", x[2])
+    if np.any(np.abs(np.cos(x[4])) < 1e-12):
+        raise ValueError("state[4] (theta) must keep cos(theta) != 0 (Eq. 14 is singular at theta = ±π/2)")
+    return x
+
+
 def coulomb_force(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
     """Debye-shielded Coulomb force F_cf between two point charges (N), Eq. 15.
 
@@ -93,16 +105,22 @@ def kinetic_energy_relative(mass, separation, separation_rate, psi_rate, theta, 
     omega : float
         Orbit rate Ω (rad/s).
     """
-    L = np.asarray(separation, float)
-    return 0.5 * mass * (np.asarray(separation_rate) ** 2 + L**2 * (np.asarray(theta_rate) ** 2 + (np.asarray(psi_rate) + omega) ** 2 * np.cos(theta) ** 2))
+    mass, omega = positive("mass", mass), finite("omega", omega)
+    L = positive("separation", separation)
+    separation_rate, psi_rate = finite("separation_rate", separation_rate), finite("psi_rate", psi_rate)
+    theta, theta_rate = finite("theta", theta), finite("theta_rate", theta_rate)
+    return 0.5 * mass * (separation_rate**2 + L**2 * (theta_rate**2 + (psi_rate + omega) ** 2 * np.cos(theta) ** 2))
 
 
 def gravity_gradient_potential(mass, separation, psi, theta, omega=OMEGA):
     """Second-order gravitational potential V_g (J), Eq. 11, without the -μ(m1+m2)/r_c constant.
 
-    ½ (μ/r_c³) m L² (1 - 3 cos²θ cos²ψ) with μ/r_c³ = Ω² (circular orbit).
+    ½ (μ/r_c³) m L² (1 - 3 cos²θ cos²ψ) with μ/r_c³ = Ω² (circular orbit). ``mass`` (kg, > 0),
+    ``separation`` (m, > 0), ``psi``, ``theta`` (rad), ``omega`` (rad/s).
     """
-    L = np.asarray(separation, float)
+    mass, omega = positive("mass", mass), finite("omega", omega)
+    L = positive("separation", separation)
+    psi, theta = finite("psi", psi), finite("theta", theta)
     return 0.5 * omega**2 * mass * L**2 * (1.0 - 3.0 * np.cos(theta) ** 2 * np.cos(psi) ** 2)
 
 
@@ -122,7 +140,10 @@ def jacobi_energy(state, mass, q1=0.0, q2=0.0, omega=OMEGA, debye_length=DEBYE_L
     q1, q2 : float
         Constant charges (C).
     """
-    psi, dpsi, L, dL, th, dth = np.asarray(state, float)
+    psi, dpsi, L, dL, th, dth = _state(state)
+    mass, omega = positive("mass", mass), finite("omega", omega)
+    q1, q2 = float(finite("q1", q1)), float(finite("q2", q2))
+    debye_length = _debye(debye_length)
     t2 = 0.5 * mass * (dL**2 + L**2 * dth**2 + L**2 * dpsi**2 * np.cos(th) ** 2)
     t0 = 0.5 * mass * L**2 * omega**2 * np.cos(th) ** 2
     vc = coulomb_constant * q1 * q2 / L * np.exp(-L / debye_length) if (q1 and q2) else 0.0
@@ -154,7 +175,9 @@ def eom_dimensional(state, coulomb, ep_psi, ep_theta, mass, omega=OMEGA):
     -----
     Eqs. 14a-14c with the ERRATA of Eq. 14c (L̇/L).
     """
-    psi, dpsi, L, dL, th, dth = state
+    psi, dpsi, L, dL, th, dth = _state(state)
+    coulomb, ep_psi, ep_theta = finite("coulomb", coulomb), finite("ep_psi", ep_psi), finite("ep_theta", ep_theta)
+    mass, omega = positive("mass", mass), finite("omega", omega)
     c, s = np.cos(th), np.sin(th)
     w = omega + dpsi
     ddL = L * (dth**2 + w**2 * c**2 - omega**2 * (1 - 3 * c**2 * np.cos(psi) ** 2)) - coulomb / mass
@@ -182,7 +205,9 @@ def eom_nondimensional(x, u, lib=None):
 
     Notes
     -----
-    Eqs. 17a-17c with the ERRATA of Eq. 17b (l′/l).
+    Eqs. 17a-17c with the ERRATA of Eq. 17b (l′/l). The kernel of the NLP and of the
+    re-propagation: it is not checked (l > 0 and cos θ ≠ 0 are the caller's);
+    :func:`eom_dimensional` is.
     """
     cos, sin = (lib.cos, lib.sin) if lib is not None else (np.cos, np.sin)
     psi, dpsi, l, dl, th, dth = (x[i] for i in range(6))
@@ -204,7 +229,8 @@ def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
         (x, u): x = (ψ, ψ̇/Ω, L/L_ref, L̇/(Ω L_ref), θ, θ̇/Ω),
         u = F / (m Ω² L_ref).
     """
-    psi, dpsi, L, dL, th, dth = np.asarray(state, float)
+    psi, dpsi, L, dL, th, dth = _state(state)
+    mass, length_ref, omega = positive("mass", mass), positive("length_ref", length_ref), positive("omega", omega)
     x = np.array([psi, dpsi / omega, L / length_ref, dL / (omega * length_ref), th, dth / omega])
     u = np.asarray(forces, float) / (mass * omega**2 * length_ref)
     return x, u

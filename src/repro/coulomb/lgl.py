@@ -83,8 +83,12 @@ def lgl_differentiation_matrix(n):
 
 
 def barycentric_weights(x):
-    """Barycentric interpolation weights of the nodes ``x``."""
+    """Barycentric interpolation weights of the nodes ``x`` (1-D, at least 2, distinct)."""
     x = np.asarray(x, float)
+    if x.ndim != 1 or len(x) < 2 or not np.all(np.isfinite(x)):
+        raise ValueError(f"x must be a 1-D array of at least 2 finite nodes, got shape {x.shape}")
+    if len(np.unique(x)) != len(x):
+        raise ValueError("x must hold distinct nodes (a repeated node has no interpolant)")
     diff = x[:, None] - x[None, :]
     np.fill_diagonal(diff, 1.0)
     # scale to avoid overflow for large n
@@ -100,6 +104,9 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     x_nodes = np.asarray(x_nodes, float)
     values = np.asarray(values, float)
     xe = np.atleast_1d(np.asarray(x_eval, float))
+    if values.ndim not in (1, 2) or x_nodes.ndim != 1 or values.shape[0] != len(x_nodes):
+        raise ValueError(f"values must have shape (n,) or (n, k) with n = len(x_nodes) = {len(x_nodes)}, "
+                         f"got {values.shape}")
     w = barycentric_weights(x_nodes)
     diff = xe[:, None] - x_nodes[None, :]
     exact = np.isclose(diff, 0.0, atol=1e-15, rtol=0)
@@ -184,6 +191,9 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     nodes, _, slices = segment_mesh(segment_nodes, knots)
     xe = np.atleast_1d(np.asarray(x_eval, float))
     values = np.asarray(values, float)
+    if values.ndim not in (1, 2) or values.shape[0] != len(nodes):
+        raise ValueError(f"values must have shape (n_total,) or (n_total, k) with n_total = sum(segment_nodes) = "
+                         f"{len(nodes)}, got {values.shape}")
     out = np.empty((len(xe),) + values.shape[1:])
     edges = np.concatenate([[-np.inf], np.asarray(knots, float), [np.inf]])
     seg = np.searchsorted(edges, xe, side="right") - 1

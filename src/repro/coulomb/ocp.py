@@ -176,6 +176,11 @@ class Reconfiguration:
         return self.hamiltonian_constancy if self.final_time_fixed else self.hamiltonian_spread
 
 
+#: the NLP's box on the angles (rad): ψ within two turns either way; θ short of the cos θ = 0
+#: singularity of Eq. 17b. The end states must lie inside it (the end nodes are fixed there).
+PSI_BOUND, THETA_BOUND = 4 * math.pi, 1.4
+
+
 def _endpoint(name, spec, length_ref):
     if not isinstance(spec, dict):
         raise TypeError(f"{name} must be a dict with keys separation, psi, theta, got {spec!r}")
@@ -183,12 +188,20 @@ def _endpoint(name, spec, length_ref):
     if unknown:
         raise ValueError(f"{name} has unknown keys {sorted(unknown)}; allowed: separation, psi, theta")
     sep = spec.get("separation", 25.0)
-    if not isinstance(sep, (int, float)) or isinstance(sep, bool) or not math.isfinite(sep) or sep <= 0:
+    if not isinstance(sep, (int, float, np.integer, np.floating)) or isinstance(sep, bool) or not math.isfinite(sep) or sep <= 0:
         raise ValueError(f"{name}['separation'] must be a positive number (m), got {sep!r}")
-    psi = float(spec.get("psi", 0.0))
-    theta = float(spec.get("theta", 0.0))
-    if abs(theta) >= math.pi / 2:
-        raise ValueError(f"{name}['theta'] must be inside (-π/2, π/2) (Eq. 17b is singular at cos θ = 0), got {theta!r}")
+    psi, theta = spec.get("psi", 0.0), spec.get("theta", 0.0)
+    for key, value in (("psi", psi), ("theta", theta)):
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise TypeError(f"{name}[{key!r}] must be a number (rad), got {value!r}")
+        if not math.isfinite(value):
+            raise ValueError(f"{name}[{key!r}] must be finite (rad), got {value!r}")
+    psi, theta = float(psi), float(theta)
+    if abs(psi) > PSI_BOUND:
+        raise ValueError(f"{name}['psi'] must be inside the NLP's box [-4π, 4π] (rad), got {psi!r}")
+    if abs(theta) > THETA_BOUND:
+        raise ValueError(f"{name}['theta'] must be inside the NLP's box [-1.4, 1.4] (rad; Eq. 17b is singular at "
+                         f"cos θ = 0), got {theta!r}")
     return np.array([psi, 0.0, sep / length_ref, 0.0, theta, 0.0])
 
 
@@ -527,7 +540,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     Parameters
     ----------
     initial, final : dict
-        Keys ``separation`` (m), ``psi`` (rad), ``theta`` (rad); rates zero.
+        Keys ``separation`` (m), ``psi`` (rad), ``theta`` (rad); rates zero. The angles must lie in
+        the NLP's box, |ψ| ≤ 4π and |θ| ≤ 1.4 rad (:data:`PSI_BOUND`, :data:`THETA_BOUND`).
         Missing keys: 25 m, 0 rad, 0 rad.
     cost : {"time", "acceleration", "fuel", "power"}
         Eqs. 23, 24, 26, 27.
@@ -743,8 +757,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         tau_guess = (final_time_guess * omega) if final_time_guess else 5.0
 
     # ---- bounds: boundary states, separation/roll box, controls (Eq. 22), τ_f
-    lbX = np.tile(np.array([-4 * np.pi, -50, l_min, -50, -1.4, -50])[:, None], (1, n))
-    ubX = np.tile(np.array([4 * np.pi, 50, l_max, 50, 1.4, 50])[:, None], (1, n))
+    lbX = np.tile(np.array([-PSI_BOUND, -50, l_min, -50, -THETA_BOUND, -50])[:, None], (1, n))
+    ubX = np.tile(np.array([PSI_BOUND, 50, l_max, 50, THETA_BOUND, 50])[:, None], (1, n))
     lbX[:, 0] = ubX[:, 0] = x0
     lbX[:, -1] = ubX[:, -1] = xf
     lims_hi = np.array([ul_max, ue_max, ue_max])

@@ -44,18 +44,22 @@ from __future__ import annotations
 import numpy as np
 from scipy import constants, optimize
 
-from repro._checks import nonnegative_scalar, positive_scalar
+from repro._checks import finite, nonnegative, nonnegative_scalar, positive, positive_scalar, scalar_or_array
+from repro.coulomb.parameters import _debye
 from repro.coulomb.parameters import (COULOMB_CONSTANT, DEBYE_LENGTH, EFFICIENCY_B, EFFICIENCY_D, SPECIFIC_IMPULSE,
                                       STANDARD_GRAVITY)
 
 
 def exhaust_velocity(specific_impulse=SPECIFIC_IMPULSE):
-    """v_e = g I_sp (m/s); ``specific_impulse`` in s."""
-    return STANDARD_GRAVITY * specific_impulse
+    """v_e = g I_sp (m/s); ``specific_impulse`` in s, > 0."""
+    return STANDARD_GRAVITY * positive_scalar("specific_impulse", specific_impulse)
 
 
 def thruster_efficiency(specific_impulse=SPECIFIC_IMPULSE, b=EFFICIENCY_B, d=EFFICIENCY_D):
-    """Xenon thruster efficiency η = b v_e² / (v_e² + d²) (dimensionless), Eq. 33."""
+    """Xenon thruster efficiency η = b v_e² / (v_e² + d²) (dimensionless), Eq. 33; b in (0, 1], d (m/s) >= 0."""
+    b, d = positive_scalar("b", b), nonnegative_scalar("d", d)
+    if b > 1:
+        raise ValueError(f"b must be in (0, 1] (an efficiency's limit), got {b!r}")
     ve = exhaust_velocity(specific_impulse)
     return b * ve**2 / (ve**2 + d**2)
 
@@ -66,15 +70,24 @@ def ep_power_per_newton(specific_impulse=SPECIFIC_IMPULSE):
 
 
 def ep_power(force_magnitude, specific_impulse=SPECIFIC_IMPULSE):
-    """EP power P_ep (W) for a total thrust magnitude |F_ψ| + |F_θ| (N), Eq. 32."""
-    return np.abs(force_magnitude) * ep_power_per_newton(specific_impulse)
+    """EP power P_ep (W) for a total thrust magnitude |F_ψ| + |F_θ| (N, >= 0), Eq. 32."""
+    return scalar_or_array(nonnegative("force_magnitude", force_magnitude) * ep_power_per_newton(specific_impulse))
 
 
 def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
-    """|F| L² e^{L/λ} λ/(L+λ) (N m²): the Eq. 29 dependence of V_sc² (times r_sc²/k_c)."""
-    exp = lib.exp if lib is not None else np.exp
-    fabs = force if lib is not None else np.abs(force)
-    return fabs * separation**2 * exp(separation / debye_length) * debye_length / (separation + debye_length)
+    """|F| L² e^{L/λ} λ/(L+λ) (N m²): the Eq. 29 dependence of V_sc² (times r_sc²/k_c).
+
+    ``force`` F_cf (N), ``separation`` L (m, > 0), ``debye_length`` λ_d (m, > 0; ``math.inf``:
+    no shielding). With ``lib`` (``casadi``, symbolic) ``force`` must already be |F| and nothing
+    is checked; with numpy the inputs are.
+    """
+    if lib is not None:
+        return force * separation**2 * lib.exp(separation / debye_length) * debye_length / (separation + debye_length)
+    fabs, L = np.abs(finite("force", force)), positive("separation", separation)
+    lam = _debye(debye_length)
+    if np.isinf(lam):  # no shielding: e^{L/λ} λ/(L+λ) -> 1 (inf/inf would be NaN)
+        return scalar_or_array(fabs * L**2)
+    return scalar_or_array(fabs * L**2 * np.exp(L / lam) * lam / (L + lam))
 
 
 def coulomb_power(force, separation, power_constant, debye_length=DEBYE_LENGTH):
@@ -91,7 +104,7 @@ def coulomb_power(force, separation, power_constant, debye_length=DEBYE_LENGTH):
     debye_length : float
         λ_d (m).
     """
-    return power_constant * coulomb_power_shape(np.abs(force), separation, debye_length)
+    return positive_scalar("power_constant", power_constant) * coulomb_power_shape(force, separation, debye_length)
 
 
 def electron_saturation_current_density(electron_density, electron_temperature):
