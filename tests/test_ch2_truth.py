@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as dt
+import math
 
 import numpy as np
 import pytest
@@ -170,3 +171,16 @@ def test_model_error_reduction_is_the_smallest_shared_ratio():
     sweeps["ideal_duration"] = sweep([60.0], [1.0])
     with pytest.raises(ValueError, match="share no"):
         model_error_reduction(sweeps)
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: modelerror.circular_state(410e3, math.nan), ValueError, "inclination"),
+    (lambda: modelerror.circular_state(410e3, 0.9, raan="0"), TypeError, "raan"),
+    (lambda: modelerror.circular_state(410e3, 0.9, argument_of_latitude=math.inf), ValueError, "argument_of_latitude"),
+    (lambda: modelerror.order_of_magnitude(-1e-6), ValueError, "acceleration"),
+    (lambda: modelerror.order_of_magnitude(0.0), ValueError, "acceleration"),
+])
+def test_model_error_helpers_bad_input(call, error, name):
+    """A NaN angle or a non-positive acceleration is named, not turned into a NaN state or log10."""
+    with pytest.raises(error, match=name):
+        call()

@@ -26,6 +26,8 @@ from repro.ch3_proxops import (
     leave_orbit,
 )
 from repro.ch3_proxops.dynamics import reintegration_error
+from repro.ch3_proxops.joining import join_profile_time
+from repro.ch3_proxops.maneuver import heading_and_rate
 
 #: Relative slack on the acceleration bounds (round-off only).
 BOUND_RTOL = 1e-12
@@ -273,6 +275,10 @@ def test_longer_duration_keeps_the_bounds():
     (lambda: change_height(10.0, 1e-3, 0.0, 2.5e-5), "delta_height"),
     (lambda: coast(0.0, 1e-3, 10.0), "radius"),
     (lambda: coast(10.0, 1e-3, -1.0), "duration"),
+    (lambda: join_profile_time(math.nan, 1e-3, 2.5e-5), "radius"),
+    (lambda: join_profile_time(10.0, 1e-3, 0.0), "accel_max"),
+    (lambda: join_profile_time(10.0, 1e-3, 2.5e-5, n=1.0), "n"),
+    (lambda: heading_and_rate(1e-5, math.nan, 0.0, 0.0), "ay"),
 ])
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):

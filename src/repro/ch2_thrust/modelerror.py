@@ -15,6 +15,7 @@ import datetime as _dt
 import numpy as np
 from scipy import optimize, stats
 
+from repro._checks import finite_scalar, positive_scalar
 from repro.ch2_thrust.environment import satkit as _satkit
 from repro.ch2_thrust.forward import gcrf_to_itrf_matrices
 from repro.ch2_thrust.gravity import gravity_acceleration
@@ -30,6 +31,8 @@ def circular_state(altitude: float, inclination: float, raan: float = 0.0, argum
     """Inertial state of a circular orbit (m, m/s) at ``altitude`` (m); angles in rad."""
     if not altitude > -EARTH_RADIUS:
         raise ValueError(f"altitude must be above the Earth's centre (m), got {altitude}")
+    inclination, raan = finite_scalar("inclination", inclination), finite_scalar("raan", raan)
+    argument_of_latitude = finite_scalar("argument_of_latitude", argument_of_latitude)
     r = EARTH_RADIUS + altitude
     v = np.sqrt(MU_JGM3 / r)
     u = argument_of_latitude
@@ -235,5 +238,5 @@ def _planet_gm(body) -> float:
 
 
 def order_of_magnitude(acceleration: float) -> float:
-    """log10 of an acceleration in km/hr^2 (the unit of Table 2.1)."""
-    return float(np.log10(acceleration / KM_PER_HR2))
+    """log10 of an acceleration (m/s², > 0) in km/hr^2 (the unit of Table 2.1)."""
+    return float(np.log10(positive_scalar("acceleration", acceleration) / KM_PER_HR2))

@@ -4,12 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.ch3_proxops._checks import holds_orbit, positive
+from repro.ch3_proxops._checks import finite, holds_orbit, positive
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
 def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 2) -> float:
-    """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51)."""
+    """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51); ``radius`` (m), ``omega``
+    (rad/s) and ``accel_max`` (m/s²) > 0, ``n`` > 1 (Eq. 3.33)."""
+    radius, omega, accel_max = positive("radius", radius), positive("omega", omega), positive("accel_max", accel_max)
+    n = finite("n", n)
+    if n <= 1.0:
+        raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
     return (n + 1.0) * radius * omega / accel_max
 
 

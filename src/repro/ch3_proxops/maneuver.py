@@ -17,6 +17,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from repro._checks import finite as finite_array
+
 #: Relative tolerance on a sample time outside [0, duration] (round-off of summed durations).
 TIME_SLACK = 1e-9
 
@@ -54,7 +56,7 @@ def heading_and_rate(ax, ay, dax, day):
     Where no acceleration is commanded (at rest) the heading is undefined; it is
     reported as 0 with rate 0.
     """
-    ax, ay, dax, day = (np.asarray(v, dtype=float) for v in (ax, ay, dax, day))
+    ax, ay, dax, day = (finite_array(name, v) for name, v in (("ax", ax), ("ay", ay), ("dax", dax), ("day", day)))
     a2 = ax**2 + ay**2
     off = a2 <= 0.0
     heading = np.where(off, 0.0, np.arctan2(ax, -ay))

@@ -64,9 +64,9 @@ def coulomb_force(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constan
     """
     q1, q2 = finite("q1", q1), finite("q2", q2)
     L = positive("separation", separation)
-    lam = _debye(debye_length)
+    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
     shield = np.exp(-L / lam) * (1.0 + L / lam)
-    return scalar_or_array(-coulomb_constant * q1 * q2 / L**2 * shield)
+    return scalar_or_array(-k_c * q1 * q2 / L**2 * shield)
 
 
 def equal_and_opposite_charge(force, separation, debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
@@ -78,17 +78,17 @@ def equal_and_opposite_charge(force, separation, debye_length=DEBYE_LENGTH, coul
     """
     F = finite("force", force)
     L = positive("separation", separation)
-    lam = _debye(debye_length)
+    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
     shield = np.exp(-L / lam) * (1.0 + L / lam)
-    return scalar_or_array(np.sign(F) * np.sqrt(np.abs(F) * L**2 / (coulomb_constant * shield)))
+    return scalar_or_array(np.sign(F) * np.sqrt(np.abs(F) * L**2 / (k_c * shield)))
 
 
 def coulomb_potential(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
     """Coulomb potential energy V_c (J), Eq. 12: k_c q1 q2 / L · exp(-L/λ_d)."""
     q1, q2 = finite("q1", q1), finite("q2", q2)
     L = positive("separation", separation)
-    lam = _debye(debye_length)
-    return scalar_or_array(coulomb_constant * q1 * q2 / L * np.exp(-L / lam))
+    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
+    return scalar_or_array(k_c * q1 * q2 / L * np.exp(-L / lam))
 
 
 def kinetic_energy_relative(mass, separation, separation_rate, psi_rate, theta, theta_rate, omega=OMEGA):
@@ -143,7 +143,7 @@ def jacobi_energy(state, mass, q1=0.0, q2=0.0, omega=OMEGA, debye_length=DEBYE_L
     psi, dpsi, L, dL, th, dth = _state(state)
     mass, omega = positive("mass", mass), finite("omega", omega)
     q1, q2 = float(finite("q1", q1)), float(finite("q2", q2))
-    debye_length = _debye(debye_length)
+    debye_length, coulomb_constant = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
     t2 = 0.5 * mass * (dL**2 + L**2 * dth**2 + L**2 * dpsi**2 * np.cos(th) ** 2)
     t0 = 0.5 * mass * L**2 * omega**2 * np.cos(th) ** 2
     vc = coulomb_constant * q1 * q2 / L * np.exp(-L / debye_length) if (q1 and q2) else 0.0

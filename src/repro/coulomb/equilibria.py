@@ -63,8 +63,9 @@ def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MAS
     m = m1 * m2 / (m1 + m2)
     om = float(positive("omega", omega))
     lam = _debye(debye_length)
+    k_c = float(positive("coulomb_constant", coulomb_constant))
     shield = np.exp(L / lam) * (lam / (L + lam)) if math.isfinite(lam) else np.ones_like(L)
-    return scalar_or_array(-factor * om**2 * L**3 / coulomb_constant * m * shield)
+    return scalar_or_array(-factor * om**2 * L**3 / k_c * m * shield)
 
 
 def equilibrium_charge(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega=OMEGA,
