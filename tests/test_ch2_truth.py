@@ -175,6 +175,7 @@ def test_model_error_reduction_is_the_smallest_shared_ratio():
 
 @pytest.mark.parametrize("call, error, name", [
     (lambda: modelerror.circular_state(410e3, math.nan), ValueError, "inclination"),
+    (lambda: modelerror.circular_state(math.inf, 0.9), ValueError, "altitude"),
     (lambda: modelerror.circular_state(410e3, 0.9, raan="0"), TypeError, "raan"),
     (lambda: modelerror.circular_state(410e3, 0.9, argument_of_latitude=math.inf), ValueError, "argument_of_latitude"),
     (lambda: modelerror.order_of_magnitude(-1e-6), ValueError, "acceleration"),

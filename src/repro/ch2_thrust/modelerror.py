@@ -29,6 +29,7 @@ KM_PER_HR2 = 1e3 / 3600.0**2
 
 def circular_state(altitude: float, inclination: float, raan: float = 0.0, argument_of_latitude: float = 0.0) -> np.ndarray:
     """Inertial state of a circular orbit (m, m/s) at ``altitude`` (m); angles in rad."""
+    altitude = finite_scalar("altitude", altitude)
     if not altitude > -EARTH_RADIUS:
         raise ValueError(f"altitude must be above the Earth's centre (m), got {altitude}")
     inclination, raan = finite_scalar("inclination", inclination), finite_scalar("raan", raan)
