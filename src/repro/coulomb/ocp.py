@@ -198,10 +198,10 @@ def _endpoint(name, spec, length_ref):
             raise ValueError(f"{name}[{key!r}] must be finite (rad), got {value!r}")
     psi, theta = float(psi), float(theta)
     if abs(psi) > PSI_BOUND:
-        raise ValueError(f"{name}['psi'] must be inside the NLP's box [-4π, 4π] (rad), got {psi!r}")
+        raise ValueError(f"{name}['psi'] must be inside the NLP's box ±{PSI_BOUND / math.pi:g}π (rad), got {psi!r}")
     if abs(theta) > THETA_BOUND:
-        raise ValueError(f"{name}['theta'] must be inside the NLP's box [-1.4, 1.4] (rad; Eq. 17b is singular at "
-                         f"cos θ = 0), got {theta!r}")
+        raise ValueError(f"{name}['theta'] must be inside the NLP's box ±{THETA_BOUND:g} (rad; Eq. 17b is singular "
+                         f"at cos θ = 0), got {theta!r}")
     return np.array([psi, 0.0, sep / length_ref, 0.0, theta, 0.0])
 
 

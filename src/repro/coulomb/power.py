@@ -45,9 +45,8 @@ import numpy as np
 from scipy import constants, optimize
 
 from repro._checks import finite, nonnegative, nonnegative_scalar, positive, positive_scalar, scalar_or_array
-from repro.coulomb.parameters import _debye
 from repro.coulomb.parameters import (COULOMB_CONSTANT, DEBYE_LENGTH, EFFICIENCY_B, EFFICIENCY_D, SPECIFIC_IMPULSE,
-                                      STANDARD_GRAVITY)
+                                      STANDARD_GRAVITY, _debye)
 
 
 def exhaust_velocity(specific_impulse=SPECIFIC_IMPULSE):
