@@ -201,8 +201,8 @@ def test_coulomb_reconfigure_bad_input(kwargs, match):
         reconfigure(**args)
 
 
-@pytest.mark.parametrize("key, bad", [("psi", "0.5"), ("theta", True), ("psi", None)])
-def test_coulomb_reconfigure_angle_type(key, bad):
+@pytest.mark.parametrize("key, bad", [("psi", "0.5"), ("theta", True), ("psi", None), ("separation", "35")])
+def test_coulomb_reconfigure_end_state_type(key, bad):
     with pytest.raises(TypeError, match=key):
         reconfigure(A, {"separation": 35.0, key: bad}, cost="time", nodes=12, coulomb_limit=41.9e-6)
 

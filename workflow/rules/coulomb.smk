@@ -50,8 +50,8 @@ for _rule, _studies in COULOMB_SOLVES.items():
             csv=[f"results/coulomb/{study}_summary.csv" for study in _studies],
         log:
             f"logs/coulomb/coulomb_solve_{_rule}.log",
-        # long ones first (paper profile on 2 cores, 2026-12-17: along-track with the family 2.0-2.3 min,
-        # non-natural 1.5-1.6, expansion 0.6-0.8, contraction 0.2-0.4), so that no long job starts last
+        # long ones first (paper profile on 2 cores, 2026-12-17: along-track with the family 2.0-2.4 min,
+        # non-natural 1.5-1.7, expansion 0.6-0.8, contraction 0.2-0.5), so that no long job starts last
         priority: {"non_natural": 3, "along_track": 2, "expansion": 1}.get(_rule, 0)
         params:
             studies=_studies,

@@ -188,7 +188,9 @@ def _endpoint(name, spec, length_ref):
     if unknown:
         raise ValueError(f"{name} has unknown keys {sorted(unknown)}; allowed: separation, psi, theta")
     sep = spec.get("separation", 25.0)
-    if not isinstance(sep, (int, float, np.integer, np.floating)) or isinstance(sep, bool) or not math.isfinite(sep) or sep <= 0:
+    if isinstance(sep, bool) or not isinstance(sep, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name}['separation'] must be a number (m), got {sep!r}")
+    if not math.isfinite(sep) or sep <= 0:
         raise ValueError(f"{name}['separation'] must be a positive number (m), got {sep!r}")
     psi, theta = spec.get("psi", 0.0), spec.get("theta", 0.0)
     for key, value in (("psi", psi), ("theta", theta)):

@@ -240,6 +240,7 @@ def parameters_table(cfg: dict, summaries: dict):
     C_p in W N⁻¹ m⁻²).
     """
     from repro.coulomb.equilibria import equilibrium_force
+    from repro.coulomb.parameters import reduced_mass
 
     unknown = set(summaries) - set(_RADIAL_ENDS)
     if unknown or not summaries:
@@ -251,7 +252,7 @@ def parameters_table(cfg: dict, summaries: dict):
     rows = [
         ("craft 1 mass", "m_1", m1, "kg", "Table 1"),
         ("craft 2 mass", "m_2", m2, "kg", "Table 1"),
-        ("reduced mass", "m", m1 * m2 / (m1 + m2), "kg", "m_1 m_2 / (m_1 + m_2), Eqs. 14-18"),
+        ("reduced mass", "m", reduced_mass(m1, m2), "kg", "m_1 m_2 / (m_1 + m_2), Eqs. 14-18"),
         ("initial separation", "L_initial", cfg["along_track"]["separation"], "m", "Table 1"),
         ("EP limit, each axis", "u_psi,max = u_theta,max", cfg["ep_limit"] * 1e6, "µN", "Table 1"),
         ("EP specific impulse", "I_sp", cfg["specific_impulse"], "s", "Table 1"),
