@@ -12,6 +12,8 @@ from repro.airbearing import InfeasibleWaypointError, Waypoint, plan_waypoints
 from repro.airbearing import curves
 from repro.airbearing.waypoint_lp import input_matrix, transition_matrix
 
+pytestmark = pytest.mark.solver
+
 TOL = 1e-8  # issue: dynamics, waypoints, stops and |u| <= u_max to 1e-8
 
 

@@ -17,6 +17,8 @@ from repro.airbearing.computed import ESCAPE_RUN_ROWS
 from repro.config import load_config
 from repro.scorecard import read_computed_values
 
+pytestmark = pytest.mark.solver
+
 PREFIX = "airbearing."
 COMPUTED = computed_values(load_config())
 

@@ -9,6 +9,8 @@ from hypothesis import strategies as st
 
 from repro.ch2_thrust.enkf import enkf_update, kalman_update
 
+pytestmark = pytest.mark.solver
+
 
 def _linear_problem(seed, p=3, m=12):
     rng = np.random.default_rng(seed)

@@ -19,6 +19,8 @@ from repro.ch2_thrust.linear_computed import computed_values
 from repro.config import load_config
 from repro.scorecard import read_computed_values
 
+pytestmark = pytest.mark.solver
+
 PREFIX = ("thesis.table2_", "thesis.s2_7.", "thesis.s2_8.", "thesis.s2_9.")
 COMPUTED = computed_values(load_config())
 _NOTES = area_rows(PREFIX).set_index("id")["note"]

@@ -8,6 +8,8 @@ import pytest
 from repro.ch2_thrust import linear_curves, timing
 from repro.config import load_config
 
+pytestmark = pytest.mark.solver
+
 CFG = load_config()["ch2_linear"]
 NANO_G = 9.80665e-9
 R0 = 6378136.3 + CFG["timing"]["altitude"]

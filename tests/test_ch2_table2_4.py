@@ -9,6 +9,8 @@ from repro.ch2_thrust import enkf_runs, linear_curves
 from repro.ch2_thrust.maps import EARTH_RADIUS
 from repro.ch2_thrust.truth import MU_JGM3
 
+pytestmark = pytest.mark.solver
+
 
 def test_matched_prior_gives_the_enkf_the_analytical_prior(config):
     thrust, linear = config["ch2_thrust"], config["ch2_linear"]

@@ -18,7 +18,7 @@ from repro.ch2_thrust.enkf_computed import PREFIX
 from repro.ch2_thrust.enkf_runs import SWEEPS
 from repro.scorecard import read_computed_values
 
-pytestmark = pytest.mark.dag
+pytestmark = [pytest.mark.dag, pytest.mark.solver]
 
 KNOWN_DEVIATIONS = {
     PREFIX + "tab2_1.sun_order": "5.0e-3 km/hr^2 rounds to 10^-2; the thesis floors the log (registry note)",

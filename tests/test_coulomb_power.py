@@ -18,6 +18,8 @@ from repro.coulomb.power import (coulomb_power, coulomb_power_finite_voltage, co
 from repro.coulomb.tables import POWER_MODEL_ROWS, power_model_table
 from repro.published import load_registry
 
+pytestmark = pytest.mark.solver
+
 K_C = 8.99e9
 
 
