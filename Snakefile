@@ -4,6 +4,7 @@
 #   snakemake --cores 2 figures/ch4/ch4_fig06_anchoring_force.pdf   # one figure
 #   snakemake --report report.html               # browsable report with captions
 
+import os
 import sys
 from pathlib import Path
 
@@ -11,8 +12,11 @@ from snakemake.utils import min_version, validate
 
 min_version("8.20")
 
-# The Snakefile (and each script, likewise) uses the checkout's code, never a stale installed copy.
-sys.path.insert(0, str(Path(workflow.basedir) / "src"))
+# The Snakefile and every job use the checkout's code, never a stale installed copy: the scripts
+# (run by a Python of their own, locally or on a cluster node) inherit PYTHONPATH.
+SRC = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, SRC)
+os.environ["PYTHONPATH"] = os.pathsep.join([SRC, *filter(None, [os.environ.get("PYTHONPATH")])])
 
 
 configfile: "config/config.yaml"

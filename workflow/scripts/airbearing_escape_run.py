@@ -1,14 +1,12 @@
 """Snakemake script: the simulated closed-loop escape run of §V.B (.npz of SI arrays)."""
 
-import sys
 import time
 from pathlib import Path
 
-snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+from repro.airbearing import curves
+from repro.workflow import logged
 
-from repro.airbearing import curves  # noqa: E402
-from repro.workflow import logged  # noqa: E402
+snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     start = time.perf_counter()

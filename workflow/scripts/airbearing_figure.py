@@ -1,14 +1,10 @@
 """Snakemake script: one air-bearing figure (compute function -> plotting function -> PDF + PNG)."""
 
-import sys
-from pathlib import Path
+from repro.airbearing import curves, figures
+from repro.figstyle import save_figure
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.airbearing import curves, figures  # noqa: E402
-from repro.figstyle import save_figure  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     name = snakemake.params.name

@@ -1,14 +1,10 @@
 """Snakemake script: one air-bearing table (CSV + Markdown)."""
 
-import sys
-from pathlib import Path
+from repro.airbearing import curves, tables
+from repro.io import write_table
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.airbearing import curves, tables  # noqa: E402
-from repro.io import write_table  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 TITLES = {
     "airbearing_tab01_control_parameters": "Table 1 -- PD gains and the platform numbers derived from them (SI)",

@@ -1,25 +1,13 @@
 """Snakemake script: every §2.7-2.9 registry number, computed (SI), for the scorecard."""
 
-import os
-import sys
-from pathlib import Path
+import numpy as np
 
-# one BLAS thread per job: the rules run in parallel, and oversubscribed BLAS threads slow the
-# KL eigen-decomposition tenfold on a 2-core machine
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
+from repro.ch2_thrust.linear_computed import computed_values
+from repro.ch2_thrust.linear_store import read_timing, read_verification
+from repro.scorecard import write_computed_values
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-sys.path.insert(0, snakemake.scriptdir)
-
-import numpy as np  # noqa: E402
-from ch2_linear_io import read_timing, read_verification  # noqa: E402
-
-from repro.ch2_thrust.linear_computed import computed_values  # noqa: E402
-from repro.scorecard import write_computed_values  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     uniform = [r for r in read_timing(snakemake.input.timing) if r.start == "uniform"][0]

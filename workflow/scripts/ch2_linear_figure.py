@@ -1,25 +1,13 @@
 """Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-21, Table 2.5/2.6 heat maps) -> PDF + PNG."""
 
-import os
-import sys
-from pathlib import Path
+import pandas as pd
+from repro.ch2_thrust.linear_store import read_timing, read_verification
 
-# one BLAS thread per job: the rules run in parallel, and oversubscribed BLAS threads slow the
-# KL eigen-decomposition tenfold on a 2-core machine
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
+from repro.ch2_thrust import linear_curves, linear_figures
+from repro.figstyle import save_figure
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-sys.path.insert(0, snakemake.scriptdir)
-
-import pandas as pd  # noqa: E402
-from ch2_linear_io import read_timing, read_verification  # noqa: E402
-
-from repro.ch2_thrust import linear_curves, linear_figures  # noqa: E402
-from repro.figstyle import save_figure  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 CASES = {
     "ch2_fig16_one_acceleration_sensitivity": "one",

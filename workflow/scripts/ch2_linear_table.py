@@ -1,28 +1,16 @@
 """Snakemake script: Tables 2.4-2.6 and the §2.9 timing summary as CSV and Markdown, beside the published values."""
 
-import os
-import sys
-from pathlib import Path
+import numpy as np
+import pandas as pd
+from repro.ch2_thrust.linear_store import read_timing
 
-# one BLAS thread per job: the rules run in parallel, and oversubscribed BLAS threads slow the
-# KL eigen-decomposition tenfold on a 2-core machine
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-os.environ.setdefault("OMP_NUM_THREADS", "1")
+from repro.ch2_thrust import linear_curves
+from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+from repro.io import write_table
+from repro.published import load_registry
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-sys.path.insert(0, snakemake.scriptdir)
-
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-from ch2_linear_io import read_timing  # noqa: E402
-
-from repro.ch2_thrust import linear_curves  # noqa: E402
-from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id  # noqa: E402
-from repro.io import write_table  # noqa: E402
-from repro.published import load_registry  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     cfg, table, sizes = snakemake.params.cfg, snakemake.params.table, snakemake.params.sizes

@@ -1,15 +1,11 @@
 """Snakemake script: one Chapter 2 EnKF compute job (model error, an EnKF case, a sweep point or a Table 2.4 case) -> .npz."""
 
-import sys
-from pathlib import Path
+import numpy as np
+
+from repro.ch2_thrust import enkf_runs
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import numpy as np  # noqa: E402
-
-from repro.ch2_thrust import enkf_runs  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     p = snakemake.params

@@ -1,16 +1,12 @@
 """Snakemake script: every Chapter 2 part-1 registry number, computed (SI), for the scorecard."""
 
-import sys
-from pathlib import Path
+import numpy as np
+
+from repro.ch2_thrust.enkf_computed import computed_values
+from repro.scorecard import write_computed_values
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import numpy as np  # noqa: E402
-
-from repro.ch2_thrust.enkf_computed import computed_values  # noqa: E402
-from repro.scorecard import write_computed_values  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     inp = snakemake.input

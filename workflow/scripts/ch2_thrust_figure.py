@@ -1,16 +1,12 @@
 """Snakemake script: one Chapter 2 part-1 figure from its result files -> PDF + PNG."""
 
-import sys
-from pathlib import Path
+import numpy as np
+
+from repro.ch2_thrust import enkf_figures
+from repro.figstyle import save_figure
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import numpy as np  # noqa: E402
-
-from repro.ch2_thrust import enkf_figures  # noqa: E402
-from repro.figstyle import save_figure  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     args = []

@@ -1,14 +1,10 @@
 """Snakemake script: every Chapter 3 registry number, computed (SI), for the scorecard."""
 
-import sys
-from pathlib import Path
+from repro.ch3_proxops import computed
+from repro.scorecard import write_computed_values
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.ch3_proxops import computed  # noqa: E402
-from repro.scorecard import write_computed_values  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     write_computed_values(computed.computed_values({"ch3_proxops": snakemake.params.cfg}), snakemake.output[0])

@@ -1,16 +1,12 @@
 """Snakemake script: one Chapter 3 figure (curve function or saved result -> plotting function -> PDF + PNG)."""
 
-import sys
-from pathlib import Path
+import numpy as np
+
+from repro.ch3_proxops import curves, figures
+from repro.figstyle import save_figure
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import numpy as np  # noqa: E402
-
-from repro.ch3_proxops import curves, figures  # noqa: E402
-from repro.figstyle import save_figure  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     name = snakemake.params.name

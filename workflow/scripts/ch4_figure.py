@@ -1,13 +1,9 @@
 """Snakemake script: one Chapter 4 figure (curve function -> plotting function -> PDF + PNG)."""
 
-import sys
-from pathlib import Path
+from repro.ch4_levitation import lightcurves
+from repro.workflow import logged, make_figure
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.ch4_levitation import lightcurves  # noqa: E402
-from repro.workflow import logged, make_figure  # noqa: E402
 
 with logged(snakemake):
     extra = {}

@@ -1,17 +1,13 @@
 """Snakemake script: thesis Table 4.2 or 4.3 as CSV and Markdown, beside the published values."""
 
-import sys
-from pathlib import Path
+from repro.ch4_levitation.computed import table_4_2_asteroids
+from repro.ch4_levitation.printed import table_4_2_printed, table_4_3_printed
+from repro.ch4_levitation.tables import anchoring_table, levitation_summary_table
+from repro.io import write_table
+from repro.published import load_registry
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.ch4_levitation.computed import table_4_2_asteroids  # noqa: E402
-from repro.ch4_levitation.printed import table_4_2_printed, table_4_3_printed  # noqa: E402
-from repro.ch4_levitation.tables import anchoring_table, levitation_summary_table  # noqa: E402
-from repro.io import write_table  # noqa: E402
-from repro.published import load_registry  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     cfg = snakemake.params.cfg

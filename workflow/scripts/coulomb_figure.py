@@ -1,16 +1,12 @@
 """Snakemake script: one Coulomb figure from a solved study (.npz + metrics .csv) -> PDF + PNG."""
 
-import sys
-from pathlib import Path
+import pandas as pd
+
+from repro.coulomb import figures, store
+from repro.figstyle import save_figure
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import pandas as pd  # noqa: E402
-
-from repro.coulomb import figures, store  # noqa: E402
-from repro.figstyle import save_figure  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     study = store.read_study(snakemake.input.npz)

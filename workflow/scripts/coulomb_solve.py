@@ -1,13 +1,9 @@
 """Snakemake script: solve one or more Coulomb studies (IPOPT) and write each one's node arrays (.npz) and metrics (.csv)."""
 
-import sys
-from pathlib import Path
+from repro.coulomb import store, studies
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-from repro.coulomb import store, studies  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     cfg, sizes = snakemake.params.cfg, snakemake.params.sizes

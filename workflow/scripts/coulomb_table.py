@@ -1,19 +1,15 @@
 """Snakemake script: Coulomb Table 1 (the parameters used), Table 2, 3 or 4 (computed beside published), the certificates of every solve, or the power-model check, as CSV and Markdown."""
 
-import sys
-from pathlib import Path
+import pandas as pd
+
+from repro.coulomb import store
+from repro.coulomb.tables import (certificate_limits, certificates_table, parameters_table, power_model_table,
+                                   results_table)
+from repro.io import write_table
+from repro.published import load_registry
+from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
-
-import pandas as pd  # noqa: E402
-
-from repro.coulomb import store  # noqa: E402
-from repro.coulomb.tables import (certificate_limits, certificates_table, parameters_table, power_model_table,  # noqa: E402
-                                   results_table)
-from repro.io import write_table  # noqa: E402
-from repro.published import load_registry  # noqa: E402
-from repro.workflow import logged  # noqa: E402
 
 with logged(snakemake):
     if snakemake.params.table == "coulomb_tab01_parameters":  # the configuration and the solves' limits, no registry

@@ -1,14 +1,12 @@
 """Snakemake script: the reproduction scorecard (CSV and Markdown)."""
 
-import sys
 from pathlib import Path
 
-snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+from repro.published import load_registry
+from repro.scorecard import build_scorecard, read_computed_values, scorecard_markdown, summary_line
+from repro.workflow import logged
 
-from repro.published import load_registry  # noqa: E402
-from repro.scorecard import build_scorecard, read_computed_values, scorecard_markdown, summary_line  # noqa: E402
-from repro.workflow import logged  # noqa: E402
+snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     card = build_scorecard(load_registry(snakemake.input.registry), read_computed_values(snakemake.input.computed))
