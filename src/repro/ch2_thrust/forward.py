@@ -24,8 +24,8 @@ from functools import lru_cache
 import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dop853
 
+from repro.blas import single_threaded_blas
 from repro.ch2_thrust.environment import satkit as _satkit
-from repro.ch2_thrust.environment import single_threaded_blas
 from repro.ch2_thrust.gravity import gravity_acceleration_t
 
 #: Earth rotation rate (rad/s), IERS/WGS-84 value (satkit.consts.omega_earth).

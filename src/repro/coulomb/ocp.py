@@ -61,8 +61,6 @@ IPOPT's "Solved_To_Acceptable_Level" counts as converged (CasADi ``success``).
 
 from __future__ import annotations
 
-import ctypes
-import functools
 import math
 import time as _time
 from dataclasses import dataclass, field, replace
@@ -70,6 +68,7 @@ from pathlib import Path
 
 import numpy as np
 
+from repro.blas import pin_solver_blas
 from repro.coulomb import lgl, power
 from repro.coulomb.dynamics import eom_nondimensional
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
@@ -205,24 +204,6 @@ def _endpoint(name, spec, length_ref):
         raise ValueError(f"{name}['theta'] must be inside the NLP's box ±{THETA_BOUND:g} (rad; Eq. 17b is singular "
                          f"at cos θ = 0), got {theta!r}")
     return np.array([psi, 0.0, sep / length_ref, 0.0, theta, 0.0])
-
-
-@functools.cache
-def _single_threaded_solver_blas(casadi_dir: str) -> bool:
-    """Pin the OpenBLAS that casadi bundles for IPOPT's MUMPS to one thread; True if found.
-
-    Its threaded kernels split sums by the machine's core count, and on the flat costs (min
-    power, min fuel) that moves IPOPT's path: 126 against 107 iterations and 0.863 against
-    0.900 orbits for the Table 4 min-power solve (run on to acceptable_tol 1e-6). Snakemake already runs each job with one
-    BLAS thread; pinning here gives the same numbers in the tests, the notebooks and any
-    caller, on any machine.
-    """
-    for lib in sorted(Path(casadi_dir).glob("libcasadi-tp-openblas*")):
-        setter = getattr(ctypes.CDLL(str(lib)), "openblas_set_num_threads", None)
-        if setter is not None:
-            setter(1)
-            return True
-    return False
 
 
 def holding_controls(x):
@@ -615,7 +596,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     """
     import casadi as ca
 
-    _single_threaded_solver_blas(str(Path(ca.__file__).parent))
+    pin_solver_blas(str(Path(ca.__file__).parent))
 
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")

@@ -3,7 +3,7 @@
 ``tests/kernels/run-under-openblas-kernels --solver-threads N`` puts this folder
 on ``PYTHONPATH``, so every Python process of the run (pytest, and each
 Snakemake job of its build) starts with it. The package pins that OpenBLAS to
-one thread (``repro.coulomb.ocp``) through ``openblas_set_num_threads``; here
+one thread (``repro.blas.pin_solver_blas``) through ``openblas_set_num_threads``; here
 that call asks for N instead, to show whether a result hinges on the pin.
 """
 
