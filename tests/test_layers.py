@@ -1,13 +1,54 @@
-"""Physics modules stay free of plotting and workflow imports (import-linter contract in pyproject.toml)."""
+"""Layers, checked over the whole package: no module list to keep up to date.
+
+- Only the plotting modules (``*figures``, :mod:`repro.figstyle`) and the glue
+  the rules call (:mod:`repro.workflow`) may import matplotlib, directly or
+  through another module; physics, tables and computed values may not.
+- No module imports snakemake: the rules call the package, never the reverse.
+- The import-linter contracts in pyproject.toml hold (the area packages sit
+  above the shared core).
+
+A new module is covered the moment it exists.
+"""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
 
+import grimp
+import pytest
 from importlinter.cli import lint_imports
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def graph():
+    return grimp.build_graph("repro", include_external_packages=True, cache_dir=None)
+
+
+def _may_plot(module: str) -> bool:
+    return module.rsplit(".", 1)[-1].endswith("figures") or module in {"repro.figstyle", "repro.workflow"}
+
+
+def test_only_plotting_modules_reach_matplotlib(graph):
+    reaching = {m: graph.find_shortest_chain(m, "matplotlib") for m in graph.modules
+                if m.startswith("repro") and not _may_plot(m)}
+    assert {m: chain for m, chain in reaching.items() if chain} == {}
+
+
+def test_no_module_imports_snakemake(graph):
+    if "snakemake" not in graph.modules:
+        return
+    reaching = {m: graph.find_shortest_chain(m, "snakemake") for m in graph.modules if m.startswith("repro")}
+    assert {m: chain for m, chain in reaching.items() if chain} == {}
+
+
+def test_the_package_is_walked_whole(graph):
+    """The graph holds every module of the source tree (none is left out of the checks above)."""
+    src = REPO_ROOT / "src"
+    files = {".".join(p.relative_to(src).with_suffix("").parts).removesuffix(".__init__") for p in (src / "repro").rglob("*.py")}
+    assert files <= set(graph.modules)
 
 
 def test_import_contracts_hold(monkeypatch):
