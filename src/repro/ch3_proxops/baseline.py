@@ -6,7 +6,7 @@ import math
 
 from scipy import constants
 
-from repro.ch3_proxops._checks import positive
+from repro._checks import positive_scalar
 
 #: Standard gravitational acceleration g₀ (m/s²) used with the specific impulse.
 STANDARD_GRAVITY = constants.g
@@ -28,12 +28,13 @@ def max_orbit_frequency(thrust: float, mass: float, radius: float) -> float:
     -----
     Thesis Eq. 3.18.
     """
-    return math.sqrt(positive("thrust", thrust) / (positive("mass", mass) * positive("radius", radius)))
+    f, m, r = positive_scalar("thrust", thrust), positive_scalar("mass", mass), positive_scalar("radius", radius)
+    return math.sqrt(f / (m * r))
 
 
 def orbit_period(omega: float) -> float:
     """Period 2π/Ω (s) of an orbit of frequency ``omega`` (rad/s)."""
-    return 2.0 * math.pi / positive("omega", omega)
+    return 2.0 * math.pi / positive_scalar("omega", omega)
 
 
 def propellant_per_orbit(thrust: float, mass: float, radius: float, specific_impulse: float) -> float:
@@ -54,10 +55,10 @@ def propellant_per_orbit(thrust: float, mass: float, radius: float, specific_imp
     -----
     Thesis Eq. 3.19.
     """
-    f = positive("thrust", thrust)
-    m = positive("mass", mass)
-    r = positive("radius", radius)
-    isp = positive("specific_impulse", specific_impulse)
+    f = positive_scalar("thrust", thrust)
+    m = positive_scalar("mass", mass)
+    r = positive_scalar("radius", radius)
+    isp = positive_scalar("specific_impulse", specific_impulse)
     return 2.0 * math.pi * math.sqrt(f * m * r) / (isp * STANDARD_GRAVITY)
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from repro.ch3_proxops._checks import non_negative, positive
+from repro._checks import nonnegative_scalar, positive_scalar
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
@@ -12,9 +12,9 @@ class Coast(Maneuver):
     name = "coast"
 
     def __init__(self, radius, omega, duration, *, start_angle=None, start_height=0.0):
-        self.radius = positive("radius", radius)
-        self.omega_d = non_negative("omega", omega)
-        self.duration = non_negative("duration", duration)
+        self.radius = positive_scalar("radius", radius)
+        self.omega_d = nonnegative_scalar("omega", omega)
+        self.duration = nonnegative_scalar("duration", duration)
         _set_start(self, start_angle, start_height)
         self.radius_start = self.radius_end = self.radius
         self.omega_start = self.omega_end = self.omega_d

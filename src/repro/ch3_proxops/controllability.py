@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.ch3_proxops._checks import finite, non_negative, positive
+from repro._checks import finite_scalar, nonnegative_scalar, positive_scalar
 
 
 def inertial_linear_model(heading: float, mass: float, inertia: float):
@@ -36,9 +36,9 @@ def inertial_linear_model(heading: float, mass: float, inertia: float):
     state vector of Eq. 3.5 also repeats φ and B has seven rows (conversion
     artefacts); the six-state form is used.
     """
-    phi0 = finite("heading", heading)
-    m = positive("mass", mass)
-    i_z = positive("inertia", inertia)
+    phi0 = finite_scalar("heading", heading)
+    m = positive_scalar("mass", mass)
+    i_z = positive_scalar("inertia", inertia)
     a = np.zeros((6, 6))
     a[0, 2] = a[1, 3] = a[4, 5] = 1.0
     b = np.zeros((6, 2))
@@ -75,10 +75,10 @@ def rotating_linear_model(radius: float, omega: float, mass: float, inertia: flo
     The printed state vector of Eq. 3.16 is garbled ("v_y, v_y, φ"); the order is
     ``[x, y, v_x, v_y, φ, ω]``.
     """
-    r = positive("radius", radius)
-    w = non_negative("omega", omega)
-    m = positive("mass", mass)
-    i_z = positive("inertia", inertia)
+    r = positive_scalar("radius", radius)
+    w = nonnegative_scalar("omega", omega)
+    m = positive_scalar("mass", mass)
+    i_z = positive_scalar("inertia", inertia)
     a = np.zeros((6, 6))
     a[0, 2] = a[1, 3] = a[4, 5] = 1.0
     a[2, 0] = a[3, 1] = w**2

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-
-from repro.ch3_proxops._checks import holds_orbit, positive
+from repro._checks import positive_scalar
+from repro.ch3_proxops.joining import holds_orbit
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
@@ -16,8 +16,8 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     (1/6√3) |a₃| t_p,3³ = r_d Ω³(t_p,3/2) with Ω(t_p,3/2) = (Ω₀ + Ω_d)/2 (Eq. 3.95).
     ERRATA (NOTES.md): Eq. 3.94 is printed with a minus sign and signed a₃.
     """
-    w0 = positive("omega_start", omega_start)
-    wd = positive("omega_end", omega_end)
+    w0 = positive_scalar("omega_start", omega_start)
+    wd = positive_scalar("omega_end", omega_end)
     if w0 == wd:
         raise ValueError("omega_end must differ from omega_start")
     return (1600.0 / 3.0 * (wd - w0) ** 2 / (wd + w0) ** 6) ** 0.25
@@ -37,16 +37,16 @@ class ChangeFrequency(Maneuver):
     name = "change_frequency"
 
     def __init__(self, radius, omega_start, omega_end, accel_max, *, duration=None, start_angle=None, start_height=0.0):
-        self.radius = positive("radius", radius)
+        self.radius = positive_scalar("radius", radius)
         t_min = frequency_change_profile_time(omega_start, omega_end)
         self.omega_start, self.omega_end = float(omega_start), float(omega_end)
-        self.accel_max = positive("accel_max", accel_max)
+        self.accel_max = positive_scalar("accel_max", accel_max)
         holds_orbit(self.accel_max, self.radius, max(self.omega_start, self.omega_end))  # Eq. 3.98
         self.profile_time = t_min
         if duration is None:
             self.duration = t_min
         else:
-            d = positive("duration", duration)
+            d = positive_scalar("duration", duration)
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eq. 3.97)")
             self.duration = d

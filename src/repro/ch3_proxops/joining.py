@@ -4,18 +4,50 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.ch3_proxops._checks import finite, holds_orbit, positive
+from repro._checks import finite_scalar, positive_scalar
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
 def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 2) -> float:
     """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51); ``radius`` (m), ``omega``
     (rad/s) and ``accel_max`` (m/s²) > 0, ``n`` > 1 (Eq. 3.33)."""
-    radius, omega, accel_max = positive("radius", radius), positive("omega", omega), positive("accel_max", accel_max)
-    n = finite("n", n)
+    radius, omega = positive_scalar("radius", radius), positive_scalar("omega", omega)
+    accel_max = positive_scalar("accel_max", accel_max)
+    n = finite_scalar("n", n)
     if n <= 1.0:
         raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
     return (n + 1.0) * radius * omega / accel_max
+
+
+def holds_orbit(accel_max: float, radius: float, omega: float, what: str = "accel_max") -> None:
+    """Eq. 3.49: the propulsion system must supply the centripetal acceleration Ω² r.
+
+    Parameters
+    ----------
+    accel_max : float
+        Largest acceleration F_max/m (m/s²).
+    radius : float
+        Orbit radius (m).
+    omega : float
+        Orbit rate (rad/s).
+    what : str, optional
+        The parameter named in the error.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ValueError
+        If ``accel_max < Ω² r``.
+    """
+    need = omega**2 * radius
+    if need > accel_max * (1.0 + 1e-12):
+        raise ValueError(
+            f"{what} = {accel_max:.6g} m/s^2 is too small to hold the orbit (Eq. 3.49): "
+            f"omega^2 * radius = {need:.6g} m/s^2"
+        )
 
 
 class JoinOrbit(Maneuver):
@@ -29,9 +61,9 @@ class JoinOrbit(Maneuver):
     name = "join_orbit"
 
     def __init__(self, radius, omega, accel_max, n=2, *, start_angle=None, start_height=0.0):
-        self.radius = positive("radius", radius)
-        self.omega_d = positive("omega", omega)
-        self.accel_max = positive("accel_max", accel_max)
+        self.radius = positive_scalar("radius", radius)
+        self.omega_d = positive_scalar("omega", omega)
+        self.accel_max = positive_scalar("accel_max", accel_max)
         try:
             n = float(n)
         except (TypeError, ValueError):

@@ -13,7 +13,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.linalg import solve_continuous_are
 
-from repro.ch3_proxops._checks import positive
+from repro._checks import positive_scalar
 from repro.ch3_proxops.controllability import rotating_linear_model
 
 
@@ -79,8 +79,8 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
     dict
         ``time`` (s), ``state`` (N, 6), ``reference`` (N, 6), ``thrust`` (N), ``torque`` (N m).
     """
-    f_max = positive("thrust_max", thrust_max)
-    t_max = positive("torque_max", torque_max)
+    f_max = positive_scalar("thrust_max", thrust_max)
+    t_max = positive_scalar("torque_max", torque_max)
 
     def control(t, s):
         x_ref, u_ref = reference(t)
@@ -91,7 +91,7 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
         f, tau = control(t, s)
         return nonlinear_rhs(s, f, tau, omega, mass, inertia)
 
-    t_out = np.linspace(0.0, positive("t_final", t_final), n_out)
+    t_out = np.linspace(0.0, positive_scalar("t_final", t_final), n_out)
     sol = solve_ivp(rhs, (0.0, t_final), np.asarray(x0, dtype=float), t_eval=t_out, rtol=1e-9, atol=1e-12, max_step=t_final / 200)
     if not sol.success:  # pragma: no cover
         raise RuntimeError(sol.message)

@@ -18,6 +18,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from repro._checks import finite as finite_array
+from repro._checks import finite_scalar
 
 #: Relative tolerance on a sample time outside [0, duration] (round-off of summed durations).
 TIME_SLACK = 1e-9
@@ -121,10 +122,8 @@ class Maneuver:
 
 
 def _set_start(maneuver: Maneuver, start_angle, start_height) -> None:
-    from repro.ch3_proxops._checks import finite
-
-    maneuver.start_angle = None if start_angle is None else finite("start_angle", start_angle)
-    maneuver.start_height = finite("start_height", start_height)
+    maneuver.start_angle = None if start_angle is None else finite_scalar("start_angle", start_angle)
+    maneuver.start_height = finite_scalar("start_height", start_height)
 
 
 def _zeros(t):

@@ -4,16 +4,16 @@ from __future__ import annotations
 
 import math
 
-from repro.ch3_proxops._checks import finite, positive
+from repro._checks import finite_scalar, positive_scalar
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
 def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
     """t_p,4 = √(84/(5√5)) [Δz² / ((F_max/m)² - Ω⁴ r²)]^(1/4) (s) (Eq. 3.113)."""
-    r = positive("radius", radius)
-    w = positive("omega", omega)
-    dz = finite("delta_height", delta_height)
-    amax = positive("accel_max", accel_max)
+    r = positive_scalar("radius", radius)
+    w = positive_scalar("omega", omega)
+    dz = finite_scalar("delta_height", delta_height)
+    amax = positive_scalar("accel_max", accel_max)
     if dz == 0.0:
         raise ValueError("delta_height must be non-zero")
     margin = amax**2 - w**4 * r**2
@@ -43,7 +43,7 @@ class ChangeHeight(Maneuver):
         if duration is None:
             self.duration = t_min
         else:
-            d = positive("duration", duration)
+            d = positive_scalar("duration", duration)
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eq. 3.113)")
             self.duration = d

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from repro.ch3_proxops._checks import positive
+from repro._checks import positive_scalar
 
 
 def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
@@ -25,8 +25,8 @@ def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
     with a_radial <= 0 throughout (the maneuver library's guarantee), a cone
     from r > r_min cannot meet the sphere.
     """
-    r = positive("target_radius", target_radius)
-    psi = positive("plume_half_angle", plume_half_angle)
+    r = positive_scalar("target_radius", target_radius)
+    psi = positive_scalar("plume_half_angle", plume_half_angle)
     if psi >= math.pi / 2:
         raise ValueError(f"plume_half_angle must be below pi/2 rad, got {plume_half_angle!r}")
     return r / math.cos(psi)
@@ -51,7 +51,7 @@ def plume_clearance_angle(positions: np.ndarray, accel: np.ndarray, target_radiu
     dist = np.linalg.norm(p, axis=-1)
     to_centre = -p / dist[..., None]
     cos_axis = np.clip(np.sum(e * to_centre, axis=-1), -1.0, 1.0)
-    half_width = np.arcsin(np.clip(positive("target_radius", target_radius) / dist, 0.0, 1.0))
+    half_width = np.arcsin(np.clip(positive_scalar("target_radius", target_radius) / dist, 0.0, 1.0))
     angle = np.arccos(cos_axis) - half_width
     return np.where(np.linalg.norm(e, axis=-1) > 0, angle, np.inf)
 
@@ -89,7 +89,7 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     p = np.asarray(positions, dtype=float)
     e = exhaust_directions(accel)
     w = np.asarray(weights, dtype=float)
-    cos_psi = math.cos(positive("plume_half_angle", plume_half_angle))
+    cos_psi = math.cos(positive_scalar("plume_half_angle", plume_half_angle))
     xc = 0.5 * (np.asarray(x_edges)[1:] + np.asarray(x_edges)[:-1])
     yc = 0.5 * (np.asarray(y_edges)[1:] + np.asarray(y_edges)[:-1])
     gx, gy = np.meshgrid(xc, yc)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from repro.ch3_proxops._checks import finite, positive
+from repro._checks import finite_scalar, positive_scalar
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
@@ -14,10 +14,10 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
     Eq. 3.76 bounds |a| <= F_max/m through the triangle inequality of Eq. 3.73;
     Eq. 3.79 keeps the radial acceleration a_y <= 0 (Eq. 3.78).
     """
-    y0 = positive("radius", radius)
-    dr = finite("delta_radius", delta_radius)
-    w = positive("omega", omega)
-    amax = positive("accel_max", accel_max)
+    y0 = positive_scalar("radius", radius)
+    dr = finite_scalar("delta_radius", delta_radius)
+    w = positive_scalar("omega", omega)
+    amax = positive_scalar("accel_max", accel_max)
     if dr == 0.0:
         raise ValueError("delta_radius must be non-zero")
     if y0 + dr <= 0.0:
@@ -58,7 +58,7 @@ class ChangeRadius(Maneuver):
         if duration is None:
             self.duration = t_min
         else:
-            d = positive("duration", duration)
+            d = positive_scalar("duration", duration)
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eqs. 3.76, 3.79)")
             self.duration = d
