@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -191,3 +192,27 @@ def test_bad_input_raises_value_error_naming_the_parameter(call, name):
 def test_non_numbers_raise_type_error(bad):
     with pytest.raises(TypeError, match="radius"):
         anchoring_potential(bad, 100.0, 0.01)
+
+
+def test_computed_values_read_the_files_they_are_given(tmp_path):
+    """The workflow hands the rule's declared inputs to computed_values: another measurements file or
+    asteroid table gives other values, so the DAG's dependency on them is real."""
+    from repro.ch4_levitation import computed_values
+    from repro.config import load_config
+    from repro.published import data_dir
+
+    config = load_config()
+    shipped = computed_values(config)
+    measurements = tmp_path / "measurements.csv"
+    text = (data_dir() / "ch4_quoted_measurements.csv").read_text()
+    measurements.write_text(text.replace("measured attractive force,0.96,mN", "measured attractive force,1.92,mN"))
+    asteroids = tmp_path / "asteroids.csv"
+    table = pd.read_csv(data_dir() / "asteroids.csv")
+    table["period_s"] = table["period_s"] / 2  # faster spin: more centrifugal lift to overcome
+    table.to_csv(asteroids, index=False)
+    moved = computed_values(config, asteroids=asteroids, measurements=measurements)
+    key = "thesis.ch4.s4_7.attractive_overprediction"
+    assert 1 + moved[key] == pytest.approx((1 + shipped[key]) / 2)
+    assert moved["thesis.ch4.table4_2.rh120.potential"] != shipped["thesis.ch4.table4_2.rh120.potential"]
+    unchanged = set(shipped) - {key, *[k for k in shipped if k.startswith("thesis.ch4.table4_2.")]}
+    assert all(moved[k] == shipped[k] for k in unchanged)

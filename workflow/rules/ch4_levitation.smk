@@ -2,6 +2,7 @@
 # Each rule is a few lines: a script under workflow/scripts calls the package.
 
 from repro.ch4_levitation.curves import FIGURES as CH4_FIGURES
+from repro.ch4_levitation.curves import MEASURED_FIGURES as CH4_MEASURED_FIGURES
 from repro.ch4_levitation.tables import TABLE_4_2_ASTEROIDS
 
 CH4 = config["ch4_levitation"]
@@ -12,12 +13,14 @@ ALL_OUTPUTS += [f for name in CH4_TABLES for f in table_outputs("ch4", name)]
 COMPUTED_VALUES.append("results/computed/ch4_levitation.csv")
 
 
-# Every figure but Fig. 4-6 needs only the configuration.
+# Every figure but Fig. 4-6 needs the configuration, and Figs. 4-12 to 4-14 the quoted measurements.
 for _name in [n for n in CH4_FIGURES if n != "ch4_fig06_anchoring_force"]:
 
     rule:
         name:
             _name
+        input:
+            measurements="data/ch4_quoted_measurements.csv" if _name in CH4_MEASURED_FIGURES else [],
         output:
             pdf=f"figures/ch4/{_name}.pdf",
             png=report(f"figures/ch4/{_name}.png", caption=report_caption("ch4", _name), category="Thesis Ch. 4"),

@@ -7,4 +7,5 @@ from repro.workflow import logged
 snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
-    write_computed_values(computed_values({"ch4_levitation": snakemake.params.cfg}), snakemake.output[0])
+    values = computed_values({"ch4_levitation": snakemake.params.cfg}, snakemake.input.asteroids, snakemake.input.measurements)
+    write_computed_values(values, snakemake.output[0])

@@ -7,6 +7,8 @@ snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     extra = {}
+    if snakemake.input.get("measurements"):
+        extra["measurements"] = snakemake.input.measurements
     if "asteroids" in snakemake.input.keys():
         cfg = snakemake.params.cfg
         if snakemake.params.lcdb:

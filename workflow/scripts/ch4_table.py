@@ -16,7 +16,7 @@ with logged(snakemake):
     r = vehicle["radius"]
 
     if snakemake.params.table == "ch4_tab02_anchoring_potential":
-        table = anchoring_table(table_4_2_asteroids(), anchor["height"], vehicle["mass"], r, r, anchor["bulk_density"])
+        table = anchoring_table(table_4_2_asteroids(snakemake.input.asteroids), anchor["height"], vehicle["mass"], r, r, anchor["bulk_density"])
         printed = table_4_2_printed(table, registry)
         title = (
             f"Table 4.2 -- source potential that anchors a {vehicle['mass']:g} kg vehicle (h = {anchor['height'] * 100:g} cm, "

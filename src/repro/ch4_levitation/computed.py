@@ -25,9 +25,21 @@ TABLE_4_2_IDS = {
 }
 
 
-def table_4_2_asteroids():
-    """The five Table 4.2 asteroids from the shipped ``data/asteroids.csv``."""
-    table = load_asteroid_table(data_dir() / "asteroids.csv")
+def table_4_2_asteroids(path=None):
+    """The five Table 4.2 asteroids of an asteroid table.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        The asteroid table (CSV, :func:`repro.ch4_levitation.lightcurves.load_asteroid_table`);
+        default the shipped ``data/asteroids.csv``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The five rows, in Table 4.2's order.
+    """
+    table = load_asteroid_table(path if path is not None else data_dir() / "asteroids.csv")
     rows = table.set_index("name").loc[list(tables.TABLE_4_2_ASTEROIDS)].reset_index()
     return rows
 
@@ -52,7 +64,7 @@ def _natural(cfg):
     }
 
 
-def _surface_and_anchoring(cfg):
+def _surface_and_anchoring(cfg, asteroids):
     vehicle, surface, anchor = cfg["vehicle"], cfg["surface_charging"], cfg["anchoring"]
     r = vehicle["radius"]
     values = {
@@ -64,7 +76,7 @@ def _surface_and_anchoring(cfg):
         ),
     }
     table = tables.anchoring_table(
-        table_4_2_asteroids(), anchor["height"], vehicle["mass"], r, r, anchor["bulk_density"]
+        table_4_2_asteroids(asteroids), anchor["height"], vehicle["mass"], r, r, anchor["bulk_density"]
     )
     for name, potential in zip(table["name"], table["required_potential_V"]):
         values[f"thesis.ch4.table4_2.{TABLE_4_2_IDS[name]}.potential"] = potential
@@ -101,7 +113,7 @@ def _levitation(cfg):
     return values
 
 
-def _experiment(cfg):
+def _experiment(cfg, measurements):
     ex = cfg["experiment"]
     r, k = ex["radius"], ex["spring_constant"]
     c_test = charging.disk_capacitance(r)
@@ -122,8 +134,8 @@ def _experiment(cfg):
         "thesis.ch4.s4_6.expected_displacement": experiment.spring_deflection(attractive, k),
         "thesis.ch4.s4_7.attractive_force": attractive,
         "thesis.ch4.s4_7.repulsive_force": repulsive,
-        "thesis.ch4.s4_7.attractive_overprediction": attractive / measured_force("attractive") - 1.0,
-        "thesis.ch4.s4_7.repulsive_overprediction": repulsive / measured_force("repulsive") - 1.0,
+        "thesis.ch4.s4_7.attractive_overprediction": attractive / measured_force("attractive", measurements) - 1.0,
+        "thesis.ch4.s4_7.repulsive_overprediction": repulsive / measured_force("repulsive", measurements) - 1.0,
         "thesis.ch4.s4_7.capacitance": c_test,
         "thesis.ch4.s4_7.leakage_current": leak,
         "thesis.ch4.s4_7.source_to_leakage_ratio": ex["source_current"] / leak,
@@ -139,13 +151,16 @@ def _experiment(cfg):
     }
 
 
-def computed_values(config: dict) -> dict[str, float]:
+def computed_values(config: dict, asteroids=None, measurements=None) -> dict[str, float]:
     """All Chapter 4 registry values, computed (SI), keyed by registry id.
 
     Parameters
     ----------
     config : dict
         The full workflow configuration (its ``ch4_levitation`` section is used).
+    asteroids, measurements : str or Path, optional
+        The asteroid table and the quoted measurements (CSV); default the shipped
+        ``data/asteroids.csv`` and ``data/ch4_quoted_measurements.csv``.
 
     Returns
     -------
@@ -153,6 +168,8 @@ def computed_values(config: dict) -> dict[str, float]:
     """
     cfg = config["ch4_levitation"]
     values = {}
-    for part in (_natural, _surface_and_anchoring, _levitation, _experiment):
-        values.update(part(cfg))
+    values.update(_natural(cfg))
+    values.update(_surface_and_anchoring(cfg, asteroids))
+    values.update(_levitation(cfg))
+    values.update(_experiment(cfg, measurements))
     return {key: float(np.asarray(value)) for key, value in values.items()}

@@ -122,45 +122,58 @@ def fig09_charging_time(cfg, n):
             "current_A": lev["surface_current"], "potential_V": lev["charging_potential"]}
 
 
-def _measured(run):
-    table = load_quoted_measurements().set_index("run")
+#: The figures that draw a quoted measurement (their rules declare the measurements file as an input).
+MEASURED_FIGURES = ("ch4_fig12_attractive_run", "ch4_fig13_repulsive_run", "ch4_fig14_force_vs_potential")
+
+
+def _measured(run, measurements):
+    table = load_quoted_measurements(measurements).set_index("run")
     return float(table.loc[run, "value_si"]), float(table.loc[run, "potential_V"])
 
 
-def fig12_attractive_run(cfg, n):
-    """Fig. 4-12: model attractive force (N) vs initial height (m) at the run's potential."""
+def fig12_attractive_run(cfg, n, measurements=None):
+    """Fig. 4-12: model attractive force (N) vs initial height (m) at the run's potential.
+
+    ``measurements`` is the quoted-measurements CSV (default: the shipped one).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     low, high = ex["attractive"]["height_range"]
     height = np.linspace(0.8 * low, 1.2 * high, n)
     force = anchoring.attractive_force(ex["attractive"]["potential"], height, r, r)
-    measured, _ = _measured("attractive")
+    measured, _ = _measured("attractive", measurements)
     band = anchoring.attractive_force(ex["attractive"]["potential"], np.array([low, high]), r, r)
     return {"height_m": height, "force_N": force, "height_band_m": (low, high), "force_band_N": tuple(sorted(band)),
             "measured_N": measured, "potential_V": ex["attractive"]["potential"]}
 
 
-def fig13_repulsive_run(cfg, n):
-    """Fig. 4-13: model repulsive force (N) vs initial height (m) at the run's potential."""
+def fig13_repulsive_run(cfg, n, measurements=None):
+    """Fig. 4-13: model repulsive force (N) vs initial height (m) at the run's potential.
+
+    ``measurements`` is the quoted-measurements CSV (default: the shipped one).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     c_test = charging.disk_capacitance(r)
     low, high = ex["repulsive"]["height_range"]
     height = np.linspace(0.8 * low, 1.2 * high, n)
     force = levitation.repulsive_force(ex["repulsive"]["potential"], height, c_test, r, r)
-    measured, _ = _measured("repulsive")
+    measured, _ = _measured("repulsive", measurements)
     band = levitation.repulsive_force(ex["repulsive"]["potential"], np.array([low, high]), c_test, r, r)
     return {"height_m": height, "force_N": force, "height_band_m": (low, high), "force_band_N": tuple(sorted(band)),
             "measured_N": measured, "potential_V": ex["repulsive"]["potential"]}
 
 
-def fig14_force_vs_potential(cfg, n):
-    """Fig. 4-14: model attractive-force band (N) vs source potential (V) over the height range."""
+def fig14_force_vs_potential(cfg, n, measurements=None):
+    """Fig. 4-14: model attractive-force band (N) vs source potential (V) over the height range.
+
+    ``measurements`` is the quoted-measurements CSV (default: the shipped one).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     potential = np.linspace(*ex["sweep"]["potential_range"], n)
     low, high = ex["sweep"]["height_range"]
-    measured, measured_v = _measured("sweep_2kV")
+    measured, measured_v = _measured("sweep_2kV", measurements)
     return {"potential_V": potential,
             "force_low_height_N": anchoring.attractive_force(potential, low, r, r),
             "force_high_height_N": anchoring.attractive_force(potential, high, r, r),
