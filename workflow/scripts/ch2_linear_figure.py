@@ -1,9 +1,10 @@
 """Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-21, Table 2.5/2.6 heat maps) -> PDF + PNG."""
 
+import numpy as np
 import pandas as pd
-from repro.ch2_thrust.linear_store import read_timing, read_verification
 
 from repro.ch2_thrust import linear_curves, linear_figures
+from repro.ch2_thrust.linear_store import read_timing, read_verification
 from repro.figstyle import save_figure
 from repro.workflow import logged
 
@@ -20,8 +21,6 @@ with logged(snakemake):
     if name in CASES:
         data = read_verification(snakemake.input[0])[CASES[name]]
     elif name in ("ch2_fig19_enkf_comparison", "ch2_fig20_semi_analytical_comparison"):
-        import numpy as np
-
         with np.load(snakemake.input[0]) as f:
             data = {key: f[key] for key in f.files}
     elif name == "ch2_fig21_kalman_gain":
