@@ -29,7 +29,28 @@ def _as_array(name: str, value) -> np.ndarray:
 
 
 def positive(name: str, value) -> np.ndarray:
-    """Return ``value`` as a float array after checking it is finite and > 0."""
+    """Return ``value`` as a float array after checking it is finite and > 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float or array_like
+        The value to check (any unit).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a float array of its own shape (0-d for a scalar), in the
+        unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or array of real numbers.
+    ValueError
+        If any element is not finite or is <= 0.
+    """
     arr = _as_array(name, value)
     if np.any(arr <= 0):
         raise ValueError(f"{name} must be > 0, got {value!r}")
@@ -37,7 +58,28 @@ def positive(name: str, value) -> np.ndarray:
 
 
 def nonnegative(name: str, value) -> np.ndarray:
-    """Return ``value`` as a float array after checking it is finite and >= 0."""
+    """Return ``value`` as a float array after checking it is finite and >= 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float or array_like
+        The value to check (any unit).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a float array of its own shape (0-d for a scalar), in the
+        unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or array of real numbers.
+    ValueError
+        If any element is not finite or is < 0.
+    """
     arr = _as_array(name, value)
     if np.any(arr < 0):
         raise ValueError(f"{name} must be >= 0, got {value!r}")
@@ -45,18 +87,62 @@ def nonnegative(name: str, value) -> np.ndarray:
 
 
 def finite(name: str, value) -> np.ndarray:
-    """Return ``value`` as a float array after checking it is finite."""
+    """Return ``value`` as a float array after checking it is finite.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float or array_like
+        The value to check (any unit).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a float array of its own shape (0-d for a scalar), in the
+        unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number or array of real numbers.
+    ValueError
+        If any element is not finite.
+    """
     return _as_array(name, value)
 
 
 def scalar_or_array(result: np.ndarray):
-    """Return a Python float for 0-d results, the array otherwise."""
+    """Return a Python float for 0-d results, the array otherwise.
+
+    Parameters
+    ----------
+    result : array_like
+        A computed result (any unit).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``float(result)`` when it is 0-d, else ``result`` as a float array of its
+        own shape; the unit is unchanged.
+    """
     result = np.asarray(result, dtype=float)
     return float(result) if result.ndim == 0 else result
 
 
 def is_number(value) -> bool:
-    """True for real, non-boolean numbers."""
+    """True for real, non-boolean numbers.
+
+    Parameters
+    ----------
+    value : object
+        Anything.
+
+    Returns
+    -------
+    bool
+        True when ``value`` is a :class:`numbers.Real` and not a ``bool``.
+    """
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
 
 
@@ -67,15 +153,75 @@ def _scalar(name: str, arr: np.ndarray, value) -> float:
 
 
 def positive_scalar(name: str, value) -> float:
-    """``value`` as a float after checking it is one finite number > 0."""
+    """``value`` as a float after checking it is one finite number > 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float
+        The value to check (any unit).
+
+    Returns
+    -------
+    float
+        ``value``, in the unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number, or is an array.
+    ValueError
+        If ``value`` is not finite or is <= 0.
+    """
     return _scalar(name, positive(name, value), value)
 
 
 def nonnegative_scalar(name: str, value) -> float:
-    """``value`` as a float after checking it is one finite number >= 0."""
+    """``value`` as a float after checking it is one finite number >= 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float
+        The value to check (any unit).
+
+    Returns
+    -------
+    float
+        ``value``, in the unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number, or is an array.
+    ValueError
+        If ``value`` is not finite or is < 0.
+    """
     return _scalar(name, nonnegative(name, value), value)
 
 
 def finite_scalar(name: str, value) -> float:
-    """``value`` as a float after checking it is one finite number."""
+    """``value`` as a float after checking it is one finite number.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float
+        The value to check (any unit).
+
+    Returns
+    -------
+    float
+        ``value``, in the unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a real number, or is an array.
+    ValueError
+        If ``value`` is not finite.
+    """
     return _scalar(name, finite(name, value), value)

@@ -31,7 +31,18 @@ SCHEMA_PATH = _config_dir() / "schema.yaml"
 
 
 def load_schema(path: str | Path = SCHEMA_PATH) -> dict:
-    """Read the configuration JSON schema (YAML)."""
+    """Read the configuration JSON schema (YAML).
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        Schema file; defaults to ``config/schema.yaml``.
+
+    Returns
+    -------
+    dict
+        The parsed JSON schema.
+    """
     with open(path, encoding="utf-8") as handle:
         return yaml.safe_load(handle)
 
@@ -112,6 +123,17 @@ def run_sizes(config: dict, area: str) -> dict:
         A validated configuration.
     area : str
         Subpackage name, e.g. ``"ch4_levitation"``.
+
+    Returns
+    -------
+    dict
+        The profile's size entries for ``area`` (integer counts, dimensionless),
+        keyed as in ``config/schema.yaml``.
+
+    Raises
+    ------
+    ValueError
+        If ``area`` has no entry in the active profile.
     """
     sizes = config["profiles"][config["profile"]]
     if area not in sizes:

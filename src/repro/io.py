@@ -20,6 +20,11 @@ def write_table(table: pd.DataFrame, csv_path: str | Path, md_path: str | Path, 
         A heading written above the Markdown table.
     floatfmt : str, optional
         Number format of the Markdown table.
+
+    Returns
+    -------
+    None
+        Writes ``csv_path`` (creating its folder) and ``md_path``.
     """
     csv_path, md_path = Path(csv_path), Path(md_path)
     csv_path.parent.mkdir(parents=True, exist_ok=True)

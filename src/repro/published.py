@@ -122,6 +122,11 @@ def data_dir() -> Path:
 
     Inside a checkout this is the repository's ``data/`` (so an edit is seen
     at once); an installed wheel falls back to the copy it carries.
+
+    Returns
+    -------
+    pathlib.Path
+        The data folder.
     """
     checkout = Path(__file__).resolve().parents[2] / "data"
     if (checkout / "published.csv").is_file():
@@ -130,7 +135,13 @@ def data_dir() -> Path:
 
 
 def registry_path() -> Path:
-    """Path of ``published.csv``."""
+    """Path of ``published.csv``.
+
+    Returns
+    -------
+    pathlib.Path
+        ``data_dir() / "published.csv"``.
+    """
     return data_dir() / "published.csv"
 
 
@@ -197,7 +208,25 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
 
 
 def to_registry_unit(value_si: float, unit: str) -> float:
-    """Convert an SI value to the printed ``unit`` of a registry row."""
+    """Convert an SI value to the printed ``unit`` of a registry row.
+
+    Parameters
+    ----------
+    value_si : float
+        Value in SI units.
+    unit : str
+        A key of ``UNIT_SCALE`` (the printed unit).
+
+    Returns
+    -------
+    float
+        ``value_si`` expressed in ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If ``unit`` is not a key of ``UNIT_SCALE``.
+    """
     try:
         scale = UNIT_SCALE[unit]
     except KeyError:
@@ -206,7 +235,25 @@ def to_registry_unit(value_si: float, unit: str) -> float:
 
 
 def published_si(registry: pd.DataFrame, row_id: str) -> float:
-    """The published value of row ``row_id`` converted to SI."""
+    """The published value of row ``row_id`` converted to SI.
+
+    Parameters
+    ----------
+    registry : pandas.DataFrame
+        The registry (``id``, ``value``, ``unit`` columns).
+    row_id : str
+        Registry id.
+
+    Returns
+    -------
+    float
+        The row's value times ``UNIT_SCALE[unit]`` (SI).
+
+    Raises
+    ------
+    KeyError
+        If no row has id ``row_id``.
+    """
     rows = registry.loc[registry["id"] == row_id]
     if rows.empty:
         raise KeyError(f"no registry row with id {row_id!r}")
@@ -220,6 +267,27 @@ def within_tolerance(computed: float, published: float, rel_tol: float, abs_tol:
     Two-sided (``bound=""``): ``|computed - published| <= tol``; ``"upper"``:
     ``computed <= published + tol``; ``"lower"``: ``computed >= published -
     tol``; with ``tol = abs_tol + rel_tol |published|``.
+
+    Parameters
+    ----------
+    computed, published : float
+        Computed and published values (the row's printed unit).
+    rel_tol : float
+        Relative tolerance (dimensionless).
+    abs_tol : float
+        Absolute tolerance (the row's printed unit).
+    bound : {"", "upper", "lower"}, optional
+        Kind of comparison.
+
+    Returns
+    -------
+    bool
+        True when the comparison holds; False for a non-finite ``computed``.
+
+    Raises
+    ------
+    ValueError
+        If ``bound`` is not one of ``BOUNDS``.
     """
     if bound not in BOUNDS:
         raise ValueError(f"bound must be one of {BOUNDS}, got {bound!r}")

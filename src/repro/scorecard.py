@@ -38,13 +38,43 @@ STATUSES = ("pass", "fail", "not yet")
 
 
 def write_computed_values(values: Mapping[str, float], path: str | Path) -> None:
-    """Write ``{registry id: SI value}`` as a two-column CSV (``id,value_si``)."""
+    """Write ``{registry id: SI value}`` as a two-column CSV (``id,value_si``).
+
+    Parameters
+    ----------
+    values : Mapping[str, float]
+        Registry id to computed value (SI).
+    path : str or Path
+        Output CSV.
+
+    Returns
+    -------
+    None
+        Writes ``path``, rows sorted by id.
+    """
     frame = pd.DataFrame({"id": list(values), "value_si": [float(v) for v in values.values()]})
     frame.sort_values("id").to_csv(path, index=False, float_format="%.12g")
 
 
 def read_computed_values(paths: Iterable[str | Path]) -> dict[str, float]:
-    """Merge computed-value files; an id in two files is an error."""
+    """Merge computed-value files; an id in two files is an error.
+
+    Parameters
+    ----------
+    paths : iterable of str or Path
+        CSV files written by :func:`write_computed_values`.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to computed value (SI).
+
+    Raises
+    ------
+    ValueError
+        If a file's columns are not ``["id", "value_si"]``, or an id appears in
+        two files.
+    """
     merged: dict[str, float] = {}
     origin: dict[str, str] = {}
     for path in paths:
@@ -121,6 +151,19 @@ def chapter_of(source: str, location: str) -> str:
 
     ``Table 4.2``, ``Eq. 4.15`` and ``§4.7`` of the thesis fall under
     "Chapter 4"; rows of the two papers are grouped by paper alone.
+
+    Parameters
+    ----------
+    source : str
+        Source file name of the registry row.
+    location : str
+        The row's location in the source (e.g. ``"Table 4.2"``).
+
+    Returns
+    -------
+    str
+        ``"Chapter N"`` for a thesis row whose location names a chapter, else
+        ``"All sections"``.
     """
     if source == "001_b6aea43f65f44efd.txt":
         match = re.search(r"(\d+)(?:\.|-)\d", location) or re.search(r"§\s*(\d+)", location)
@@ -136,7 +179,18 @@ def _chapter_number(heading: str) -> float:
 
 
 def summary_line(scorecard: pd.DataFrame) -> str:
-    """``N reproduced within tolerance of M; F outside tolerance; K not yet computed.``"""
+    """``N reproduced within tolerance of M; F outside tolerance; K not yet computed.``
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows with a ``status`` column.
+
+    Returns
+    -------
+    str
+        The one-line summary of pass, fail and not-computed counts.
+    """
     counts = scorecard["status"].value_counts()
     n_pass, n_fail, n_todo = (int(counts.get(s, 0)) for s in STATUSES)
     return (
@@ -152,7 +206,19 @@ def _format_number(value: float) -> str:
 
 
 def scorecard_markdown(scorecard: pd.DataFrame) -> str:
-    """Render the scorecard as Markdown, grouped by paper and chapter."""
+    """Render the scorecard as Markdown, grouped by paper and chapter.
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows (``source``, ``location``, ``status``, ``rel_error``, ...).
+
+    Returns
+    -------
+    str
+        The Markdown document: a summary line, then one table per paper and
+        thesis chapter.
+    """
     lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}**", ""]
     lines += [
         "Published values are as printed; computed values are converted to the printed unit. "

@@ -32,6 +32,11 @@ def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path,
         Output files.
     **extra
         Further arguments of the curve function (e.g. an asteroid table).
+
+    Returns
+    -------
+    None
+        Writes ``pdf`` and ``png``.
     """
     curves = importlib.import_module(f"repro.{area}.curves")
     figures = importlib.import_module(f"repro.{area}.figures")
@@ -43,7 +48,18 @@ def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path,
 
 @contextlib.contextmanager
 def logged(smk):
-    """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file."""
+    """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file.
+
+    Parameters
+    ----------
+    smk : snakemake.script.Snakemake
+        The script's ``snakemake`` object; ``smk.log[0]`` is the log file.
+
+    Yields
+    ------
+    None
+        Inside the block, stdout, stderr and warnings go to the log file.
+    """
     log_path = Path(smk.log[0])
     log_path.parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w", encoding="utf-8") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
