@@ -26,7 +26,15 @@ TABLE_4_2_IDS = {
 
 
 def table_4_2_asteroids():
-    """The five Table 4.2 asteroids from the shipped ``data/asteroids.csv``."""
+    """The five Table 4.2 asteroids from the shipped ``data/asteroids.csv``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns of :func:`repro.ch4_levitation.lightcurves.load_asteroid_table`
+        (``radius_m`` in m, ``period_s`` in s), one row per Table 4.2 asteroid
+        in ``tables.TABLE_4_2_ASTEROIDS`` order.
+    """
     table = load_asteroid_table(data_dir() / "asteroids.csv")
     rows = table.set_index("name").loc[list(tables.TABLE_4_2_ASTEROIDS)].reset_index()
     return rows

@@ -20,7 +20,23 @@ def _logspace(bounds, n):
 
 
 def fig03_natural_levitation(cfg, n):
-    """Fig. 4-3: source potential for natural-charging levitation vs body radius (V, m)."""
+    """Fig. 4-3: source potential for natural-charging levitation vs body radius (V, m).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``radius_m`` (n,) body radius (m, log-spaced); ``potential_V`` (n,)
+        levitation potential (V); ``example_potential_V`` (V) and
+        ``example_radius_m`` (m), the largest body at the example potential;
+        ``capacitance_F`` (F); ``bulk_density_kg_m3`` (kg/m³).
+    """
     vehicle, natural = cfg["vehicle"], cfg["natural_charging"]
     c_nat = charging.sphere_capacitance(vehicle["natural_capacitance_radius"])
     radius = _logspace(natural["radius_range"], n)
@@ -48,7 +64,22 @@ def _height_family(cfg, n, quantity):
 
 
 def fig04_surface_field(cfg, n):
-    """Fig. 4-4: artificial field (V/m) vs height (m) per source potential (V)."""
+    """Fig. 4-4: artificial field (V/m) vs height (m) per source potential (V).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``height_m`` (n,) height (m, log-spaced); ``field_V_m`` dict mapping
+        each source potential (V) to an (n,) field (V/m); ``example`` tuple
+        (height (m), field (V/m)).
+    """
     height, curves = _height_family(cfg, n, "field")
     example = cfg["surface_charging"]["field_example"]
     r = cfg["vehicle"]["radius"]
@@ -56,7 +87,22 @@ def fig04_surface_field(cfg, n):
 
 
 def fig05_attractive_force(cfg, n):
-    """Fig. 4-5: attractive force (N) vs height (m) per source potential (V)."""
+    """Fig. 4-5: attractive force (N) vs height (m) per source potential (V).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``height_m`` (n,) height (m, log-spaced); ``force_N`` dict mapping each
+        source potential (V) to an (n,) force (N); ``example`` tuple
+        (height (m), force (N)).
+    """
     height, curves = _height_family(cfg, n, "force")
     example = cfg["surface_charging"]["force_example"]
     r = cfg["vehicle"]["radius"]
@@ -77,6 +123,15 @@ def fig06_anchoring_force(cfg, n, asteroids, highlighted=()):
         ``name, radius_m, period_s`` (shipped table or LCDB).
     highlighted : sequence of str
         Names to label (the Table 4.2 asteroids).
+
+    Returns
+    -------
+    dict
+        ``radius_m`` (k,) asteroid radius (m) and ``force_N`` (k,) anchoring
+        force (N), one per table row; ``names`` list of k str; ``highlighted``
+        the names to label; ``line_radius_m`` (n,) (m) and ``gravity_force_N``
+        (n,) vehicle weight on a uniform body (N); ``electric_force_N`` the
+        example attractive force (N); ``bulk_density_kg_m3`` (kg/m³).
     """
     vehicle, anchor, surface = cfg["vehicle"], cfg["anchoring"], cfg["surface_charging"]
     m, r = vehicle["mass"], vehicle["radius"]
@@ -92,7 +147,23 @@ def fig06_anchoring_force(cfg, n, asteroids, highlighted=()):
 
 
 def fig07_levitation_potential(cfg, n):
-    """Fig. 4-7: source potential (V) vs surface gravity (m/s²), natural and ion-bombardment."""
+    """Fig. 4-7: source potential (V) vs surface gravity (m/s²), natural and ion-bombardment.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``gravity_m_s2`` (n,) surface gravity (m/s², log-spaced);
+        ``natural_potential_V`` and ``bombardment_potential_V`` (n,) (V);
+        ``height_m`` levitation height (m); ``bodies`` dict of body name to
+        surface gravity (m/s²).
+    """
     vehicle, natural, lev = cfg["vehicle"], cfg["natural_charging"], cfg["levitation"]
     m, r = vehicle["mass"], vehicle["radius"]
     gravity = _logspace(lev["gravity_range"], n)
@@ -104,7 +175,23 @@ def fig07_levitation_potential(cfg, n):
 
 
 def fig08_levitation_height(cfg, n):
-    """Fig. 4-8: normalized maximum levitation height vs surface gravity (m/s²) per potential (V)."""
+    """Fig. 4-8: normalized maximum levitation height vs surface gravity (m/s²) per potential (V).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``gravity_m_s2`` (n,) surface gravity (m/s², log-spaced);
+        ``normalized_height`` dict mapping each potential (V) to an (n,)
+        height over vehicle radius (dimensionless, ``inf`` where unbounded);
+        ``bodies`` dict of body name to surface gravity (m/s²).
+    """
     lev = cfg["levitation"]
     gravity = _logspace(lev["gravity_range"], n)
     curves = {v: levitation.normalized_max_levitation_height(gravity, v, cfg["vehicle"]["mass"]) for v in lev["height_potentials"]}
@@ -112,7 +199,23 @@ def fig08_levitation_height(cfg, n):
 
 
 def fig09_charging_time(cfg, n):
-    """Fig. 4-9: surface charging time (s) vs surface gravity (m/s²)."""
+    """Fig. 4-9: surface charging time (s) vs surface gravity (m/s²).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``gravity_m_s2`` (n,) surface gravity (m/s², log-spaced);
+        ``charging_time_s`` (n,) (s); ``bodies`` dict of body name to surface
+        gravity (m/s²); ``current_A`` surface current (A); ``potential_V``
+        charging potential (V).
+    """
     vehicle, lev = cfg["vehicle"], cfg["levitation"]
     m, r = vehicle["mass"], vehicle["radius"]
     gravity = _logspace(lev["gravity_range"], n)
@@ -128,7 +231,22 @@ def _measured(run):
 
 
 def fig12_attractive_run(cfg, n):
-    """Fig. 4-12: model attractive force (N) vs initial height (m) at the run's potential."""
+    """Fig. 4-12: model attractive force (N) vs initial height (m) at the run's potential.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``height_m`` (n,) (m); ``force_N`` (n,) model force (N);
+        ``height_band_m`` (low, high) (m); ``force_band_N`` sorted pair (N);
+        ``measured_N`` measured force (N); ``potential_V`` (V).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     low, high = ex["attractive"]["height_range"]
@@ -141,7 +259,22 @@ def fig12_attractive_run(cfg, n):
 
 
 def fig13_repulsive_run(cfg, n):
-    """Fig. 4-13: model repulsive force (N) vs initial height (m) at the run's potential."""
+    """Fig. 4-13: model repulsive force (N) vs initial height (m) at the run's potential.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``height_m`` (n,) (m); ``force_N`` (n,) model force (N);
+        ``height_band_m`` (low, high) (m); ``force_band_N`` sorted pair (N);
+        ``measured_N`` measured force (N); ``potential_V`` (V).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     c_test = charging.disk_capacitance(r)
@@ -155,7 +288,23 @@ def fig13_repulsive_run(cfg, n):
 
 
 def fig14_force_vs_potential(cfg, n):
-    """Fig. 4-14: model attractive-force band (N) vs source potential (V) over the height range."""
+    """Fig. 4-14: model attractive-force band (N) vs source potential (V) over the height range.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``potential_V`` (n,) (V); ``force_low_height_N`` and
+        ``force_high_height_N`` (n,) model force at the band's ends (N);
+        ``height_band_m`` (low, high) (m); ``measured_N`` (N);
+        ``measured_potential_V`` (V).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     potential = np.linspace(*ex["sweep"]["potential_range"], n)
@@ -168,7 +317,22 @@ def fig14_force_vs_potential(cfg, n):
 
 
 def fig15_leakage(cfg, n):
-    """Fig. 4-15: model attractive force (N) vs time after turn-off (s) with the leakage of §4.7."""
+    """Fig. 4-15: model attractive force (N) vs time after turn-off (s) with the leakage of §4.7.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch4_levitation`` configuration section (SI).
+    n : int
+        Number of curve points.
+
+    Returns
+    -------
+    dict
+        ``time_s`` (n,) (s); ``potential_V`` (n,) linearly decaying potential
+        (V); ``force_low_height_N`` and ``force_high_height_N`` (n,) (N);
+        ``height_band_m`` (low, high) (m); ``leakage_current_A`` (A).
+    """
     ex = cfg["experiment"]
     r = ex["radius"]
     leak = ex["leakage"]

@@ -39,7 +39,25 @@ def load_quoted_measurements(path: str | Path | None = None) -> pd.DataFrame:
 
 
 def measured_force(run: str, path: str | Path | None = None) -> float:
-    """Measured force (N) of one run: ``attractive``, ``repulsive`` or ``sweep_2kV``."""
+    """Measured force (N) of one run: ``attractive``, ``repulsive`` or ``sweep_2kV``.
+
+    Parameters
+    ----------
+    run : str
+        Run name.
+    path : str or Path, optional
+        Measurements file; default ``data/ch4_quoted_measurements.csv``.
+
+    Returns
+    -------
+    float
+        The run's ``value_si`` (N).
+
+    Raises
+    ------
+    ValueError
+        If ``run`` is not in the table.
+    """
     table = load_quoted_measurements(path).set_index("run")
     if run not in table.index:
         raise ValueError(f"run must be one of {sorted(table.index)}, got {run!r}")

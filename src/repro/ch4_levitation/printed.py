@@ -20,7 +20,27 @@ def _published(registry: pd.DataFrame, row_id: str, unit: str) -> float:
 
 
 def table_4_2_printed(table: pd.DataFrame, registry: pd.DataFrame) -> pd.DataFrame:
-    """Table 4.2 (from :func:`repro.ch4_levitation.tables.anchoring_table`) in m, min and kV."""
+    """Table 4.2 (from :func:`repro.ch4_levitation.tables.anchoring_table`) in m, min and kV.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Output of ``anchoring_table`` (SI).
+    registry : pandas.DataFrame
+        The published-value registry.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``asteroid``, ``radius_m`` (m), ``rotation_period_min`` (min),
+        ``anchoring_force_mN`` (mN), ``required_potential_kV`` (kV) and
+        ``thesis_required_potential_kV`` (kV), one row per asteroid.
+
+    Raises
+    ------
+    ValueError
+        If a registry row is not in kV.
+    """
     return pd.DataFrame(
         {
             "asteroid": table["name"],
@@ -39,6 +59,25 @@ def table_4_3_printed(table: pd.DataFrame, registry: pd.DataFrame) -> pd.DataFra
     """Table 4.3 (from :func:`repro.ch4_levitation.tables.levitation_summary_table`), thesis layout.
 
     One row per parameter, a computed and a thesis column per body.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        Output of ``levitation_summary_table`` (SI), one row per body.
+    registry : pandas.DataFrame
+        The published-value registry.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``parameter``, ``unit`` and ``<body>_computed``,
+        ``<body>_thesis`` per body; four rows (potential in kV, height in cm,
+        charging time in ms, speed in m/s).
+
+    Raises
+    ------
+    ValueError
+        If a registry row is not in the row's printed unit.
     """
     quantities = [
         ("Required source potential", "required_potential_V", "potential", "kV"),
