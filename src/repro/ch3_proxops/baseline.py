@@ -24,6 +24,16 @@ def max_orbit_frequency(thrust: float, mass: float, radius: float) -> float:
     radius : float
         Orbit radius r (m).
 
+    Returns
+    -------
+    float
+        Ω_max (rad/s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+
     Notes
     -----
     Thesis Eq. 3.18.
@@ -33,7 +43,18 @@ def max_orbit_frequency(thrust: float, mass: float, radius: float) -> float:
 
 
 def orbit_period(omega: float) -> float:
-    """Period 2π/Ω (s) of an orbit of frequency ``omega`` (rad/s)."""
+    """Period 2π/Ω (s) of an orbit of frequency ``omega`` (rad/s).
+
+    Returns
+    -------
+    float
+        The period (s).
+
+    Raises
+    ------
+    ValueError
+        If ``omega`` is not finite or not > 0.
+    """
     return 2.0 * math.pi / positive_scalar("omega", omega)
 
 
@@ -51,6 +72,16 @@ def propellant_per_orbit(thrust: float, mass: float, radius: float, specific_imp
     specific_impulse : float
         I_sp (s).
 
+    Returns
+    -------
+    float
+        m_p (kg).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+
     Notes
     -----
     Thesis Eq. 3.19.
@@ -63,5 +94,21 @@ def propellant_per_orbit(thrust: float, mass: float, radius: float, specific_imp
 
 
 def orbits_per_propellant_mass(thrust: float, mass: float, radius: float, specific_impulse: float) -> float:
-    """Orbits flown per kilogram of propellant (1/kg), the inverse of Eq. 3.19."""
+    """Orbits flown per kilogram of propellant (1/kg), the inverse of Eq. 3.19.
+
+    Parameters
+    ----------
+    thrust, mass, radius, specific_impulse : float
+        As :func:`propellant_per_orbit`: F (N), m (kg), r (m), I_sp (s).
+
+    Returns
+    -------
+    float
+        1 / m_p (1/kg).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+    """
     return 1.0 / propellant_per_orbit(thrust, mass, radius, specific_impulse)

@@ -29,6 +29,32 @@ class Coast(Maneuver):
 def coast(radius, omega, duration, *, start_angle=None, start_height=0.0) -> Coast:
     """Coast on the orbit of ``radius`` (m) and ``omega`` (rad/s) for ``duration`` (s).
 
+    Parameters
+    ----------
+    radius : float
+        Orbit radius (m), > 0.
+    omega : float
+        Orbit frequency (rad/s), >= 0 (0: hover at rest).
+    duration : float
+        Coast time (s), >= 0.
+    start_angle : float, optional
+        Absolute angle at the start (rad); checked when stitched.
+    start_height : float
+        Height of the orbit plane (m).
+
+    Returns
+    -------
+    Coast
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
+
     Notes
     -----
     The "coast" maneuver of thesis §3.6, used to fill gaps in angle.

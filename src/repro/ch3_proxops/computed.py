@@ -13,7 +13,20 @@ from repro.ch3_proxops.radius_change import change_radius
 
 
 def computed_values(config: dict) -> dict[str, float]:
-    """Registry id -> computed SI value for the ``ch3_proxops`` section of ``config``."""
+    """Registry id -> computed SI value for the ``ch3_proxops`` section of ``config``.
+
+    Parameters
+    ----------
+    config : dict
+        A validated configuration.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to value in SI: frequency (rad/s), period (s), propellant per
+        orbit (kg), orbits per propellant mass (1/kg), protected radius (m),
+        heading rate (rad/s), controllability ranks and dimensionless ratios.
+    """
     cfg = config["ch3_proxops"]
     sc, orbit = cfg["spacecraft"], cfg["baseline_orbit"]
     f, m, r = sc["thrust_max"], sc["mass"], orbit["radius"]

@@ -94,6 +94,23 @@ def rotating_linear_model(radius: float, omega: float, mass: float, inertia: flo
 def controllability_matrix(a, b):
     """``[B, AB, A²B, …, A^(n-1)B]`` (Eq. 3.6).
 
+    Parameters
+    ----------
+    a : array_like, shape (n, n)
+        State matrix (SI).
+    b : array_like, shape (n, m)
+        Input matrix (SI).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, n m)
+        The controllability matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``a`` is not square or ``b`` does not have n rows.
+
     Notes
     -----
     ERRATA: the printed Eq. 3.7 starts row 4 with ``0, -cos φ₀/m``; the first
@@ -117,6 +134,23 @@ def controllability_rank(a, b) -> int:
 
     The matrix mixes entries of very different size (1/m, Ω², r Ω²/I), so each
     column is normalised before the SVD-based rank.
+
+    Parameters
+    ----------
+    a : array_like, shape (n, n)
+        State matrix (SI).
+    b : array_like, shape (n, m)
+        Input matrix (SI).
+
+    Returns
+    -------
+    int
+        The rank (0 when every column is zero).
+
+    Raises
+    ------
+    ValueError
+        If ``a`` is not square or ``b`` does not have n rows.
     """
     mc = controllability_matrix(a, b)
     norms = np.linalg.norm(mc, axis=0)

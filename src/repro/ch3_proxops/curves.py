@@ -37,6 +37,25 @@ def segment_arrays(segment, n: int, frame_rate: float = 0.0) -> dict[str, np.nda
     """Sampled segment (SI, unit-suffixed keys), with inertial and rotating-frame positions.
 
     ``frame_rate`` (rad/s) is the rotation of the target frame (docking example).
+
+    Parameters
+    ----------
+    segment : Maneuver or Segment
+        What to sample.
+    n : int
+        Number of sample times over ``segment.duration``.
+    frame_rate : float
+        Rotation rate of the target frame (rad/s).
+
+    Returns
+    -------
+    dict[str, numpy.ndarray]
+        ``time_s`` (n,) (s); ``position_m``, ``position_rotating_m`` (n, 3) (m);
+        ``accel_m_s2``, ``accel_rotating_m_s2`` (n, 3) (m/s²);
+        ``accel_magnitude_m_s2``, ``accel_radial_m_s2`` (n,) (m/s²);
+        ``heading_rad`` (n,) (rad); ``heading_rate_rad_s`` (n,) (rad/s);
+        ``radius_m`` (n,) (m); ``boundaries_s`` (maneuvers + 1,) maneuver start
+        times and the end (s); ``maneuvers`` (maneuvers,) names (str).
     """
     t = np.linspace(0.0, segment.duration, n)
     s = segment.sample(t)
@@ -72,7 +91,22 @@ def _example(cfg, name, n):
 
 
 def fig04_frequency_critical_points(cfg, sizes):
-    """Both sides of Eq. 3.91 over a frequency increase and a decrease (Fig. 3-4, arbitrary parameters)."""
+    """Both sides of Eq. 3.91 over a frequency increase and a decrease (Fig. 3-4, arbitrary parameters).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        For ``increase`` and ``decrease``: ``<label>_time_s`` (curve_points,)
+        (s), ``<label>_lhs`` and ``<label>_rhs`` (curve_points,) the two sides
+        of Eq. 3.91 (m/s³).
+    """
     r = cfg["docking"]["orbit_radius"]
     a = examples.accel_max(cfg)
     out = {}
@@ -87,6 +121,21 @@ def fig04_frequency_critical_points(cfg, sizes):
 
 
 def fig06_point_to_point(cfg, sizes):
+    """Sampled point-to-point example (Figs. 3-6 to 3-8), inertial frame.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        The keys of :func:`segment_arrays` for the example's stitched segment,
+        plus ``accel_max_m_s2`` (m/s²).
+    """
     return _example(cfg, "point_to_point", sizes["samples"])
 
 
@@ -95,6 +144,22 @@ fig08_point_to_point_heading = fig06_point_to_point
 
 
 def fig10_cylinder(cfg, sizes):
+    """Sampled cylinder example (Fig. 3-10), inertial frame.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        The keys of :func:`segment_arrays` for the example's stitched segment,
+        plus ``accel_max_m_s2`` (m/s²),
+        ``target_radius_m`` and ``target_length_m`` (m), 0-d arrays.
+    """
     data = _example(cfg, "cylinder", sizes["samples"])
     data["target_radius_m"] = np.array(cfg["cylinder"]["target_radius"])
     data["target_length_m"] = np.array(cfg["cylinder"]["target_length"])
@@ -102,6 +167,22 @@ def fig10_cylinder(cfg, sizes):
 
 
 def fig11_docking(cfg, sizes):
+    """Sampled docking example (Figs. 3-11 to 3-13), with the target's rotating frame.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        The keys of :func:`segment_arrays` for the example's stitched segment,
+        plus ``accel_max_m_s2`` (m/s²),
+        ``target_radius_m`` (m), 0-d array.
+    """
     data = _example(cfg, "docking", sizes["samples"])
     data["target_radius_m"] = np.array(cfg["docking"]["target_radius"])
     return data
@@ -124,19 +205,68 @@ def _plume(cfg, sizes, name, frame):
 
 
 def ch3_plume_point_to_point(cfg, sizes):
-    """Plume map of the point-to-point example, inertial frame (Fig. 3-9)."""
+    """Plume map of the point-to-point example, inertial frame (Fig. 3-9).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        ``x_edges_m``, ``y_edges_m`` (cells + 1,) cell edges (m);
+        ``time_in_plume_s`` (cells, cells) dwell time (s), rows along y;
+        ``trajectory_m`` (samples, 2) in-plane positions (m); ``min_radius_m``
+        (m) and ``protected_radius_m`` (m), 0-d arrays.
+    """
     return _plume(cfg, sizes, "point_to_point", "")
 
 
 def ch3_plume_docking(cfg, sizes):
-    """Plume map of the docking example in the target's rotating frame (Fig. 3-14)."""
+    """Plume map of the docking example in the target's rotating frame (Fig. 3-14).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        ``x_edges_m``, ``y_edges_m`` (cells + 1,) cell edges (m);
+        ``time_in_plume_s`` (cells, cells) dwell time (s), rows along y;
+        ``trajectory_m`` (samples, 2) in-plane positions (m); ``min_radius_m``
+        (m) and ``protected_radius_m`` (m), 0-d arrays;
+        ``target_radius_m`` (m), 0-d array.
+    """
     data = _plume(cfg, sizes, "docking", "_rotating")
     data["target_radius_m"] = np.array(cfg["docking"]["target_radius"])
     return data
 
 
 def ch3_lqr_runs(cfg, sizes):
-    """LQR on Eq. 3.16 flying Eqs. 3.11-3.13: hold the baseline orbit from an offset, track a radius change."""
+    """LQR on Eq. 3.16 flying Eqs. 3.11-3.13: hold the baseline orbit from an offset, track a radius change.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile (counts).
+
+    Returns
+    -------
+    dict
+        For ``hold`` and ``track``: ``<label>_time_s`` (lqr_points,) (s),
+        ``<label>_state`` and ``<label>_reference`` (lqr_points, 6) (SI, state
+        order of Eq. 3.16), ``<label>_thrust_N`` (lqr_points,) (N),
+        ``<label>_torque_Nm`` (lqr_points,) (N m); ``thrust_max_N`` (N), 0-d.
+    """
     sc, lq, orbit, p2p = cfg["spacecraft"], cfg["lqr"], cfg["baseline_orbit"], cfg["point_to_point"]
     m, i_z, f_max, tau_max = sc["mass"], sc["inertia"], sc["thrust_max"], sc["torque_max"]
     r, w = orbit["radius"], p2p["omega"]

@@ -15,27 +15,73 @@ from repro.ch3_proxops.maneuver import ManeuverSample
 
 
 def inertial_position(sample: ManeuverSample) -> np.ndarray:
-    """Positions (m), shape (N, 3), in the inertial frame whose x axis is angle 0."""
+    """Positions (m), shape (N, 3), in the inertial frame whose x axis is angle 0.
+
+    Parameters
+    ----------
+    sample : ManeuverSample
+        N sampled states.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Positions (m).
+    """
     c, s = np.cos(sample.angle), np.sin(sample.angle)
     return np.column_stack([sample.radius * c, sample.radius * s, sample.height])
 
 
 def inertial_velocity(sample: ManeuverSample) -> np.ndarray:
-    """Velocities (m/s), shape (N, 3): ṙ e_r + r Ω e_θ + ż e_z."""
+    """Velocities (m/s), shape (N, 3): ṙ e_r + r Ω e_θ + ż e_z.
+
+    Parameters
+    ----------
+    sample : ManeuverSample
+        N sampled states.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Velocities (m/s).
+    """
     c, s = np.cos(sample.angle), np.sin(sample.angle)
     vt = sample.radius * sample.omega
     return np.column_stack([sample.radius_rate * c - vt * s, sample.radius_rate * s + vt * c, sample.height_rate])
 
 
 def inertial_acceleration(sample: ManeuverSample) -> np.ndarray:
-    """Commanded accelerations (m/s²), shape (N, 3)."""
+    """Commanded accelerations (m/s²), shape (N, 3).
+
+    Parameters
+    ----------
+    sample : ManeuverSample
+        N sampled states.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Accelerations (m/s²).
+    """
     c, s = np.cos(sample.angle), np.sin(sample.angle)
     ar, at = sample.accel_radial, sample.accel_tangential
     return np.column_stack([ar * c - at * s, ar * s + at * c, sample.accel_normal])
 
 
 def rotating_position(sample: ManeuverSample, frame_rate: float) -> np.ndarray:
-    """Positions (m), shape (N, 3), in a frame rotating at the constant ``frame_rate`` (rad/s)."""
+    """Positions (m), shape (N, 3), in a frame rotating at the constant ``frame_rate`` (rad/s).
+
+    Parameters
+    ----------
+    sample : ManeuverSample
+        N sampled states.
+    frame_rate : float
+        Frame rotation rate (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        Positions (m).
+    """
     angle = sample.angle - frame_rate * sample.time
     return np.column_stack([sample.radius * np.cos(angle), sample.radius * np.sin(angle), sample.height])
 
@@ -76,7 +122,22 @@ def reintegrate(maneuver, t_eval, rtol: float = 1e-12, atol: float | None = None
 
 
 def reintegration_error(maneuver, n_points: int = 200, rtol: float = 1e-12) -> float:
-    """Largest |integrated - planned| position (m) over ``n_points`` times."""
+    """Largest |integrated - planned| position (m) over ``n_points`` times.
+
+    Parameters
+    ----------
+    maneuver : Maneuver or Segment
+        The planned maneuver.
+    n_points : int
+        Number of comparison times.
+    rtol : float
+        Relative tolerance of the integrator (dimensionless).
+
+    Returns
+    -------
+    float
+        The largest position error (m).
+    """
     t = np.linspace(0.0, maneuver.duration, n_points)
     planned = inertial_position(maneuver.sample(t))
     return float(np.max(np.linalg.norm(reintegrate(maneuver, t, rtol=rtol) - planned, axis=1)))

@@ -19,7 +19,18 @@ from repro.ch3_proxops.stitching import stitch
 
 
 def accel_max(cfg: dict) -> float:
-    """F_max/m (m/s²) of the configured spacecraft."""
+    """F_max/m (m/s²) of the configured spacecraft.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section.
+
+    Returns
+    -------
+    float
+        F_max/m (m/s²).
+    """
     sc = cfg["spacecraft"]
     return sc["thrust_max"] / sc["mass"]
 
@@ -34,6 +45,16 @@ def point_to_point(cfg: dict):
 
     Coasting happens at the lower of the two radii (§3.6.1): before the radius
     change when the end waypoint is farther out, after it otherwise.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+
+    Returns
+    -------
+    Segment
+        The stitched join, coast, radius change and leave.
     """
     p = cfg["point_to_point"]
     a, w, n = accel_max(cfg), p["omega"], p["join_degree"]
@@ -49,7 +70,18 @@ def point_to_point(cfg: dict):
 
 
 def cylinder(cfg: dict):
-    """Fig. 3-10: join, translate the orbit plane along the cylinder axis, coast, leave."""
+    """Fig. 3-10: join, translate the orbit plane along the cylinder axis, coast, leave.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+
+    Returns
+    -------
+    Segment
+        The stitched join, plane translation, coast and leave.
+    """
     p = cfg["cylinder"]
     a, w, n, r = accel_max(cfg), p["omega"], p["join_degree"], p["radius"]
     z0 = p["start_height"]
@@ -70,6 +102,22 @@ def docking(cfg: dict):
     then lower the radius to the target's at Ω_t, with the profile time
     stretched by ``landing_time_factor`` (§3.6.3: longer than Eqs. 3.76/3.79 to
     keep the plume off the target).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch3_proxops`` configuration section (SI).
+
+    Returns
+    -------
+    Segment
+        The stitched speed-up, coast, slow-down and landing.
+
+    Raises
+    ------
+    ValueError
+        If the two frequency changes alone gain more angle than
+        ``phase_behind``.
     """
     p = cfg["docking"]
     a, r, wt, wf = accel_max(cfg), p["orbit_radius"], p["target_spin"], p["fast_omega"]

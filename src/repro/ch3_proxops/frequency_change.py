@@ -10,6 +10,21 @@ from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 def frequency_change_profile_time(omega_start: float, omega_end: float) -> float:
     """t_p,3 = [1600/3 (Ω_d - Ω₀)² / (Ω_d + Ω₀)⁶]^(1/4) (s) (Eq. 3.97).
 
+    Parameters
+    ----------
+    omega_start, omega_end : float
+        Ω₀, Ω_d (rad/s), > 0 and different.
+
+    Returns
+    -------
+    float
+        t_p,3 (s).
+
+    Raises
+    ------
+    ValueError
+        If a frequency is not > 0, or the two are equal.
+
     Notes
     -----
     From Eq. 3.86 (a₃ t_p,3⁵ = 30 r_d (Ω_d - Ω₀)) and the corrected Eq. 3.94,
@@ -80,6 +95,19 @@ def change_frequency(radius, omega_start, omega_end, accel_max, *, duration=None
         Largest acceleration F_max/m (m/s²), >= r_d max(Ω₀, Ω_d)² (Eq. 3.98).
     duration : float, optional
         Profile time (s); default (and minimum) Eq. 3.97.
+
+    Returns
+    -------
+    ChangeFrequency
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
 
     Notes
     -----

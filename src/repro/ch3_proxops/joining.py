@@ -10,7 +10,18 @@ from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 2) -> float:
     """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51); ``radius`` (m), ``omega``
-    (rad/s) and ``accel_max`` (m/s²) > 0, ``n`` > 1 (Eq. 3.33)."""
+    (rad/s) and ``accel_max`` (m/s²) > 0, ``n`` > 1 (Eq. 3.33).
+
+    Returns
+    -------
+    float
+        t_p,1 (s).
+
+    Raises
+    ------
+    ValueError
+        If ``radius``, ``omega`` or ``accel_max`` is not > 0, or ``n`` <= 1.
+    """
     radius, omega = positive_scalar("radius", radius), positive_scalar("omega", omega)
     accel_max = positive_scalar("accel_max", accel_max)
     n = finite_scalar("n", n)
@@ -140,6 +151,19 @@ def join_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=
     start_height : float
         Height of the orbit plane (m).
 
+    Returns
+    -------
+    JoinOrbit
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
+
     Notes
     -----
     Thesis §3.4.1, Eqs. 3.29-3.54; duration t_p,1 of Eq. 3.51, total angle Eq. 3.54.
@@ -149,6 +173,19 @@ def join_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=
 
 def leave_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=0.0) -> LeaveOrbit:
     """Leave the circular orbit (``radius`` (m), ``omega`` (rad/s)) to rest; arguments as :func:`join_orbit`.
+
+    Returns
+    -------
+    LeaveOrbit
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
 
     Notes
     -----

@@ -34,6 +34,17 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
         Weights on [x (m), y (m), v_x (m/s), v_y (m/s), φ (rad), ω (rad/s)] (SI⁻²).
     input_weights : sequence of 2 floats
         Weights on [F (N), τ (N m)] (SI⁻²).
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, 6)
+        K, with u = u_ref - K (x - x_ref) (SI input per SI state).
+
+    Raises
+    ------
+    ValueError
+        If ``state_weights`` is not 6 non-negative numbers or ``input_weights``
+        not 2 positive numbers.
     """
     a, b = rotating_linear_model(radius, omega, mass, inertia)
     q = np.diag(np.asarray(state_weights, dtype=float))
@@ -47,7 +58,28 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
 
 
 def nonlinear_rhs(state, thrust, torque, omega, mass, inertia):
-    """Eqs. 3.11-3.13: d/dt [x, y, v_x, v_y, φ, ω] in the frame rotating at ``omega`` (rad/s)."""
+    """Eqs. 3.11-3.13: d/dt [x, y, v_x, v_y, φ, ω] in the frame rotating at ``omega`` (rad/s).
+
+    Parameters
+    ----------
+    state : array_like, shape (6,)
+        [x (m), y (m), v_x (m/s), v_y (m/s), φ (rad), ω (rad/s)].
+    thrust : float
+        Thrust F (N).
+    torque : float
+        Torque τ (N m).
+    omega : float
+        Frame frequency (rad/s).
+    mass : float
+        Mass (kg).
+    inertia : float
+        Moment of inertia (kg m²).
+
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        The state derivative (m/s, m/s, m/s², m/s², rad/s, rad/s²).
+    """
     x, y, vx, vy, phi, w = state
     return np.array([
         vx,
@@ -102,7 +134,23 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
 
 
 def hold_reference(radius, omega, mass):
-    """Reference of the baseline orbit: rest at (0, r_d) with F* = m r_d Ω² (Eq. 3.14)."""
+    """Reference of the baseline orbit: rest at (0, r_d) with F* = m r_d Ω² (Eq. 3.14).
+
+    Parameters
+    ----------
+    radius : float
+        Orbit radius r_d (m).
+    omega : float
+        Orbit frequency Ω (rad/s).
+    mass : float
+        Mass (kg).
+
+    Returns
+    -------
+    callable
+        t (s) -> (x_ref (6,), u_ref (2,)): the constant state and feed-forward
+        [F* (N), 0 (N m)].
+    """
     x_ref = np.array([0.0, radius, 0.0, 0.0, 0.0, 0.0])
     u_ref = np.array([mass * radius * omega**2, 0.0])
     return lambda t: (x_ref, u_ref)
@@ -113,6 +161,23 @@ def maneuver_reference(maneuver, mass, inertia, n_grid=2001):
 
     State [0, r(t), 0, ṙ(t), φ(t), φ̇(t)], thrust m|a(t)|, torque I φ̈(t)
     (φ̈ by differencing the analytical rate on a fine grid).
+
+    Parameters
+    ----------
+    maneuver : Maneuver
+        A constant-frequency maneuver.
+    mass : float
+        Mass (kg).
+    inertia : float
+        Moment of inertia (kg m²).
+    n_grid : int
+        Points of the interpolation grid.
+
+    Returns
+    -------
+    callable
+        t (s) -> (x_ref (6,), u_ref (2,)): state (SI) and feed-forward [F (N),
+        τ (N m)], interpolated; t is clipped to [0, duration].
     """
     t = np.linspace(0.0, maneuver.duration, n_grid)
     s = maneuver.sample(t)

@@ -56,6 +56,27 @@ def heading_and_rate(ax, ay, dax, day):
 
     Where no acceleration is commanded (at rest) the heading is undefined; it is
     reported as 0 with rate 0.
+
+    Parameters
+    ----------
+    ax, ay : array_like
+        Thesis acceleration components (m/s²).
+    dax, day : array_like
+        Their time derivatives (m/s³).
+
+    Returns
+    -------
+    heading : numpy.ndarray
+        Heading (rad), broadcast shape of the inputs.
+    rate : numpy.ndarray
+        Heading rate (rad/s), same shape.
+
+    Raises
+    ------
+    TypeError
+        If an input is not real.
+    ValueError
+        If an input is not finite.
     """
     ax, ay, dax, day = (finite_array(name, v) for name, v in (("ax", ax), ("ay", ay), ("dax", dax), ("day", day)))
     a2 = ax**2 + ay**2

@@ -9,7 +9,30 @@ from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
 def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
-    """t_p,4 = √(84/(5√5)) [Δz² / ((F_max/m)² - Ω⁴ r²)]^(1/4) (s) (Eq. 3.113)."""
+    """t_p,4 = √(84/(5√5)) [Δz² / ((F_max/m)² - Ω⁴ r²)]^(1/4) (s) (Eq. 3.113).
+
+    Parameters
+    ----------
+    radius : float
+        Orbit radius r (m), > 0.
+    omega : float
+        Orbit frequency Ω (rad/s), > 0.
+    delta_height : float
+        Translation Δz (m), non-zero.
+    accel_max : float
+        F_max/m (m/s²), > Ω² r.
+
+    Returns
+    -------
+    float
+        t_p,4 (s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range, ``delta_height`` is zero, or
+        ``accel_max`` <= Ω² r.
+    """
     r = positive_scalar("radius", radius)
     w = positive_scalar("omega", omega)
     dz = finite_scalar("delta_height", delta_height)
@@ -77,6 +100,19 @@ def change_height(radius, omega, delta_height, accel_max, *, duration=None, star
         Largest acceleration F_max/m (m/s²), > Ω_d² r_d.
     duration : float, optional
         Profile time (s); default (and minimum) Eq. 3.113.
+
+    Returns
+    -------
+    ChangeHeight
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
 
     Notes
     -----

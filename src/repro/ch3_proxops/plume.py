@@ -19,6 +19,17 @@ def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
     plume_half_angle : float
         Plume half-angle ψ (rad), in (0, π/2).
 
+    Returns
+    -------
+    float
+        r_min (m).
+
+    Raises
+    ------
+    ValueError
+        If ``target_radius`` is not > 0, or ``plume_half_angle`` is not in
+        (0, π/2).
+
     Notes
     -----
     Worst case of Fig. 3-5: zero radial acceleration, the exhaust tangential;
@@ -33,7 +44,18 @@ def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
 
 
 def exhaust_directions(accel: np.ndarray) -> np.ndarray:
-    """Unit exhaust directions, opposite to the commanded accelerations (rows); zero where a = 0."""
+    """Unit exhaust directions, opposite to the commanded accelerations (rows); zero where a = 0.
+
+    Parameters
+    ----------
+    accel : array_like, shape (..., 3) or (..., 2)
+        Commanded accelerations (m/s²), one per row.
+
+    Returns
+    -------
+    numpy.ndarray
+        Unit vectors (dimensionless), same shape as ``accel``.
+    """
     accel = np.asarray(accel, dtype=float)
     norm = np.linalg.norm(accel, axis=-1, keepdims=True)
     return np.where(norm > 0, -accel / np.where(norm > 0, norm, 1.0), 0.0)
@@ -45,6 +67,25 @@ def plume_clearance_angle(positions: np.ndarray, accel: np.ndarray, target_radiu
     A cone of half-angle ψ misses the sphere of ``target_radius`` (m) centred on
     the origin when this angle exceeds ψ. Rows of ``positions`` (m) and
     ``accel`` (m/s²); inf where no thrust.
+
+    Parameters
+    ----------
+    positions : array_like, shape (N, d)
+        Positions (m).
+    accel : array_like, shape (N, d)
+        Commanded accelerations (m/s²).
+    target_radius : float
+        Target sphere radius (m), > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        Clearance angle (rad); inf where no thrust.
+
+    Raises
+    ------
+    ValueError
+        If ``target_radius`` is not > 0.
     """
     p = np.asarray(positions, dtype=float)
     e = exhaust_directions(accel)
@@ -110,7 +151,18 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
 
 
 def trapezoid_weights(t) -> np.ndarray:
-    """Trapezoid-rule weights (s) of the sample times ``t`` (s)."""
+    """Trapezoid-rule weights (s) of the sample times ``t`` (s).
+
+    Parameters
+    ----------
+    t : array_like, shape (N,)
+        Increasing sample times (s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        Weights (s) summing to t[-1] - t[0].
+    """
     t = np.asarray(t, dtype=float)
     w = np.zeros_like(t)
     dt = np.diff(t)
@@ -134,6 +186,11 @@ def maneuver_plume_map(maneuver, plume_half_angle, x_edges, y_edges, n_samples: 
     frame_rate : float
         Rotation rate (rad/s) of the map's frame about the orbit normal: 0 for the
         inertial frame (Fig. 3-9), the target's spin for its rotating frame (Fig. 3-14).
+
+    Returns
+    -------
+    numpy.ndarray, shape (len(y_edges) - 1, len(x_edges) - 1)
+        Time in the plume (s), rows along y.
 
     Notes
     -----

@@ -13,6 +13,28 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
 
     Eq. 3.76 bounds |a| <= F_max/m through the triangle inequality of Eq. 3.73;
     Eq. 3.79 keeps the radial acceleration a_y <= 0 (Eq. 3.78).
+
+    Parameters
+    ----------
+    radius : float
+        Initial radius y₀ (m), > 0.
+    delta_radius : float
+        Radius change Δr (m), non-zero; y₀ + Δr > 0.
+    omega : float
+        Orbit frequency Ω_d (rad/s), > 0.
+    accel_max : float
+        F_max/m (m/s²), > Ω_d² max(y₀, y₀ + Δr).
+
+    Returns
+    -------
+    tuple of float
+        (t from Eq. 3.76, t from Eq. 3.79) (s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range, ``delta_radius`` is zero or takes the
+        radius to <= 0, or ``accel_max`` cannot hold the larger orbit.
     """
     y0 = positive_scalar("radius", radius)
     dr = finite_scalar("delta_radius", delta_radius)
@@ -98,6 +120,19 @@ def change_radius(radius, delta_radius, omega, accel_max, *, duration=None, star
     duration : float, optional
         Profile time (s); default (and minimum) the larger of Eqs. 3.76 and 3.79.
         A longer one keeps every bound (|a₂| t_p³ only shrinks).
+
+    Returns
+    -------
+    ChangeRadius
+        The maneuver.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside the range given under Parameters (or
+        ``accel_max`` is too small for the orbit).
+    TypeError
+        If an argument is not a real number.
 
     Notes
     -----
