@@ -86,6 +86,13 @@ def computed_values(config: dict, results: dict | None = None) -> dict[str, floa
     results : dict, optional
         Loaded result files (see :func:`compute_results`); without it only
         the cheap values are returned.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to value in SI (thrust in N, acceleration and its sd in
+        m/s², drag coefficient in kg/m, durations in s, counts, orders of
+        magnitude and exponents dimensionless).
     """
     cfg = config["ch2_thrust"]
     out = {
@@ -134,6 +141,18 @@ def model_error_reduction(sweeps: dict) -> float:
     standard deviation of the propulsive acceleration of over an order of
     magnitude is observed." The ratio is taken at every duration and interval
     the two sweeps share, and the smallest is returned (dimensionless).
+
+    Parameters
+    ----------
+    sweeps : dict
+        Sweep name to its list of :func:`repro.ch2_thrust.enkf_runs.sweep_point`
+        results; uses ``duration``, ``interval``, ``ideal_duration`` and
+        ``ideal_interval``.
+
+    Returns
+    -------
+    float
+        The smallest ratio (dimensionless).
 
     Raises
     ------

@@ -52,12 +52,43 @@ FIGURE_INPUTS = {
 
 
 def sweep_result_files(sizes: dict, sweep: str) -> list[str]:
-    """Result files of every point of one sweep (the workflow's wildcard outputs)."""
+    """Result files of every point of one sweep (the workflow's wildcard outputs).
+
+    Parameters
+    ----------
+    sizes : dict
+        Run sizes of the active profile.
+    sweep : str
+        A key of ``SWEEPS``.
+
+    Returns
+    -------
+    list of str
+        ``results/ch2/sweep/<sweep>/<i>.npz``, one per sweep point.
+
+    Raises
+    ------
+    ValueError
+        If ``sweep`` is unknown.
+    """
     return [f"results/ch2/sweep/{sweep}/{i}.npz" for i in range(len(sweep_values(sizes, sweep)))]
 
 
 def figure_input_files(name: str, sizes: dict) -> dict:
-    """Named input files of one figure rule."""
+    """Named input files of one figure rule.
+
+    Parameters
+    ----------
+    name : str
+        A key of ``FIGURE_INPUTS``.
+    sizes : dict
+        Run sizes of the active profile.
+
+    Returns
+    -------
+    dict
+        Input name to one ``.npz`` path (str), or a list of paths for a sweep.
+    """
     return {
         key: sweep_result_files(sizes, key[len("sweep_") :]) if key.startswith("sweep_") else f"results/ch2/{key}.npz"
         for key in FIGURE_INPUTS[name]
@@ -69,7 +100,27 @@ def _rng(seed: int, case: str, index: int = 0) -> np.random.Generator:
 
 
 def model_error(cfg: dict, sizes: dict, seed: int) -> dict:
-    """Figs. 2-1 to 2-4, Tables 2.1 and 2.3: truncation error, fits, one GP realisation, force orders."""
+    """Figs. 2-1 to 2-4, Tables 2.1 and 2.3: truncation error, fits, one GP realisation, force orders.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile.
+    seed : int
+        Base seed of the run's random generator.
+
+    Returns
+    -------
+    dict
+        ``time_s`` (n,) (s); ``error_rtn_m_s2`` (n, 3) truncation error, RTN
+        axes (m/s²); ``gaussian_mean_m_s2``, ``gaussian_sd_m_s2``,
+        ``kernel_scale_m_s2`` (3,) (m/s²); ``kernel_length_s`` (3,) (s);
+        ``lag_s`` (lags,) (s); ``autocovariance_m2_s4`` (3, lags) (m²/s⁴);
+        ``gp_realisation_m_s2`` (j, 3) one GP draw at the times <= 21600 s (m/s²);
+        ``source_names`` (k,) str and ``source_acceleration_m_s2`` (k,) (m/s²).
+    """
     me = cfg["model_error"]
     scenario = scenario_from_config(cfg)
     inclination = np.deg2rad(cfg["orbit"]["inclination"])
@@ -128,6 +179,35 @@ def run_case(cfg: dict, sizes: dict, seed: int, case: str, model_error_data: dic
 
     Posterior columns: r(0) (m, 3), v(0) (m/s, 3), F (N), kappa (kg/m; not in
     ``one_acceleration``). ``one_acceleration`` also carries the Eq. 2.32 fit.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile.
+    seed : int
+        Base seed of the run's random generator.
+    case : {"main", "heavy", "one_acceleration"}
+        Which inference.
+    model_error_data : dict or None
+        :func:`model_error` output (process noise); None for none.
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    dict
+        ``time_s`` (n,) (s); ``truth_position_m``, ``measured_position_m``
+        (n, 3) (m); ``prior``, ``posterior`` (members, 8) or (members, 7) in the
+        column units above; ``mass_kg`` (kg); ``thrust_true_N`` (N);
+        ``powered_until_s`` (s). ``one_acceleration`` adds the keys of
+        :func:`analytic_fit` and ``fit_radius_kind`` (str).
+
+    Raises
+    ------
+    ValueError
+        If ``case`` is unknown.
     """
     rng = _rng(seed, case)
     noise = _noise(cfg, model_error_data)
@@ -150,7 +230,22 @@ def run_case(cfg: dict, sizes: dict, seed: int, case: str, model_error_data: dic
 
 
 def radial_model(t, r0, a_p):
-    """Eq. 2.32: r(t) = r0 / (1 - a_p t / v0)^2, v0 = sqrt(mu / r0) (m, s, m/s^2)."""
+    """Eq. 2.32: r(t) = r0 / (1 - a_p t / v0)^2, v0 = sqrt(mu / r0) (m, s, m/s^2).
+
+    Parameters
+    ----------
+    t : float or array_like
+        Time (s).
+    r0 : float
+        Initial radius (m).
+    a_p : float
+        Propulsive acceleration (m/s²).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        r(t) (m), shape of ``t``.
+    """
     v0 = np.sqrt(MU_JGM3 / r0)
     return r0 / (1 - a_p * t / v0) ** 2
 
@@ -161,6 +256,25 @@ def fit_radius(kind: str, measured, scenario: Scenario) -> np.ndarray:
     ``"geocentric"``: ``|r|``; ``"geodetic"``: equatorial radius + geodetic
     altitude (:func:`repro.ch2_thrust.truth.geodetic_radius`), the reading
     that reproduces the published Fig. 2-14 interval (registry note).
+
+    Parameters
+    ----------
+    kind : {"geocentric", "geodetic"}
+        Reading of the radial position.
+    measured : array_like, shape (n, 3)
+        Measured GCRF positions (m).
+    scenario : Scenario
+        The maneuver (epoch and times).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        Radial positions (m).
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown.
     """
     if kind == "geocentric":
         return np.linalg.norm(measured, axis=1)
@@ -186,6 +300,13 @@ def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
     Returns the fitted r0 (m), thrust m a_p (N) and its ``confidence``
     interval from the covariance of ``scipy.optimize.curve_fit`` with the
     Student-t quantile of n - 2 degrees of freedom.
+
+    Returns
+    -------
+    dict
+        ``fit_r0_m`` (m), ``fit_thrust_N`` (N), ``fit_thrust_ci_N`` (2,) (N),
+        ``fit_r0_sd_m`` (m), ``fit_a_p_sd_m_s2`` (m/s²) and ``fit_radius_m``
+        (n,) the fitted data (m).
     """
     radius = np.asarray(radius, dtype=float)
     p0 = (radius.mean(), 1e-5)
@@ -201,7 +322,25 @@ def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
 
 
 def sweep_values(sizes: dict, sweep: str) -> list[float]:
-    """Abscissae of one sweep (SI) from the profile's sizes."""
+    """Abscissae of one sweep (SI) from the profile's sizes.
+
+    Parameters
+    ----------
+    sizes : dict
+        Run sizes of the active profile.
+    sweep : str
+        A key of ``SWEEPS``.
+
+    Returns
+    -------
+    list of float
+        The swept values: acceleration (m/s²), duration or interval (s).
+
+    Raises
+    ------
+    ValueError
+        If ``sweep`` is unknown.
+    """
     if sweep not in SWEEPS:
         raise ValueError(f"unknown sweep {sweep!r}; one of {sorted(SWEEPS)}")
     return list(sizes[SWEEPS[sweep]])
@@ -215,6 +354,33 @@ def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model
     - ``interval``: 16 h, measurements every Delta t.
     - ``ideal_duration`` / ``ideal_interval``: the same with the data made by
       the low-fidelity model and no process noise (Fig. 2-13).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI).
+    sizes : dict
+        Run sizes of the active profile.
+    seed : int
+        Base seed of the run's random generator.
+    sweep : str
+        A key of ``SWEEPS``.
+    index : int
+        Point of the sweep.
+    model_error_data : dict or None
+        :func:`model_error` output (process noise); None for none.
+
+    Returns
+    -------
+    dict
+        ``sweep`` (0-d str array); ``value_si`` the swept value (m/s² or s);
+        ``acceleration_true_m_s2``, ``acceleration_mean_m_s2`` and
+        ``acceleration_sd_m_s2`` (m/s²).
+
+    Raises
+    ------
+    ValueError
+        If ``sweep`` is unknown.
     """
     value = sweep_values(sizes, sweep)[index]
     rng = _rng(seed, sweep, index)
@@ -240,7 +406,27 @@ def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model
 
 
 def sweep_exponent(values, sds, minimum: float | None = None) -> float:
-    """Fitted power-law exponent of posterior sd against the swept value (points >= ``minimum``)."""
+    """Fitted power-law exponent of posterior sd against the swept value (points >= ``minimum``).
+
+    Parameters
+    ----------
+    values : array_like
+        Swept values (SI), > 0.
+    sds : array_like
+        Posterior sd at each value (m/s²), > 0.
+    minimum : float, optional
+        Smallest value kept (SI); all when None.
+
+    Returns
+    -------
+    float
+        The exponent (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If fewer than two positive points remain.
+    """
     values, sds = np.asarray(values, float), np.asarray(sds, float)
     keep = values >= (minimum if minimum is not None else -np.inf)
     return power_law_exponent(values[keep], sds[keep])
@@ -306,6 +492,18 @@ def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
     drag coefficient's sd gives a drag acceleration sd of ``σ_a`` at the
     circular speed (``κ v² / 2m``, Eq. 2.6), so the EnKF's a₁ (thrust) and
     a₂ (drag, always on) carry the analytical model's prior. ``radius`` in m.
+
+    Returns
+    -------
+    dict
+        ``position_sd`` (m), ``velocity_sd`` (m/s), ``thrust_mean_fraction``
+        and ``thrust_sd_fraction`` (dimensionless, of the true thrust),
+        ``drag_coefficient_mean`` and ``drag_coefficient_sd`` (kg/m).
+
+    Raises
+    ------
+    ValueError
+        If ``map_prior["acceleration_sd"]`` or ``radius`` is not > 0.
     """
     sigma_a = float(_checks.positive("map_prior['acceleration_sd']", map_prior["acceleration_sd"]))
     speed_squared = MU_JGM3 / float(_checks.positive("radius", radius))

@@ -20,7 +20,20 @@ TABLES = ["ch2_tab01_model_error_sources", "ch2_tab03_gp_parameters"]
 
 
 def ch2_tab01_model_error_sources(me: dict) -> pd.DataFrame:
-    """Table 2.1: RMS acceleration of each error source at 410 km (satkit force toggles)."""
+    """Table 2.1: RMS acceleration of each error source at 410 km (satkit force toggles).
+
+    Parameters
+    ----------
+    me : dict
+        :func:`repro.ch2_thrust.enkf_runs.model_error` output.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``source``, ``acceleration_m_s2`` (m/s²),
+        ``acceleration_km_hr2`` (km/hr²), ``log10_km_hr2``, ``order_computed``
+        and ``order_printed`` (dimensionless), one row per source.
+    """
     acc = dict(zip([str(n) for n in me["source_names"]], me["source_acceleration_m_s2"]))
     rows = []
     for source, (key, printed) in TABLE_2_1_PRINTED.items():
@@ -34,7 +47,19 @@ def ch2_tab01_model_error_sources(me: dict) -> pd.DataFrame:
 
 
 def ch2_tab03_gp_parameters(me: dict) -> pd.DataFrame:
-    """Table 2.3 (its printed numbers are lost): Eq. 2.8 scale and length per axis, with the Gaussian sd."""
+    """Table 2.3 (its printed numbers are lost): Eq. 2.8 scale and length per axis, with the Gaussian sd.
+
+    Parameters
+    ----------
+    me : dict
+        :func:`repro.ch2_thrust.enkf_runs.model_error` output.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``axis``, ``scale_tau_m_s2`` (m/s²), ``length_L_s`` (s),
+        ``gaussian_sd_m_s2`` and ``gaussian_mean_m_s2`` (m/s²); three rows.
+    """
     return pd.DataFrame({
         "axis": ["radial", "along-track", "cross-track"],
         "scale_tau_m_s2": me["kernel_scale_m_s2"], "length_L_s": me["kernel_length_s"],

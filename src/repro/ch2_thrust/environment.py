@@ -42,7 +42,18 @@ def satkit_data_dir() -> Path:
 
 
 def configure_offline() -> Path:
-    """Set ``SATKIT_OFFLINE=1`` and ``SATKIT_DATA`` (idempotent) and return the data folder."""
+    """Set ``SATKIT_OFFLINE=1`` and ``SATKIT_DATA`` (idempotent) and return the data folder.
+
+    Returns
+    -------
+    pathlib.Path
+        The satkit data folder.
+
+    Raises
+    ------
+    RuntimeError
+        If ``satkit_data`` is not installed or has no ``data/`` folder.
+    """
     data = satkit_data_dir()
     os.environ["SATKIT_OFFLINE"] = "1"
     os.environ["SATKIT_DATA"] = str(data)
@@ -50,7 +61,18 @@ def configure_offline() -> Path:
 
 
 def satkit():
-    """The ``satkit`` module, imported after :func:`configure_offline`."""
+    """The ``satkit`` module, imported after :func:`configure_offline`.
+
+    Returns
+    -------
+    module
+        ``satkit``, set offline.
+
+    Raises
+    ------
+    RuntimeError
+        If ``satkit_data`` is not installed or has no ``data/`` folder.
+    """
     configure_offline()
     import satkit as sk
 

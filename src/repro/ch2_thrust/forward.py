@@ -188,7 +188,20 @@ def _per_member(value, members: int, name: str) -> np.ndarray:
 
 
 def step_grid(times: np.ndarray, max_step: float) -> np.ndarray:
-    """Integration grid from 0 through every output time, steps <= ``max_step`` (s)."""
+    """Integration grid from 0 through every output time, steps <= ``max_step`` (s).
+
+    Parameters
+    ----------
+    times : numpy.ndarray, shape (n,)
+        Output times (s), >= 0 and non-decreasing.
+    max_step : float
+        Largest step (s), > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+        Grid times (s) from 0, holding every output time exactly.
+    """
     knots = np.concatenate([[0.0], times])
     grid = [0.0]
     for t0, t1 in zip(knots[:-1], knots[1:]):
@@ -202,7 +215,20 @@ def step_grid(times: np.ndarray, max_step: float) -> np.ndarray:
 
 
 def gcrf_to_itrf_matrices(epoch: _dt.datetime, seconds: np.ndarray) -> np.ndarray:
-    """GCRF->ITRF rotation matrices (IERS 2010, satkit) at ``seconds`` after ``epoch``; shape (n, 3, 3)."""
+    """GCRF->ITRF rotation matrices (IERS 2010, satkit) at ``seconds`` after ``epoch``; shape (n, 3, 3).
+
+    Parameters
+    ----------
+    epoch : datetime.datetime
+        Reference time (UTC).
+    seconds : numpy.ndarray, shape (n,)
+        Times after ``epoch`` (s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3, 3)
+        Rotation matrices (dimensionless).
+    """
     seconds = np.ascontiguousarray(seconds, dtype=float)
     return _rotations(epoch.isoformat(), seconds.tobytes()).copy()
 

@@ -67,7 +67,20 @@ class Scenario:
 
 
 def scenario_from_config(cfg: dict, **overrides) -> Scenario:
-    """The §2.5 scenario of the ``ch2_thrust`` config section, with ``overrides``."""
+    """The §2.5 scenario of the ``ch2_thrust`` config section, with ``overrides``.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI, angles in degrees).
+    **overrides
+        :class:`Scenario` fields to replace.
+
+    Returns
+    -------
+    Scenario
+        The maneuver.
+    """
     orbit = cfg["orbit"]
     deg = np.deg2rad
     state0 = keplerian_to_state(
@@ -126,6 +139,31 @@ def prior_ensemble(scenario: Scenario, prior: dict, members: int, rng: np.random
     its mean); thrust and kappa priors are Gaussian with the configured
     means and standard deviations (thrust mean and sd relative to the true
     thrust, the expected lab value).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The maneuver (true state and thrust).
+    prior : dict
+        ``position_sd`` (m), ``velocity_sd`` (m/s), ``thrust_mean_fraction``,
+        ``thrust_sd_fraction`` (dimensionless), ``drag_coefficient_mean``,
+        ``drag_coefficient_sd`` (kg/m).
+    members : int
+        Ensemble size, >= 2.
+    rng : numpy.random.Generator
+        Source of the samples.
+    with_drag : bool
+        Include the kappa column.
+
+    Returns
+    -------
+    numpy.ndarray, shape (members, 8) or (members, 7)
+        Columns r(0) (m, 3), v(0) (m/s, 3), F (N)[, kappa (kg/m)].
+
+    Raises
+    ------
+    ValueError
+        If ``members`` < 2.
     """
     if members < 2:
         raise ValueError(f"members must be >= 2, got {members}")
@@ -192,7 +230,23 @@ def posterior(
 
 
 def power_law_exponent(x, y) -> float:
-    """Least-squares slope of log y against log x (the fitted exponent of a trend)."""
+    """Least-squares slope of log y against log x (the fitted exponent of a trend).
+
+    Parameters
+    ----------
+    x, y : array_like
+        Positive values (any units).
+
+    Returns
+    -------
+    float
+        The slope (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If there are fewer than two points or a value is <= 0.
+    """
     x, y = np.asarray(x, float), np.asarray(y, float)
     if x.size < 2 or np.any(x <= 0) or np.any(y <= 0):
         raise ValueError("need at least two positive points")

@@ -21,12 +21,39 @@ VERIFICATION_FIGURES = {"one": "fig2_16", "a1": "fig2_17", "a2": "fig2_18"}
 
 
 def map_id(prefix, firing_time, interval):
-    """Registry id of one map cell, e.g. ``thesis.table2_5.firing5h.interval10min``."""
+    """Registry id of one map cell, e.g. ``thesis.table2_5.firing5h.interval10min``.
+
+    Parameters
+    ----------
+    prefix : str
+        Registry prefix of the table.
+    firing_time : float
+        Powered time (s).
+    interval : float
+        Measurement interval (s).
+
+    Returns
+    -------
+    str
+        The registry id.
+    """
     return f"{prefix}.firing{firing_time / HOUR:g}h.interval{interval / MINUTE:g}min"
 
 
 def map_values(cfg):
-    """Every map cell (SI) keyed by registry id."""
+    """Every map cell (SI) keyed by registry id.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to posterior sd of ``a_1`` (m/s²), for the altitudes that
+        have a registry table.
+    """
     out = {}
     for altitude in cfg["maps"]["altitudes"]:
         prefix = MAP_TABLES.get(float(altitude))
@@ -46,6 +73,19 @@ def table_2_4_values(cfg, enkf_points=None):
     without them only the analytical column is returned. The difference is
     the fraction ``|analytical - numerical| / numerical`` (dimensionless;
     the registry prints it in %).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    enkf_points : list of dict, optional
+        As above.
+
+    Returns
+    -------
+    dict[str, float]
+        ``analytical`` and ``numerical`` sd (m/s²) and ``difference``
+        (dimensionless fraction) per case.
     """
     table = linear_curves.table_2_4(cfg, enkf_points=enkf_points)
     out = {}
@@ -58,7 +98,19 @@ def table_2_4_values(cfg, enkf_points=None):
 
 
 def example_values(cfg):
-    """§2.7.1 Eqs. 2.38-2.39 (a_p = 25 µm/s², t = 10 h, v0 = 7.4 km/s) and §2.7.4's orbital period at 412 km."""
+    """§2.7.1 Eqs. 2.38-2.39 (a_p = 25 µm/s², t = 10 h, v0 = 7.4 km/s) and §2.7.4's orbital period at 412 km.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (uses ``mu``, m³/s²).
+
+    Returns
+    -------
+    dict[str, float]
+        Small parameter and correction factor (dimensionless) and orbital
+        period (s), keyed by registry id.
+    """
     ratio = 25e-6 * 10 * HOUR / 7.4e3
     period = 2 * np.pi / mean_motion(6378136.3 + 412e3, cfg["mu"])
     return {
@@ -69,7 +121,20 @@ def example_values(cfg):
 
 
 def verification_values(cfg, data):
-    """Median numerical/predicted ratio of each verification figure (dimensionless)."""
+    """Median numerical/predicted ratio of each verification figure (dimensionless).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section.
+    data : dict
+        :func:`verification_data` output.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to median radial / along-track ratio (dimensionless).
+    """
     out = {}
     for case, fig in VERIFICATION_FIGURES.items():
         out[f"thesis.s2_7.{fig}.median_ratio_radial"] = float(np.median(data[case]["ratio_r"]))
@@ -78,13 +143,43 @@ def verification_values(cfg, data):
 
 
 def verification_data(cfg, count, seed):
-    """Figs. 2-16 to 2-18 samples, one seeded generator per case."""
+    """Figs. 2-16 to 2-18 samples, one seeded generator per case.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    count : int
+        Random parameter sets per case.
+    seed : int
+        Base seed.
+
+    Returns
+    -------
+    dict
+        Case name to its :func:`repro.ch2_thrust.linear_curves.verification_samples`
+        dict.
+    """
     return {case: linear_curves.verification_samples(cfg, count, np.random.default_rng([seed, k]), case)
             for k, case in enumerate(VERIFICATION_FIGURES)}
 
 
 def timing_values(cfg, result=None):
-    """§2.9: uniform and optimised (uniform start, as in the thesis) posterior sd, and the reduction."""
+    """§2.9: uniform and optimised (uniform start, as in the thesis) posterior sd, and the reduction.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    result : TimingResult, optional
+        The uniform-start plan; optimised here when omitted.
+
+    Returns
+    -------
+    dict[str, float]
+        ``uniform_sd`` and ``optimised_sd`` (m/s²) and ``reduction``
+        (dimensionless fraction), keyed by registry id.
+    """
     if result is None:
         result = [r for r in linear_curves.timing_optimisation(cfg, 1, None) if r.start == "uniform"][0]
     return {
@@ -108,6 +203,12 @@ def computed_values(config, verification=None, timing=None, table2_4_enkf=None):
     table2_4_enkf : list of dict, optional
         The Table 2.4 EnKF results (the workflow's ``ch2_table2_4_case``
         jobs); without them the numerical and % columns are left out.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to value in SI (sd in m/s², period in s, ratios and
+        fractions dimensionless).
     """
     cfg = config["ch2_linear"]
     if verification is None:

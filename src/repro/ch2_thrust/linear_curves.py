@@ -155,14 +155,32 @@ def verification_samples(cfg, count, rng, case):
 
 
 def map_prior(cfg):
-    """Prior of the uncertainty maps and Table 2.4 (6 × 6)."""
+    """Prior of the uncertainty maps and Table 2.4 (6 × 6).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section.
+
+    Returns
+    -------
+    dict
+        Keyword arguments ``prior_position_sd`` (m), ``prior_velocity_sd``
+        (m/s) and ``prior_acceleration_sd`` (m/s²).
+    """
     p = cfg["map_prior"]
     return dict(prior_position_sd=p["position_sd"], prior_velocity_sd=p["velocity_sd"],
                 prior_acceleration_sd=p["acceleration_sd"])
 
 
 def model_error_gp(altitude):
-    """Modeling-error GP ``{"radial": (sd, L), "along": ...}`` fitted at ``altitude`` (m), cached."""
+    """Modeling-error GP ``{"radial": (sd, L), "along": ...}`` fitted at ``altitude`` (m), cached.
+
+    Returns
+    -------
+    dict
+        Axis (``radial``, ``along``, ``cross``) to (sd (m/s²), length (s)).
+    """
     return maps.truncation_gp(float(altitude))
 
 
@@ -171,6 +189,18 @@ def uncertainty_table(cfg, altitude):
 
     Returns a DataFrame with columns ``interval_min``, ``firing_time_h`` and
     ``sd_m_s2``, one row per cell.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    altitude : float
+        Orbit altitude (m).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``interval_min`` (min), ``firing_time_h`` (h), ``sd_m_s2`` (m/s²).
     """
     m = cfg["maps"]
     gp = model_error_gp(altitude)
@@ -235,7 +265,30 @@ def table_2_4(cfg, sizes=None, rng=None, enkf_points=None):
 
 
 def pce_prediction(cfg, sizes, altitude, firing_time, interval, sensor_noise_sd, rng):
-    """Semi-analytical posterior sd of ``a_1`` with ``R_model`` from the PCE (m/s²), §2.7.4."""
+    """Semi-analytical posterior sd of ``a_1`` with ``R_model`` from the PCE (m/s²), §2.7.4.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    sizes : dict
+        Run sizes (``kl_modes``, ``pce_samples``).
+    altitude : float
+        Orbit altitude (m).
+    firing_time : float
+        Powered time (s).
+    interval : float
+        Measurement interval (s).
+    sensor_noise_sd : float
+        1σ position noise (m).
+    rng : numpy.random.Generator
+        Source of the PCE training samples.
+
+    Returns
+    -------
+    float
+        Posterior sd of ``a_1`` (m/s²).
+    """
     from repro.ch2_thrust.linear_model import posterior_covariance
 
     gp = model_error_gp(altitude)
@@ -251,13 +304,39 @@ def pce_prediction(cfg, sizes, altitude, firing_time, interval, sensor_noise_sd,
 
 
 def timing_prior(cfg):
-    """§2.7.4 prior (6 × 6) used in §2.9."""
+    """§2.7.4 prior (6 × 6) used in §2.9.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6, 6)
+        Diagonal covariance (m², m², (m/s)², (m/s)², (m/s²)², (m/s²)²).
+    """
     p = cfg["prior"]
     return prior_covariance(p["position_sd"], p["velocity_sd"], p["acceleration_sd"], 2)
 
 
 def timing_optimisation(cfg, starts, rng):
-    """§2.9: optimised measurement plans (best first) for the configured maneuver."""
+    """§2.9: optimised measurement plans (best first) for the configured maneuver.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    starts : int
+        Number of optimiser starts (the uniform plan first).
+    rng : numpy.random.Generator or None
+        Source of the random starts.
+
+    Returns
+    -------
+    list of TimingResult
+        One per start, best (smallest sd) first.
+    """
     tm = cfg["timing"]
     radius = maps.EARTH_RADIUS + tm["altitude"]
     return timing.optimise_measurement_times(radius, tm["duration"], tm["measurements"], tm["min_spacing"],
@@ -265,7 +344,25 @@ def timing_optimisation(cfg, starts, rng):
 
 
 def fig21_kalman_gain(cfg, result, n_trend=400):
-    """Fig. 2-21 data: the ``a_1`` gain at the optimised times and its trend on a fine grid."""
+    """Fig. 2-21 data: the ``a_1`` gain at the optimised times and its trend on a fine grid.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    result : TimingResult
+        The optimised plan.
+    n_trend : int
+        Points of the trend grid.
+
+    Returns
+    -------
+    dict
+        ``times`` (M,) (s); ``gain_radial``, ``gain_along`` (M,) gain of ``a_1``
+        per metre of position (1/s²); ``trend_times`` (n_trend,) (s);
+        ``trend_radial``, ``trend_along`` (n_trend,) (1/s²); ``sd`` and
+        ``uniform_sd`` (m/s²).
+    """
     tm = cfg["timing"]
     radius = maps.EARTH_RADIUS + tm["altitude"]
     ts = 0.5 * tm["duration"]
@@ -388,6 +485,17 @@ def enkf_equivalent_prior(thrust_cfg, radius):
     ``a₂`` sd = the drag acceleration ``κ v² / 2m`` (Eq. 2.6) of the κ prior
     sd at the circular speed of ``radius`` (m). Returns keyword arguments of
     :func:`repro.ch2_thrust.maps.predict_thrust_uncertainty`.
+
+    Returns
+    -------
+    dict
+        ``prior_position_sd`` (m), ``prior_velocity_sd`` (m/s) and
+        ``prior_acceleration_sd`` tuple (a₁ sd, a₂ sd) (m/s²).
+
+    Raises
+    ------
+    ValueError
+        If ``radius`` is not > 0.
     """
     p = thrust_cfg["prior"]
     mass = thrust_cfg["spacecraft"]["mass"]

@@ -37,7 +37,26 @@ _GL_NODES = 24
 
 
 def check_times(times) -> np.ndarray:
-    """Measurement times as a 1-D array: >= 0 and strictly increasing, else ``ValueError``."""
+    """Measurement times as a 1-D array: >= 0 and strictly increasing, else ``ValueError``.
+
+    Parameters
+    ----------
+    times : float or array_like
+        Measurement times (s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (M,)
+        The times (s).
+
+    Raises
+    ------
+    TypeError
+        If ``times`` is not real.
+    ValueError
+        If ``times`` is empty, not 1-D, not finite, negative or not strictly
+        increasing.
+    """
     t = np.atleast_1d(_checks.finite("times", times))
     if t.ndim != 1 or t.size == 0:
         raise ValueError(f"times must be a non-empty 1-D array, got shape {t.shape}")
@@ -151,6 +170,11 @@ def kalman_gain(H, prior_cov, noise_cov):
 
     Parameters as :func:`posterior_covariance`; returns ``p × k``. Computed as
     ``P_post Hᵀ R⁻¹`` (the same matrix, better conditioned).
+
+    Returns
+    -------
+    numpy.ndarray, shape (p, k)
+        K (parameter units per m).
     """
     H = np.atleast_2d(_checks.finite("H", H))
     post = posterior_covariance(H, prior_cov, noise_cov)
@@ -172,6 +196,16 @@ def prior_covariance(position_sd, velocity_sd, acceleration_sd, n_accelerations=
         Prior sd of each acceleration (m/s²), > 0; one value for all or one per acceleration.
     n_accelerations : int, optional
         1 (``H_1``) or 2 (``H_2``).
+
+    Returns
+    -------
+    numpy.ndarray, shape (4 + n_accelerations, 4 + n_accelerations)
+        Diagonal covariance (m², m², (m/s)², (m/s)², (m/s²)² ...).
+
+    Raises
+    ------
+    ValueError
+        If ``n_accelerations`` is not 1 or 2, or an sd is not > 0.
 
     Notes
     -----
@@ -296,6 +330,16 @@ def white_noise_intensity(sd, length):
         of Eq. 2.8 if τ is read as the zero-lag covariance).
     length : float
         Kernel length ``L`` (s), > 0.
+
+    Returns
+    -------
+    float
+        The intensity (m²/s³).
+
+    Raises
+    ------
+    ValueError
+        If ``sd`` < 0 or ``length`` <= 0.
 
     Notes
     -----

@@ -16,6 +16,11 @@ def write_verification(path, data):
         Output file.
     data : dict
         ``{case: {key: array}}``; a key holds no ``"__"`` (the separator of the stored names).
+
+    Returns
+    -------
+    None
+        Writes ``path`` with arrays named ``<case>__<key>``.
     """
     np.savez(path, **{f"{case}__{key}": value for case, d in data.items() for key, value in d.items()})
 
@@ -45,6 +50,12 @@ def write_timing(path, results):
         Output file.
     results : list of TimingResult
         The plans, best first; all share one uniform-plan standard deviation.
+
+    Returns
+    -------
+    None
+        Writes ``path`` with ``times_s`` (plans, M) (s), ``sd_m_s2`` (plans,)
+        (m/s²), ``uniform_sd_m_s2`` (m/s²), ``start`` and ``success``.
     """
     np.savez(
         path,

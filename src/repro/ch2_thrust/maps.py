@@ -51,6 +51,16 @@ def measurement_times(firing_time, interval):
         Powered time ``T_s`` (s), > 0.
     interval : float
         Measurement interval ``Δt`` (s), > 0, at most ``2 T_s``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (count,)
+        The times (s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0, or ``interval`` exceeds ``2 T_s``.
     """
     ts = float(_checks.positive("firing_time", firing_time))
     dt = float(_checks.positive("interval", interval))
@@ -126,6 +136,11 @@ def truncation_gp(altitude):
 
     :func:`repro.ch2_thrust.pce.gravity_truncation_gp` (satkit 70×70 − 30×30
     along a circular orbit), cached per altitude.
+
+    Returns
+    -------
+    dict
+        Axis (``radial``, ``along``, ``cross``) to (sd (m/s²), length (s)).
     """
     from repro.ch2_thrust.pce import gravity_truncation_gp
 

@@ -28,7 +28,25 @@ KM_PER_HR2 = 1e3 / 3600.0**2
 
 
 def circular_state(altitude: float, inclination: float, raan: float = 0.0, argument_of_latitude: float = 0.0) -> np.ndarray:
-    """Inertial state of a circular orbit (m, m/s) at ``altitude`` (m); angles in rad."""
+    """Inertial state of a circular orbit (m, m/s) at ``altitude`` (m); angles in rad.
+
+    Parameters
+    ----------
+    altitude : float
+        Altitude above ``EARTH_RADIUS`` (m).
+    inclination, raan, argument_of_latitude : float
+        Orbit angles (rad).
+
+    Returns
+    -------
+    numpy.ndarray, shape (6,)
+        Position (m, 3) then velocity (m/s, 3).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite, or the radius would be <= 0.
+    """
     altitude = finite_scalar("altitude", altitude)
     if not altitude > -EARTH_RADIUS:
         raise ValueError(f"altitude must be above the Earth's centre (m), got {altitude}")
@@ -44,7 +62,20 @@ def circular_state(altitude: float, inclination: float, raan: float = 0.0, argum
 
 
 def rtn_basis(positions: np.ndarray, velocities: np.ndarray) -> np.ndarray:
-    """Radial, along-track (h x r), cross-track unit vectors, shape (n, 3 axes, 3)."""
+    """Radial, along-track (h x r), cross-track unit vectors, shape (n, 3 axes, 3).
+
+    Parameters
+    ----------
+    positions : numpy.ndarray, shape (n, 3)
+        Positions (m).
+    velocities : numpy.ndarray, shape (n, 3)
+        Velocities (m/s).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3, 3)
+        Unit vectors (dimensionless); ``[:, k]`` is axis k.
+    """
     radial = positions / np.linalg.norm(positions, axis=-1, keepdims=True)
     h = np.cross(positions, velocities)
     cross = h / np.linalg.norm(h, axis=-1, keepdims=True)
@@ -95,7 +126,18 @@ def truncation_error(epoch: _dt.datetime, altitude: float, inclination: float, d
 
 
 def gaussian_fit(samples: np.ndarray) -> tuple[float, float]:
-    """Maximum-likelihood Gaussian (mean, standard deviation) of ``samples`` (Fig. 2-2)."""
+    """Maximum-likelihood Gaussian (mean, standard deviation) of ``samples`` (Fig. 2-2).
+
+    Parameters
+    ----------
+    samples : array_like
+        Data (any unit; m/s² here).
+
+    Returns
+    -------
+    tuple of float
+        (mean, sd), in the unit of ``samples``.
+    """
     mean, std = stats.norm.fit(np.asarray(samples, dtype=float))
     return float(mean), float(std)
 
@@ -126,7 +168,22 @@ def sample_autocovariance(samples: np.ndarray, interval: float, max_lag: float):
 
 
 def squared_exponential(lag, scale, length):
-    """Eq. 2.8 as an autocovariance: scale^2 exp(-(lag/length)^2 / 2) (scale in the data's unit)."""
+    """Eq. 2.8 as an autocovariance: scale^2 exp(-(lag/length)^2 / 2) (scale in the data's unit).
+
+    Parameters
+    ----------
+    lag : float or array_like
+        Time lag (s).
+    scale : float
+        Kernel scale (the data's unit).
+    length : float
+        Kernel length (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Autocovariance (the data's unit squared), shape of ``lag``.
+    """
     return scale**2 * np.exp(-0.5 * (np.asarray(lag) / length) ** 2)
 
 
@@ -239,5 +296,16 @@ def _planet_gm(body) -> float:
 
 
 def order_of_magnitude(acceleration: float) -> float:
-    """log10 of an acceleration (m/s², > 0) in km/hr^2 (the unit of Table 2.1)."""
+    """log10 of an acceleration (m/s², > 0) in km/hr^2 (the unit of Table 2.1).
+
+    Returns
+    -------
+    float
+        log10 of the acceleration in km/hr² (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``acceleration`` is not finite or not > 0.
+    """
     return float(np.log10(positive_scalar("acceleration", acceleration) / KM_PER_HR2))

@@ -42,6 +42,16 @@ def squared_exponential(lag, sd, length):
         Standard deviation of the acceleration error (m/s²), >= 0.
     length : float
         Kernel length ``L`` (s), > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Covariance ((m/s²)²), shape of ``lag``.
+
+    Raises
+    ------
+    ValueError
+        If ``sd`` < 0, ``length`` <= 0 or ``lag`` is not finite.
     """
     sd = float(_checks.nonnegative("sd", sd))
     length = float(_checks.positive("length", length))
@@ -90,6 +100,18 @@ def karhunen_loeve(duration, step, sd, length, modes):
     modes : int
         Truncation ``P`` (number of modes kept), >= 1.
 
+    Returns
+    -------
+    KarhunenLoeve
+        The expansion (eigenpairs and captured variance fraction).
+
+    Raises
+    ------
+    ValueError
+        If ``step`` exceeds ``length``, the span holds fewer than two steps,
+        ``modes`` is not an integer in [1, grid points], or an argument is out
+        of range.
+
     Notes
     -----
     Thesis Eq. 2.99 with ``μ(t) = 0``; the eigenpairs are those of the
@@ -113,7 +135,25 @@ def karhunen_loeve(duration, step, sd, length, modes):
 
 
 def multi_indices(dimension, degree):
-    """Multi-indices of total degree <= ``degree`` in ``dimension`` variables (graded order)."""
+    """Multi-indices of total degree <= ``degree`` in ``dimension`` variables (graded order).
+
+    Parameters
+    ----------
+    dimension : int
+        Number of variables, >= 1.
+    degree : int
+        Total degree, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray of int, shape (N, dimension)
+        One multi-index per row, the zero index first.
+
+    Raises
+    ------
+    ValueError
+        If ``dimension`` < 1 or ``degree`` < 0.
+    """
     if dimension < 1 or degree < 0:
         raise ValueError("dimension must be >= 1 and degree >= 0")
     out = [np.zeros(dimension, dtype=int)]
@@ -178,7 +218,20 @@ def fit_pce(xi, values, degree):
 
 
 def pce_covariance(indices, coefficients):
-    """Output covariance of a Hermite PCE, ``Σ_{α≠0} α! C_α C_αᵀ``."""
+    """Output covariance of a Hermite PCE, ``Σ_{α≠0} α! C_α C_αᵀ``.
+
+    Parameters
+    ----------
+    indices : numpy.ndarray, shape (N, d)
+        Multi-indices, the zero index first.
+    coefficients : numpy.ndarray, shape (N, k)
+        PCE coefficients (output unit).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, k)
+        Covariance (output unit squared, m² here).
+    """
     norms = np.array([np.prod([factorial(int(a)) for a in alpha]) for alpha in indices], dtype=float)
     c = coefficients[1:] * np.sqrt(norms[1:])[:, None]
     return c.T @ c
@@ -266,6 +319,20 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
         Source of the input samples.
     mu : float, optional
         Gravitational parameter (m³/s²).
+
+    Returns
+    -------
+    ModelErrorPCE
+        The fitted PCE of the radial then along-track position change (m).
+
+    Raises
+    ------
+    TypeError
+        If ``rng`` is not a ``numpy.random.Generator``.
+    ValueError
+        If ``times`` is invalid (see
+        :func:`repro.ch2_thrust.linear_model.check_times`) or not multiples of
+        ``step``.
 
     Notes
     -----

@@ -31,6 +31,16 @@ def mean_motion(radius, mu=MU_EARTH):
         Orbit radius ``r0`` (m), > 0.
     mu : float, optional
         Gravitational parameter (m³/s²), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        n (rad/s), shape of ``radius``.
+
+    Raises
+    ------
+    ValueError
+        If ``radius`` or ``mu`` is not > 0.
     """
     r0 = _checks.positive("radius", radius)
     mu = _checks.positive("mu", mu)
@@ -38,7 +48,25 @@ def mean_motion(radius, mu=MU_EARTH):
 
 
 def circular_speed(radius, mu=MU_EARTH):
-    """Circular orbital speed, ``v0 = sqrt(mu / r0)`` (m/s), Eq. 2.33."""
+    """Circular orbital speed, ``v0 = sqrt(mu / r0)`` (m/s), Eq. 2.33.
+
+    Parameters
+    ----------
+    radius : float or array_like
+        Orbit radius ``r0`` (m), > 0.
+    mu : float, optional
+        Gravitational parameter (m³/s²), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        v0 (m/s), shape of ``radius``.
+
+    Raises
+    ------
+    ValueError
+        If ``radius`` or ``mu`` is not > 0.
+    """
     r0 = _checks.positive("radius", radius)
     mu = _checks.positive("mu", mu)
     return _checks.scalar_or_array(np.sqrt(mu / r0))

@@ -56,6 +56,17 @@ def acceleration_variance(times, radius, switch_time, prior_cov, sensor_noise_sd
     gradient : bool, optional
         Also return ``∂Σ_a1/∂τ``.
 
+    Returns
+    -------
+    float or tuple
+        Σ_a1 ((m/s²)²); with ``gradient``, (Σ_a1, ndarray (M,) of ∂Σ/∂τ_k
+        ((m/s²)²/s)).
+
+    Raises
+    ------
+    ValueError
+        If ``times`` is invalid or ``sensor_noise_sd`` is not > 0.
+
     Notes
     -----
     Eq. 2.107 objective; ``∂Σ/∂τ_k = -Σ (∂J/∂τ_k) Σ`` with
@@ -86,6 +97,20 @@ def variance_at_trial_times(times, duration, radius, switch_time, prior_cov, sen
     or have tied times (the plan itself is a set). The times are sorted,
     clipped to ``[0, duration]`` (s) and tied ones moved ``TIE_BREAK`` apart;
     the gradient ((m/s²)²/s) is returned in the order of ``times``.
+
+    Parameters
+    ----------
+    times : array_like, shape (M,)
+        Trial times (s).
+    duration : float
+        Maneuver duration (s).
+    radius, switch_time, prior_cov, sensor_noise_sd, mu
+        As :func:`acceleration_variance`.
+
+    Returns
+    -------
+    tuple
+        (Σ_a1 ((m/s²)²), ndarray (M,) gradient ((m/s²)²/s)).
     """
     x = np.asarray(times, dtype=float)
     order = np.argsort(x, kind="stable")
@@ -121,7 +146,25 @@ class TimingResult:
 
 
 def uniform_times(duration, count):
-    """``count`` evenly spaced times from 0 to ``duration`` (s)."""
+    """``count`` evenly spaced times from 0 to ``duration`` (s).
+
+    Parameters
+    ----------
+    duration : float
+        Span (s), > 0.
+    count : int
+        Number of times, >= 2.
+
+    Returns
+    -------
+    numpy.ndarray, shape (count,)
+        The times (s).
+
+    Raises
+    ------
+    ValueError
+        If ``duration`` is not > 0 or ``count`` < 2.
+    """
     duration = float(_checks.positive("duration", duration))
     if count < 2:
         raise ValueError("count must be >= 2")
@@ -129,7 +172,29 @@ def uniform_times(duration, count):
 
 
 def random_feasible_times(duration, count, min_spacing, rng):
-    """Random increasing times in ``[0, duration]`` with gaps >= ``min_spacing`` (s)."""
+    """Random increasing times in ``[0, duration]`` with gaps >= ``min_spacing`` (s).
+
+    Parameters
+    ----------
+    duration : float
+        Span (s).
+    count : int
+        Number of times.
+    min_spacing : float
+        Smallest gap (s).
+    rng : numpy.random.Generator
+        Source of the gaps.
+
+    Returns
+    -------
+    numpy.ndarray, shape (count,)
+        Increasing times (s).
+
+    Raises
+    ------
+    ValueError
+        If ``count`` gaps of ``min_spacing`` do not fit in ``duration``.
+    """
     slack = duration - (count - 1) * min_spacing
     if slack < 0:
         raise ValueError("count * min_spacing does not fit in the duration")
