@@ -34,6 +34,13 @@ def computed_values(config: dict, run: dict | None = None) -> dict[str, float]:
     run : dict, optional
         The simulated escape run (:func:`repro.airbearing.curves.load_run`);
         with it the :data:`ESCAPE_RUN_ROWS` are added.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to value in SI (speeds in m/s, radii and distances in m,
+        times in s, forces in N, impulses in N s, accelerations in m/s²,
+        fractions and exponents dimensionless).
     """
     cfg = config["airbearing"]
     ff = cfg["spiral"]["flat_floor"]
@@ -105,6 +112,12 @@ def escape_run_values(cfg: dict, run: dict) -> dict[str, float]:
         The ``airbearing`` configuration section.
     run : dict
         Output of :func:`repro.airbearing.platform.simulate_escape_tracking`.
+
+    Returns
+    -------
+    dict[str, float]
+        The four registry ids to the values listed above (N, dimensionless, m,
+        m).
     """
     test = cfg["escape_test"]
     summary = tracking_summary(run, cfg["scaling"]["tracking_band"], test["transient_time"], test["rotation_time"])

@@ -20,28 +20,94 @@ STREAMS = {"escape_run": 1, "objects": 2, "cameras": 3}
 
 
 def rng_for(seed: int, stream: str) -> np.random.Generator:
-    """The generator of one simulation, derived from the master seed."""
+    """The generator of one simulation, derived from the master seed.
+
+    Parameters
+    ----------
+    seed : int
+        Master seed.
+    stream : str
+        A key of ``STREAMS``.
+
+    Returns
+    -------
+    numpy.random.Generator
+        The stream's generator.
+    """
     return np.random.default_rng([int(seed), 4, STREAMS[stream]])
 
 
 def flat_floor_design(cfg) -> spiral.SpiralDesign:
-    """The Fig. 3 flat-floor design (0.4 m -> 1.5 m in 120 s)."""
+    """The Fig. 3 flat-floor design (0.4 m -> 1.5 m in 120 s).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    SpiralDesign
+        The design.
+    """
     ff = cfg["spiral"]["flat_floor"]
     return spiral.design_flat_floor_spiral(ff["start_radius"], ff["escape_radius"], ff["total_time"])
 
 
 def hispeed_params(cfg):
-    """``(r0, accel, mu)`` of the HiSPEED GEO escape (m, m/s^2, m^3/s^2)."""
+    """``(r0, accel, mu)`` of the HiSPEED GEO escape (m, m/s^2, m^3/s^2).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    tuple of float
+        (r0 (m), accel (m/s²), mu (m³/s²)).
+    """
     hs = cfg["spiral"]["hispeed"]
     return hs["start_radius"], hs["accel"], hs["mu"]
 
 
 def platform_parameters(cfg) -> PlatformParameters:
+    """The platform (Table 1 and the testbed numbers) of the configuration.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    PlatformParameters
+        Built by :meth:`PlatformParameters.from_config`.
+    """
     return PlatformParameters.from_config(cfg["platform"])
 
 
 def fig03_escape_spirals(cfg, n):
-    """Fig. 3: flat-floor spiral (m) and HiSPEED spiral (m), both to escape, with waypoints."""
+    """Fig. 3: flat-floor spiral (m) and HiSPEED spiral (m), both to escape, with waypoints.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    n : int
+        Points of the flat-floor spiral (the HiSPEED one has at least 60 per
+        revolution).
+
+    Returns
+    -------
+    dict
+        ``floor_x_m``, ``floor_y_m`` (n,) (m); ``hispeed_x_m``, ``hispeed_y_m``
+        (k,) (m); ``waypoints`` (w, 2) (m); ``floor`` the design's ``r0`` (m),
+        ``gamma``, ``accel`` (m/s²), ``mu`` (m³/s²), ``escape_time`` (s),
+        ``escape_radius`` (m); ``hispeed`` ``r0``, ``accel``, ``mu``,
+        ``gamma``, ``escape_time``, ``escape_radius`` and ``revolutions``
+        (same units).
+    """
     ff = cfg["spiral"]["flat_floor"]
     design = flat_floor_design(cfg)
     t_floor = np.linspace(0.0, design.escape_time, n)
@@ -64,7 +130,19 @@ def fig03_escape_spirals(cfg, n):
 
 
 def square_waypoints(cfg):
-    """Fig. 4 waypoints: start (0, 0), clockwise square, stops at the configured waypoint numbers."""
+    """Fig. 4 waypoints: start (0, 0), clockwise square, stops at the configured waypoint numbers.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    list of tuple
+        Five ``(x (m), y (m), tau (s), stop (bool))``; the first is the start
+        with ``tau = 0``.
+    """
     lp = cfg["waypoint_lp"]
     side, tau, stops = lp["side"], lp["leg_time"], set(lp["stops"])
     corners = [(0.0, 0.0), (0.0, side), (side, side), (side, 0.0), (0.0, 0.0)]  # clockwise: up, right, down, left
@@ -72,18 +150,57 @@ def square_waypoints(cfg):
 
 
 def lp_u_max(cfg):
-    """u_max of the Fig. 4 LP (m/s^2): the configured force over the platform mass (assumption)."""
+    """u_max of the Fig. 4 LP (m/s^2): the configured force over the platform mass (assumption).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    float
+        u_max (m/s²).
+    """
     return cfg["waypoint_lp"]["u_max_force"] / platform_parameters(cfg).mass
 
 
 def fig04_waypoint_lp(cfg, n=None):
-    """Fig. 4: the LP trajectory through the square (SI arrays of :class:`WaypointPlan`)."""
+    """Fig. 4: the LP trajectory through the square (SI arrays of :class:`WaypointPlan`).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    n : int, optional
+        Unused (the LP fixes its own time grid).
+
+    Returns
+    -------
+    dict
+        ``plan`` (:class:`WaypointPlan`) and ``waypoints`` (as
+        :func:`square_waypoints`).
+    """
     plan = waypoint_lp.plan_waypoints(square_waypoints(cfg), cfg["waypoint_lp"]["dt"], lp_u_max(cfg))
     return {"plan": plan, "waypoints": square_waypoints(cfg)}
 
 
 def figx2_obstacle_milp(cfg, n=None):
-    """Beyond the paper: the Fig. 4 square with an obstacle, LP (ignores it) vs MILP (avoids it)."""
+    """Beyond the paper: the Fig. 4 square with an obstacle, LP (ignores it) vs MILP (avoids it).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    n : int, optional
+        Unused.
+
+    Returns
+    -------
+    dict
+        ``lp`` and ``milp`` (:class:`WaypointPlan`) and ``obstacle`` (the
+        configured obstacle, m).
+    """
     lp = cfg["waypoint_lp"]
     waypoints = square_waypoints(cfg)
     u_max = lp_u_max(cfg)
@@ -93,7 +210,21 @@ def figx2_obstacle_milp(cfg, n=None):
 
 
 def figx1_twobody_check(cfg, n):
-    """Analytical spiral vs solve_ivp two-body integration, flat floor and HiSPEED."""
+    """Analytical spiral vs solve_ivp two-body integration, flat floor and HiSPEED.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    n : int
+        Comparison points per spiral.
+
+    Returns
+    -------
+    dict
+        ``floor`` and ``hispeed``, each the dict of
+        :func:`repro.airbearing.twobody.compare_with_analytical`.
+    """
     ff = cfg["spiral"]["flat_floor"]
     design = flat_floor_design(cfg)
     floor = twobody.compare_with_analytical(design.r0, design.accel, design.mu, n, ff["start_angle"])
@@ -107,6 +238,20 @@ def escape_run(cfg, seed, driver_delay=None):
 
     ``driver_delay`` (s) overrides the configured Emerald delay (0: the 10 ms
     minimum open time of §VI.B); the random draws are the same.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    seed : int
+        Master seed.
+    driver_delay : float, optional
+        Thruster driver delay (s).
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        As :func:`repro.airbearing.platform.simulate_escape_tracking`.
     """
     design = flat_floor_design(cfg)
     ff, test = cfg["spiral"]["flat_floor"], cfg["escape_test"]
@@ -120,7 +265,23 @@ def escape_run(cfg, seed, driver_delay=None):
 
 
 def occlusion_runs(cfg, seed):
-    """Figs. 7-9: the two stationary occlusion tests with raw and filtered velocities."""
+    """Figs. 7-9: the two stationary occlusion tests with raw and filtered velocities.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    seed : int
+        Master seed.
+
+    Returns
+    -------
+    dict
+        ``objects`` and ``cameras``, each the dict of
+        :func:`repro.airbearing.mocap.occlusion_test` plus ``raw_velocity`` and
+        ``filtered_velocity`` (N, 3) (m/s), ``events`` (s), ``raw_peaks`` and
+        ``filtered_peaks`` (events,) (m/s) and ``max_jump`` (m).
+    """
     oc, vicon = cfg["occlusion_test"], cfg["vicon"]
     taps = mocap.velocity_filter(int(vicon["filter_order"]), vicon["filter_cutoff"], vicon["sample_rate"])
     runs = {}
@@ -143,19 +304,79 @@ def occlusion_runs(cfg, seed):
 
 
 def fig07_vicon_objects_covered(cfg, seed):
+    """Fig. 7: the occlusion test with tracking objects covered.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    seed : int
+        Master seed.
+
+    Returns
+    -------
+    dict
+        ``run`` (the ``objects`` entry of :func:`occlusion_runs`) and
+        ``label`` (str).
+    """
     return {"run": occlusion_runs(cfg, seed)["objects"], "label": "tracking objects"}
 
 
 def fig08_vicon_cameras_covered(cfg, seed):
+    """Fig. 8: the occlusion test with cameras covered.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    seed : int
+        Master seed.
+
+    Returns
+    -------
+    dict
+        ``run`` (the ``cameras`` entry of :func:`occlusion_runs`) and
+        ``label`` (str).
+    """
     return {"run": occlusion_runs(cfg, seed)["cameras"], "label": "cameras"}
 
 
 def fig09_vicon_velocity(cfg, seed):
+    """Fig. 9: raw and filtered velocities of both occlusion tests.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    seed : int
+        Master seed.
+
+    Returns
+    -------
+    dict
+        As :func:`occlusion_runs`.
+    """
     return occlusion_runs(cfg, seed)
 
 
 def control_parameters(cfg):
-    """Table 1 gains and what follows from them (SI)."""
+    """Table 1 gains and what follows from them (SI).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    dict[str, float]
+        Unit-suffixed keys: gains (``kp_N_per_m``, ``kd_N_per_m_s``,
+        ``kp_att_Nm_per_rad``, ``kd_att_Nm_per_rad_s``), critical and actual
+        mass (kg) and inertia (kg m²), damping ratios (dimensionless), minimum
+        open time (s), thrust (N) and impulse (N s) with and without the
+        driver delay, dead zones (m, m/s), ``max_torque_Nm`` and
+        ``max_axis_force_N``.
+    """
     p = platform_parameters(cfg)
     t_min = timing.min_open_time(p.driver_delay, p.control_step)
     t_min0 = timing.min_open_time(0.0, p.control_step)
@@ -182,6 +403,23 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
     minimum open time); without it that row is left out.
 
     Returns a list of dicts ``claim, paper, computed, holds``.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    run : dict
+        The escape run (:func:`escape_run`).
+    occlusion : dict
+        :func:`occlusion_runs` output.
+    run_no_delay : dict, optional
+        As above.
+
+    Returns
+    -------
+    list of dict
+        ``claim`` (str), ``paper`` (str), ``computed`` (float, the unit named in
+        the claim) and ``holds`` (bool), one per finding.
     """
     band = cfg["scaling"]["tracking_band"]
     test = cfg["escape_test"]
@@ -259,12 +497,40 @@ TABLES = ["airbearing_tab01_control_parameters", "airbearing_tab02_spiral_design
 
 
 def fig05_escape_tracking(cfg, run):
-    """Fig. 5: the run itself (commanded spiral and simulated path)."""
+    """Fig. 5: the run itself (commanded spiral and simulated path).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    run : dict
+        The escape run.
+
+    Returns
+    -------
+    dict
+        ``run`` unchanged.
+    """
     return run
 
 
 def fig06_tracking_error(cfg, run):
-    """Fig. 6: the run with the dead zones (m, m/s), the band (m) and the within-band fraction."""
+    """Fig. 6: the run with the dead zones (m, m/s), the band (m) and the within-band fraction.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    run : dict
+        The escape run.
+
+    Returns
+    -------
+    dict
+        ``run``; ``position_dead_zone`` (m); ``velocity_dead_zone`` (m/s);
+        ``band`` (m); ``fraction_within`` (dimensionless); ``rotation_time``
+        (s).
+    """
     params = control_parameters(cfg)
     summary = tracking_summary(run, cfg["scaling"]["tracking_band"], cfg["escape_test"]["transient_time"])
     return {"run": run, "position_dead_zone": params["position_dead_zone_m"],
@@ -273,11 +539,35 @@ def fig06_tracking_error(cfg, run):
 
 
 def save_run(run, path) -> None:
-    """Write an escape run as ``.npz`` (SI arrays, names as :func:`simulate_escape_tracking` returns)."""
+    """Write an escape run as ``.npz`` (SI arrays, names as :func:`simulate_escape_tracking` returns).
+
+    Parameters
+    ----------
+    run : dict
+        The escape run.
+    path : str or Path
+        Output file.
+
+    Returns
+    -------
+    None
+        Writes ``path``.
+    """
     np.savez_compressed(path, **{key: np.asarray(value) for key, value in run.items()})
 
 
 def load_run(path) -> dict:
-    """Read an escape run written by :func:`save_run`."""
+    """Read an escape run written by :func:`save_run`.
+
+    Parameters
+    ----------
+    path : str or Path
+        An ``.npz`` file.
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        The stored arrays by name.
+    """
     with np.load(path) as data:
         return {key: data[key] for key in data.files}

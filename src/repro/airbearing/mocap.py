@@ -60,6 +60,23 @@ def difference_velocity(position, sample_rate):
     """First-difference velocity (m/s) of positions (m) sampled at ``sample_rate`` (Hz), along axis 0.
 
     The first sample is zero (no previous position).
+
+    Parameters
+    ----------
+    position : array_like, shape (N, ...)
+        Positions (m).
+    sample_rate : float
+        Sample rate (Hz), > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Velocity (m/s), shape of ``position``.
+
+    Raises
+    ------
+    ValueError
+        If ``sample_rate`` is not > 0.
     """
     position = np.asarray(position, dtype=float)
     sample_rate = float(positive("sample_rate", sample_rate))
@@ -69,7 +86,27 @@ def difference_velocity(position, sample_rate):
 
 
 def filter_velocity(position, taps, sample_rate):
-    """Differenced and FIR-filtered velocity (m/s), causal (``scipy.signal.lfilter``), along axis 0."""
+    """Differenced and FIR-filtered velocity (m/s), causal (``scipy.signal.lfilter``), along axis 0.
+
+    Parameters
+    ----------
+    position : array_like, shape (N, ...)
+        Positions (m).
+    taps : array_like
+        FIR coefficients (dimensionless).
+    sample_rate : float
+        Sample rate (Hz), > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Velocity (m/s), shape of ``position``.
+
+    Raises
+    ------
+    ValueError
+        If ``sample_rate`` is not > 0.
+    """
     return signal.lfilter(np.asarray(taps, dtype=float), [1.0], difference_velocity(position, sample_rate), axis=0)
 
 
@@ -146,6 +183,16 @@ def spike_peaks(t, speed, event_times, window):
         Times of the discontinuities (s).
     window : float
         Search window after each event (s), at least the filter length.
+
+    Returns
+    -------
+    numpy.ndarray, shape (events,)
+        Peak speed per event (m/s); NaN where the window holds no sample.
+
+    Raises
+    ------
+    ValueError
+        If ``window`` is not > 0.
     """
     t = np.asarray(t, dtype=float)
     speed = np.asarray(speed, dtype=float)

@@ -195,7 +195,23 @@ def thruster_geometry(lever_arm):
 
 
 def mixing_matrix(lever_arm):
-    """3 x 8 matrix from thruster thrusts (N) to body force (N) and torque (N m)."""
+    """3 x 8 matrix from thruster thrusts (N) to body force (N) and torque (N m).
+
+    Parameters
+    ----------
+    lever_arm : float
+        Half-side of the thruster square (m), > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 8)
+        Rows: body force x, y (N per N) and torque (N m per N).
+
+    Raises
+    ------
+    ValueError
+        If ``lever_arm`` is not > 0.
+    """
     positions, directions = thruster_geometry(lever_arm)
     torque = positions[:, 0] * directions[:, 1] - positions[:, 1] * directions[:, 0]
     return np.vstack([directions.T, torque])
@@ -258,7 +274,18 @@ def pwm_open_steps(thrust, params: PlatformParameters, parity=0):
 
 
 def wrap_angle(angle):
-    """Angle wrapped to [-pi, pi) (rad)."""
+    """Angle wrapped to [-pi, pi) (rad).
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Angle (rad).
+
+    Returns
+    -------
+    numpy.ndarray
+        The wrapped angle (rad), shape of ``angle``.
+    """
     return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
 
 

@@ -56,6 +56,16 @@ def orbital_speed(r0, mu):
     mu : float or array_like
         Gravitational parameter (m^3/s^2), > 0.
 
+    Returns
+    -------
+    float or numpy.ndarray
+        v0 (m/s), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+
     Notes
     -----
     Paper Eq. 5.
@@ -76,6 +86,16 @@ def gamma_ratio(r0, accel, mu):
         Propulsive acceleration a_p (m/s^2), > 0.
     mu : float or array_like
         Gravitational parameter (m^3/s^2), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        gamma (dimensionless), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
 
     Notes
     -----
@@ -98,6 +118,11 @@ def escape_time_eq2(r0, accel, mu):
         Propulsive acceleration (m/s^2), > 0.
     mu : float or array_like
         Gravitational parameter (m^3/s^2), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        t_esc (s), broadcast shape of the inputs.
 
     Raises
     ------
@@ -126,6 +151,16 @@ def escape_time_eq6(r0, accel, gamma):
     gamma : float or array_like
         Acceleration ratio (dimensionless), 0 < gamma < 1/2.
 
+    Returns
+    -------
+    float or numpy.ndarray
+        t_esc (s), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        Non-positive argument, or ``gamma >= 1/2``.
+
     Notes
     -----
     Paper Eq. 6 (Eq. 2 with ``v0 = sqrt(mu / r0)`` and ``mu = a_p r0^2 / gamma``).
@@ -148,6 +183,16 @@ def escape_time_eq7(r0, mu, gamma):
         Gravitational parameter (m^3/s^2), > 0.
     gamma : float or array_like
         Acceleration ratio (dimensionless), 0 < gamma < 1/2.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        t_esc (s), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        Non-positive argument, or ``gamma >= 1/2``.
 
     Notes
     -----
@@ -251,6 +296,16 @@ def radius_at_escape(r0, accel, mu):
     mu : float or array_like
         Gravitational parameter (m^3/s^2), > 0.
 
+    Returns
+    -------
+    float or numpy.ndarray
+        r_esc (m), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        Non-positive argument, or ``gamma >= 1/2``.
+
     Notes
     -----
     Paper Eq. 4.
@@ -275,6 +330,17 @@ def spiral_angle(t, r0, accel, mu, theta0=0.0):
         Gravitational parameter (m^3/s^2).
     theta0 : float, optional
         Initial angle (rad); counter-clockwise positive.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        theta (rad), shape of ``t``.
+
+    Raises
+    ------
+    ValueError
+        If ``t`` is outside [0, v0 / a_p), or ``r0``, ``accel`` or ``mu`` is
+        not > 0.
 
     Notes
     -----
@@ -329,7 +395,26 @@ def spiral_state(t, r0, accel, mu, theta0=0.0):
 
 
 def spiral_acceleration(t, r0, accel, mu, theta0=0.0):
-    """Kinematic acceleration of the spiral, ``(ax, ay)`` (m/s^2): the feed-forward of §V.B."""
+    """Kinematic acceleration of the spiral, ``(ax, ay)`` (m/s^2): the feed-forward of §V.B.
+
+    Parameters
+    ----------
+    t : float or array_like
+        Time (s).
+    r0 : float
+        Initial orbital radius (m).
+    accel : float
+        Propulsive acceleration (m/s²).
+    mu : float
+        Gravitational parameter (m³/s²).
+    theta0 : float, optional
+        Initial angle (rad).
+
+    Returns
+    -------
+    tuple
+        (ax, ay) (m/s²), each of the shape of ``t``.
+    """
     state = spiral_state(t, r0, accel, mu, theta0)
     return state["ax"], state["ay"]
 
@@ -342,6 +427,16 @@ def revolution_spacing(r0, accel, mu):
     r0, accel, mu : float
         Initial radius (m), propulsive acceleration (m/s^2), gravitational
         parameter (m^3/s^2).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The spacing (m).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
 
     Notes
     -----

@@ -9,13 +9,42 @@ from repro.airbearing import curves, spiral, twobody
 
 
 def control_parameters_table(cfg) -> pd.DataFrame:
-    """Table 1 (gains) with the platform numbers derived from them (SI, unit in the name)."""
+    """Table 1 (gains) with the platform numbers derived from them (SI, unit in the name).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``quantity`` (unit-suffixed name) and ``value`` (SI), the
+        entries of :func:`repro.airbearing.curves.control_parameters`.
+    """
     values = curves.control_parameters(cfg)
     return pd.DataFrame({"quantity": list(values), "value": list(values.values())})
 
 
 def spiral_designs_table(cfg, n=400) -> pd.DataFrame:
-    """Flat-floor and HiSPEED spirals: gamma, a_p, mu, the three escape times, escape radius, truth check."""
+    """Flat-floor and HiSPEED spirals: gamma, a_p, mu, the three escape times, escape radius, truth check.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    n : int
+        Points of the two-body check.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per case: ``case``, ``r0_m`` (m), ``gamma``, ``accel_m_s2``
+        (m/s²), ``mu_m3_s2`` (m³/s²), ``v0_m_s`` (m/s), ``t_esc_eq2_s``,
+        ``t_esc_eq6_s``, ``t_esc_eq7_s`` (s), ``r_esc_eq4_m`` (m),
+        ``revolutions``, ``revolution_spacing_m`` (m),
+        ``twobody_r_at_t_esc_m`` (m), ``twobody_zero_energy_time_s`` (s).
+    """
     design = curves.flat_floor_design(cfg)
     r0h, ah, muh = curves.hispeed_params(cfg)
     rows = []
@@ -38,5 +67,18 @@ def spiral_designs_table(cfg, n=400) -> pd.DataFrame:
 
 
 def claims_table(cfg, run, occlusion, run_no_delay=None) -> pd.DataFrame:
-    """The §V.B/§V.C/§VI.B findings against the simulations (``holds`` True/False)."""
+    """The §V.B/§V.C/§VI.B findings against the simulations (``holds`` True/False).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``airbearing`` configuration section (SI).
+    run, occlusion, run_no_delay
+        As :func:`repro.airbearing.curves.escape_claims`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``claim``, ``paper``, ``computed``, ``holds``.
+    """
     return pd.DataFrame(curves.escape_claims(cfg, run, occlusion, run_no_delay))

@@ -54,6 +54,16 @@ def min_open_time(driver_delay, control_step):
     control_step : float
         Control step (s), > 0 (10 ms).
 
+    Returns
+    -------
+    float
+        The open time (s), a whole number (>= 1) of control steps.
+
+    Raises
+    ------
+    ValueError
+        If ``driver_delay`` < 0 or ``control_step`` <= 0.
+
     Notes
     -----
     §VI.B: "Effectively, the thrusters have a minimum open time of 40 ms". A
@@ -77,6 +87,16 @@ def min_thrust(thruster_force, open_time, firing_period):
     firing_period : float
         PWM period (s), 200 ms; must be >= open_time.
 
+    Returns
+    -------
+    float
+        The average thrust (N).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0, or ``open_time`` > ``firing_period``.
+
     Notes
     -----
     §V.B: "the 40 ms delay ... is 20% of the 200 ms period" -> 0.1 N.
@@ -90,7 +110,25 @@ def min_thrust(thruster_force, open_time, firing_period):
 
 
 def min_impulse(thruster_force, open_time):
-    """Minimum impulse bit, thrust times minimum open time (N s), §VI.B."""
+    """Minimum impulse bit, thrust times minimum open time (N s), §VI.B.
+
+    Parameters
+    ----------
+    thruster_force : float
+        Full thrust (N), > 0.
+    open_time : float
+        Minimum open time (s), > 0.
+
+    Returns
+    -------
+    float
+        The impulse bit (N s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+    """
     return float(positive("thruster_force", thruster_force)) * float(positive("open_time", open_time))
 
 
@@ -118,6 +156,23 @@ def critical_mass(kp, kd):
 
     ``m x'' + kd x' + kp x = 0`` has damping ratio ``kd / (2 sqrt(kp m))``, one
     at ``m = kd^2 / (4 kp)``; a lighter platform is overdamped.
+
+    Parameters
+    ----------
+    kp : float
+        Proportional gain (N/m, or N m/rad), > 0.
+    kd : float
+        Derivative gain (N s/m, or N m s/rad), > 0.
+
+    Returns
+    -------
+    float
+        kd² / (4 kp) (kg, or kg m²).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
     """
     kp = float(positive("kp", kp))
     kd = float(positive("kd", kd))
@@ -126,6 +181,25 @@ def critical_mass(kp, kd):
 
 def mass_for_damping_ratio(kp, kd, damping_ratio):
     """Mass (kg) or inertia (kg m^2) giving the loop damping ratio ``zeta``: ``kd^2 / (4 kp zeta^2)``.
+
+    Parameters
+    ----------
+    kp : float
+        Proportional gain (N/m, or N m/rad), > 0.
+    kd : float
+        Derivative gain (N s/m, or N m s/rad), > 0.
+    damping_ratio : float
+        zeta (dimensionless), > 0.
+
+    Returns
+    -------
+    float
+        The mass (kg) or inertia (kg m²).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
 
     Notes
     -----
@@ -138,7 +212,27 @@ def mass_for_damping_ratio(kp, kd, damping_ratio):
 
 
 def position_loop_damping_ratio(kp, kd, mass):
-    """Damping ratio of the PD loop, ``kd / (2 sqrt(kp m))`` (dimensionless)."""
+    """Damping ratio of the PD loop, ``kd / (2 sqrt(kp m))`` (dimensionless).
+
+    Parameters
+    ----------
+    kp : float
+        Proportional gain (N/m, or N m/rad), > 0.
+    kd : float
+        Derivative gain (N s/m, or N m s/rad), > 0.
+    mass : float
+        Mass (kg) or inertia (kg m²), > 0.
+
+    Returns
+    -------
+    float
+        The damping ratio (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
+    """
     kp = float(positive("kp", kp))
     kd = float(positive("kd", kd))
     mass = float(positive("mass", mass))
@@ -156,6 +250,16 @@ def scaled_update_period(update_period, mission_time, floor_time):
         Mission time the floor run represents (s).
     floor_time : float
         Duration of the floor run (s).
+
+    Returns
+    -------
+    float
+        The mission time per update (s).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or not > 0.
 
     Notes
     -----
@@ -175,6 +279,25 @@ def scaled_error(floor_error, mission_length, floor_length):
     §III: trajectory ~1e7 km on a ~1 m floor, so 1 mm of Vicon error is ~1e4 km;
     §VI.A: 4 cm is "on the order of 10^5 km" (ERRATA: printed "104 km",
     "105 km", superscripts lost, NOTES.md).
+
+    Parameters
+    ----------
+    floor_error : float
+        Floor distance (m), >= 0.
+    mission_length : float
+        Mission trajectory size (m), > 0.
+    floor_length : float
+        Floor size (m), > 0.
+
+    Returns
+    -------
+    float
+        The mission distance (m).
+
+    Raises
+    ------
+    ValueError
+        If ``floor_error`` < 0 or a length is not > 0.
     """
     return float(nonnegative("floor_error", floor_error)) * float(positive("mission_length", mission_length)) / float(
         positive("floor_length", floor_length)
@@ -182,5 +305,23 @@ def scaled_error(floor_error, mission_length, floor_length):
 
 
 def spike_speed(jump, sample_rate):
-    """Velocity spike (m/s) of a position jump (m) differenced at ``sample_rate`` (Hz), §V.C."""
+    """Velocity spike (m/s) of a position jump (m) differenced at ``sample_rate`` (Hz), §V.C.
+
+    Parameters
+    ----------
+    jump : float
+        Position jump (m), >= 0.
+    sample_rate : float
+        Sample rate (Hz), > 0.
+
+    Returns
+    -------
+    float
+        The spike (m/s).
+
+    Raises
+    ------
+    ValueError
+        If ``jump`` < 0 or ``sample_rate`` <= 0.
+    """
     return float(nonnegative("jump", jump)) * float(positive("sample_rate", sample_rate))

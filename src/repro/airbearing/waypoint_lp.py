@@ -106,6 +106,16 @@ def transition_matrix(dt, printed=False):
         Return the matrix as printed in Eq. 14 (for the test that shows it is
         wrong) instead of the correct one.
 
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        The matrix (entries dimensionless or s).
+
+    Raises
+    ------
+    ValueError
+        If ``dt`` is not > 0.
+
     Notes
     -----
     ERRATA: Eq. 14 prints ``[[0,0,1,0],[0,0,0,1],[0,0,0,0],[0,0,0,0]]``, which
@@ -120,7 +130,23 @@ def transition_matrix(dt, printed=False):
 
 
 def input_matrix(dt):
-    """Input matrix of Eq. 14 (``[[dt^2/2, 0], [0, dt^2/2], [dt, 0], [0, dt]]``), dt in s."""
+    """Input matrix of Eq. 14 (``[[dt^2/2, 0], [0, dt^2/2], [dt, 0], [0, dt]]``), dt in s.
+
+    Parameters
+    ----------
+    dt : float
+        Sample time (s), > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 2)
+        The matrix (s², s).
+
+    Raises
+    ------
+    ValueError
+        If ``dt`` is not > 0.
+    """
     dt = float(positive("dt", dt))
     return np.array([[dt**2 / 2, 0], [0, dt**2 / 2], [dt, 0], [0, dt]], dtype=float)
 
