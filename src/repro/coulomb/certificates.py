@@ -76,7 +76,22 @@ from repro.coulomb.dynamics import eom_nondimensional
 
 
 def control_interpolant(s, U, tau_f):
-    """u(τ): the Lagrange interpolant of the nodal controls ``U`` (3, n) at nodes ``s`` (in [-1, 1] of τ_f)."""
+    """u(τ): the Lagrange interpolant of the nodal controls ``U`` (3, n) at nodes ``s`` (in [-1, 1] of τ_f).
+
+    Parameters
+    ----------
+    s : numpy.ndarray, shape (n,)
+        The segment's nodes in [-1, 1].
+    U : numpy.ndarray, shape (3, n)
+        Nodal controls (non-dimensional).
+    tau_f : float
+        Final non-dimensional time.
+
+    Returns
+    -------
+    callable
+        τ -> u(τ), an array (3,) (non-dimensional).
+    """
     bw = lgl.barycentric_weights(s)  # once: the O(n²) part
     Ut = np.ascontiguousarray(U.T)
 
@@ -105,6 +120,26 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
     ``mesh`` = (segment node counts, interior knots in [-1, 1]); one segment:
     ``((n,), ())``. Each segment's controls are its own Lagrange interpolant
     (they may jump at a knot); the integrator carries the state across.
+
+    Parameters
+    ----------
+    mesh : tuple
+        (segment node counts, interior knots in [-1, 1]).
+    X : numpy.ndarray, shape (6, n)
+        Nodal states (non-dimensional); the first column starts the integration.
+    U : numpy.ndarray, shape (3, n)
+        Nodal controls (non-dimensional).
+    tau_f : float
+        Final non-dimensional time.
+    n_eval : int
+        Output points over [0, τ_f] (shared among the segments).
+
+    Returns
+    -------
+    tau : numpy.ndarray, shape (k,)
+        Non-dimensional times (Ω t).
+    x : numpy.ndarray, shape (6, k)
+        Non-dimensional states.
     """
     taus, ys, x = [], [], X[:, 0]
     for sl, s, a, b in _segments(mesh, tau_f):
@@ -147,6 +182,40 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     interpolant, calling ``adjoint_rhs`` from Python a few thousand times.
     They agree (tests/test_coulomb_ocp.py); benchmarks/coulomb_adjoint_fit.py
     measures the speed ratio.
+
+    Parameters
+    ----------
+    mesh : tuple
+        (segment node counts, interior knots in [-1, 1]).
+    X : numpy.ndarray, shape (6, n)
+        Nodal states (non-dimensional).
+    U : numpy.ndarray, shape (3, n)
+        Nodal controls (non-dimensional).
+    tau_f : float
+        Final non-dimensional time (Ω t_f).
+    lam_nodes : numpy.ndarray, shape (6, n)
+        The NLP's costate estimate at the nodes (non-dimensional).
+    adjoint_rhs : casadi.Function
+        As above.
+    state_multipliers : array_like, shape (6, n), optional
+        η, as above.
+    impulses : sequence of (float, array_like)
+        Touch-point jumps (τ_c, ν), as above.
+    integrator : {"cvodes", "dop853"}
+        As above.
+
+    Returns
+    -------
+    x : numpy.ndarray, shape (6, n)
+        Integrated states at the nodes (non-dimensional).
+    lam : numpy.ndarray, shape (6, n)
+        Fitted costate at the nodes (non-dimensional).
+
+    Raises
+    ------
+    ValueError
+        If ``integrator`` is unknown, ``state_multipliers`` does not have the
+        states' shape, or an impulse is not a pair (τ in [0, τ_f], ν of 6).
     """
     if integrator not in ("cvodes", "dop853"):
         raise ValueError(f"integrator must be 'cvodes' or 'dop853', got {integrator!r}")
@@ -292,6 +361,27 @@ def control_bound_excess(mesh, U, box, n_eval=4000):
     between nodes where a control jumps inside a segment (Gibbs). Evaluated at
     ``n_eval`` points of [-1, 1]; each control's excess is divided by the larger
     magnitude of its two bounds (its limit). Unbounded controls are skipped.
+
+    Parameters
+    ----------
+    mesh : tuple
+        (segment node counts, interior knots in [-1, 1]).
+    U : array_like, shape (3, n)
+        Nodal controls (non-dimensional).
+    box : array_like, shape (3, 2)
+        (lower, upper) bound of each control (non-dimensional; ±inf: none).
+    n_eval : int
+        Evaluation points.
+
+    Returns
+    -------
+    float
+        The largest relative excess (dimensionless), 0 when within.
+
+    Raises
+    ------
+    ValueError
+        If ``box`` is not one (lower, upper) pair per control.
     """
     U, box = np.asarray(U, float), np.asarray(box, float)
     if box.shape != (U.shape[0], 2):
@@ -316,6 +406,30 @@ def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
     on a grid of ``n_grid`` values over its bounds (an unbounded control is
     searched over its solution range ± 2). ``u_min`` (3, n) is that
     minimising control (the NLP's where it does at least as well).
+
+    Parameters
+    ----------
+    X : numpy.ndarray, shape (6, n)
+        Nodal states (non-dimensional).
+    U : numpy.ndarray, shape (3, n)
+        Nodal controls (non-dimensional).
+    lam : numpy.ndarray, shape (6, n)
+        Nodal costates (non-dimensional).
+    ham_fn : casadi.Function
+        H(x, u, λ).
+    box : array_like, shape (3, 2)
+        Control bounds (non-dimensional; ±inf: none).
+    n_grid : int
+        Grid values per control.
+
+    Returns
+    -------
+    H_min : numpy.ndarray, shape (n,)
+        Minimised Hamiltonian (dimensionless).
+    H_nlp : numpy.ndarray, shape (n,)
+        Hamiltonian with the NLP's control (dimensionless).
+    u_min : numpy.ndarray, shape (3, n)
+        The minimising control (non-dimensional).
     """
     n = X.shape[1]
     h_nlp = np.asarray(ham_fn.map(n)(X, U, lam)).ravel()

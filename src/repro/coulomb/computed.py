@@ -36,7 +36,18 @@ COLUMNS = {
 
 
 def equilibrium_values(cfg: dict) -> dict[str, float]:
-    """§V charges (C) and forces (N) at the quoted separations."""
+    """§V charges (C) and forces (N) at the quoted separations.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to radial equilibrium charge (C) or force (N).
+    """
     kw = dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
               coulomb_constant=cfg["coulomb_constant"])
     out = {}
@@ -92,6 +103,18 @@ def text_values(cfg: dict, metrics: dict[str, dict[str, dict]]) -> dict[str, flo
     The largest powers of :data:`TEXT_MAXIMA` (W), and how far the expansion's
     min-acceleration Coulomb thrust rises above the 35 m equilibrium force
     ("1 µN greater than the radial equilibrium value of 41.8682 µN", N).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    metrics : dict
+        study -> problem -> :func:`repro.coulomb.studies.solution_metrics`.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to power (W) or extra thrust (N), for the studies present.
     """
     out = {}
     for row_id, (study, problems, metric) in TEXT_MAXIMA.items():
@@ -108,7 +131,19 @@ def text_values(cfg: dict, metrics: dict[str, dict[str, dict]]) -> dict[str, flo
 
 
 def table_values(metrics: dict[str, dict[str, dict]]) -> dict[str, float]:
-    """Registry values of Tables 2-4 from ``metrics[study][problem][metric]``."""
+    """Registry values of Tables 2-4 from ``metrics[study][problem][metric]``.
+
+    Parameters
+    ----------
+    metrics : dict
+        study -> problem -> :func:`repro.coulomb.studies.solution_metrics`.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to the metric (SI: s, m/s², N, W; certificates
+        dimensionless), for the problems present.
+    """
     out = {}
     for key, (study, problem) in TABLE_PROBLEMS.items():
         if study not in metrics or problem not in metrics[study]:
@@ -125,7 +160,21 @@ def table_values(metrics: dict[str, dict[str, dict]]) -> dict[str, float]:
 
 
 def solve_all(cfg: dict, sizes: dict) -> dict[str, dict[str, dict]]:
-    """Solve the Tables 2-4 studies at the profile's node counts; metrics per study and problem."""
+    """Solve the Tables 2-4 studies at the profile's node counts; metrics per study and problem.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    sizes : dict
+        Run sizes (``radial_nodes``, ``along_track_nodes``).
+
+    Returns
+    -------
+    dict
+        study -> problem -> :func:`repro.coulomb.studies.solution_metrics`
+        dict (SI).
+    """
     runs = {
         "expansion": studies.expansion(cfg, sizes["radial_nodes"]),
         "contraction": studies.contraction(cfg, sizes["radial_nodes"]),
@@ -139,7 +188,21 @@ def solve_all(cfg: dict, sizes: dict) -> dict[str, dict[str, dict]]:
 
 
 def computed_values(config: dict, metrics: dict | None = None) -> dict[str, float]:
-    """SI values keyed by registry id: equilibria always, Tables 2-4 and the §V maxima when ``metrics`` is given."""
+    """SI values keyed by registry id: equilibria always, Tables 2-4 and the §V maxima when ``metrics`` is given.
+
+    Parameters
+    ----------
+    config : dict
+        The configuration (uses its ``coulomb`` section).
+    metrics : dict, optional
+        :func:`solve_all` output.
+
+    Returns
+    -------
+    dict[str, float]
+        Registry id to value in SI (C, N, s, m/s², W; certificates
+        dimensionless).
+    """
     cfg = config["coulomb"]
     out = equilibrium_values(cfg)
     if metrics is not None:

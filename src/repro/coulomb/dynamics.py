@@ -75,6 +75,27 @@ def equal_and_opposite_charge(force, separation, debye_length=DEBYE_LENGTH, coul
     q = sign(F) sqrt(|F| L² / (k_c e^{-L/λ_d} (1 + L/λ_d))); the sign is the
     force's (+ attraction: q1 = +|q|, q2 = -|q|; - repulsion: like charges
     of magnitude |q|). ``separation`` in m, > 0.
+
+    Parameters
+    ----------
+    force : float or array_like
+        Coulomb force F (N); > 0 attraction.
+    separation : float or array_like
+        L (m), > 0.
+    debye_length : float
+        λ_d (m), > 0; ``math.inf`` for no shielding.
+    coulomb_constant : float
+        k_c (N m²/C²), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        q (C), signed as ``force``; broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or out of range.
     """
     F = finite("force", force)
     L = positive("separation", separation)
@@ -84,7 +105,29 @@ def equal_and_opposite_charge(force, separation, debye_length=DEBYE_LENGTH, coul
 
 
 def coulomb_potential(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
-    """Coulomb potential energy V_c (J), Eq. 12: k_c q1 q2 / L · exp(-L/λ_d)."""
+    """Coulomb potential energy V_c (J), Eq. 12: k_c q1 q2 / L · exp(-L/λ_d).
+
+    Parameters
+    ----------
+    q1, q2 : float or array_like
+        Charges (C).
+    separation : float or array_like
+        L (m), > 0.
+    debye_length : float
+        λ_d (m), > 0; ``math.inf`` for no shielding.
+    coulomb_constant : float
+        k_c (N m²/C²), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        V_c (J), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite or out of range.
+    """
     q1, q2 = finite("q1", q1), finite("q2", q2)
     L = positive("separation", separation)
     lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
@@ -104,6 +147,16 @@ def kinetic_energy_relative(mass, separation, separation_rate, psi_rate, theta, 
         ψ̇ (rad/s), θ (rad), θ̇ (rad/s).
     omega : float
         Orbit rate Ω (rad/s).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        T (J), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite, or ``mass`` or ``separation`` is not > 0.
     """
     mass, omega = positive("mass", mass), finite("omega", omega)
     L = positive("separation", separation)
@@ -117,6 +170,27 @@ def gravity_gradient_potential(mass, separation, psi, theta, omega=OMEGA):
 
     ½ (μ/r_c³) m L² (1 - 3 cos²θ cos²ψ) with μ/r_c³ = Ω² (circular orbit). ``mass`` (kg, > 0),
     ``separation`` (m, > 0), ``psi``, ``theta`` (rad), ``omega`` (rad/s).
+
+    Parameters
+    ----------
+    mass : float
+        Reduced mass m (kg), > 0.
+    separation : float or array_like
+        L (m), > 0.
+    psi, theta : float or array_like
+        Angles ψ, θ (rad).
+    omega : float
+        Orbit rate Ω (rad/s).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        V_g (J), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite, or ``mass`` or ``separation`` is not > 0.
     """
     mass, omega = positive("mass", mass), finite("omega", omega)
     L = positive("separation", separation)
@@ -139,6 +213,17 @@ def jacobi_energy(state, mass, q1=0.0, q2=0.0, omega=OMEGA, debye_length=DEBYE_L
         Reduced mass (kg).
     q1, q2 : float
         Constant charges (C).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        J (J), scalar or shape (n,).
+
+    Raises
+    ------
+    ValueError
+        If ``state`` is not (6,) or (6, n), not finite or has L <= 0, or another
+        argument is out of range.
     """
     psi, dpsi, L, dL, th, dth = _state(state)
     mass, omega = positive("mass", mass), finite("omega", omega)

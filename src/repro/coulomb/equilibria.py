@@ -52,6 +52,16 @@ def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MAS
     coulomb_constant : float
         k_c (N m²/C²).
 
+    Returns
+    -------
+    float or numpy.ndarray
+        q1 q2 (C²), shape of ``separation``.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown or an argument is not > 0.
+
     Notes
     -----
     Eq. 18a (radial, negative), 18b (along-track, zero), 18c (orbit-normal,
@@ -75,6 +85,16 @@ def equilibrium_charge(separation, kind="radial", mass1=MASS1, mass2=MASS2, omeg
     The craft carry +q and -q when the product is negative (radial) and equal
     charges when it is positive (orbit-normal); 0 for along-track.
     Parameters as :func:`equilibrium_charge_product`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        q (C), >= 0, shape of ``separation``.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown or an argument is not > 0.
     """
     prod = equilibrium_charge_product(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant)
     return scalar_or_array(np.sqrt(np.abs(prod)))
@@ -85,6 +105,22 @@ def equilibrium_force(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega
     """Coulomb force F_cf (N) of the equilibrium (Eq. 15 with Eq. 18); > 0 = attraction.
 
     Radial: 3 m Ω² L; along-track: 0; orbit-normal: -m Ω² L (repulsion).
+
+    Parameters
+    ----------
+    separation, kind, mass1, mass2, omega, debye_length, coulomb_constant
+        As :func:`equilibrium_charge_product`: L (m), direction, masses (kg),
+        Ω (rad/s), λ_d (m), k_c (N m²/C²).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        F_cf (N), shape of ``separation``.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown or an argument is not > 0.
     """
     from repro.coulomb.dynamics import coulomb_force
 

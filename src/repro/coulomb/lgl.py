@@ -30,6 +30,23 @@ def lgl_nodes(n):
     """The n LGL nodes on [-1, 1], ascending (dimensionless).
 
     Newton iteration on (1 - x²) P'_{N-1}(x) from the Chebyshev-Gauss-Lobatto points.
+
+    Parameters
+    ----------
+    n : int
+        Number of nodes, >= 2.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The nodes, from -1 to 1.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` is not an integer.
+    ValueError
+        If ``n`` < 2.
     """
     # cached: one solve meshes, interpolates and certifies on the same few node counts ~20 times
     return _lgl_nodes(_check_n(n)).copy()
@@ -59,7 +76,25 @@ def _legendre_at(n, x):
 
 
 def lgl_weights(n):
-    """LGL quadrature weights w_j = 2 / (N(N+1) P_N(x_j)²), N = n - 1 (dimensionless)."""
+    """LGL quadrature weights w_j = 2 / (N(N+1) P_N(x_j)²), N = n - 1 (dimensionless).
+
+    Parameters
+    ----------
+    n : int
+        Number of nodes, >= 2.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The weights, summing to 2.
+
+    Raises
+    ------
+    TypeError
+        If ``n`` is not an integer.
+    ValueError
+        If ``n`` < 2.
+    """
     n = _check_n(n)
     x = lgl_nodes(n)
     N = n - 1
@@ -67,7 +102,25 @@ def lgl_weights(n):
 
 
 def lgl_differentiation_matrix(n):
-    """LGL differentiation matrix D (n × n): (D f)(x_i) = f'(x_i) for deg f ≤ n - 1."""
+    """LGL differentiation matrix D (n × n): (D f)(x_i) = f'(x_i) for deg f ≤ n - 1.
+
+    Parameters
+    ----------
+    n : int
+        Number of nodes, >= 2.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, n)
+        D (dimensionless, per unit of x).
+
+    Raises
+    ------
+    TypeError
+        If ``n`` is not an integer.
+    ValueError
+        If ``n`` < 2.
+    """
     n = _check_n(n)
     x = lgl_nodes(n)
     N = n - 1
@@ -83,7 +136,23 @@ def lgl_differentiation_matrix(n):
 
 
 def barycentric_weights(x):
-    """Barycentric interpolation weights of the nodes ``x`` (1-D, at least 2, distinct)."""
+    """Barycentric interpolation weights of the nodes ``x`` (1-D, at least 2, distinct).
+
+    Parameters
+    ----------
+    x : array_like, shape (n,)
+        Nodes.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,)
+        The weights (scaled to avoid overflow; the interpolant is unchanged).
+
+    Raises
+    ------
+    ValueError
+        If ``x`` is not 1-D with at least 2 finite, distinct nodes.
+    """
     x = np.asarray(x, float)
     if x.ndim != 1 or len(x) < 2 or not np.all(np.isfinite(x)):
         raise ValueError(f"x must be a 1-D array of at least 2 finite nodes, got shape {x.shape}")
@@ -100,6 +169,25 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     """Evaluate the Lagrange interpolant through (x_nodes, values) at x_eval (barycentric form).
 
     ``values`` may be (n,) or (n, k); returns (m,) or (m, k).
+
+    Parameters
+    ----------
+    x_nodes : array_like, shape (n,)
+        Distinct nodes.
+    values : array_like, shape (n,) or (n, k)
+        Values at the nodes (any unit).
+    x_eval : float or array_like, shape (m,)
+        Evaluation points.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,) or (m, k)
+        Interpolated values, in the unit of ``values``.
+
+    Raises
+    ------
+    ValueError
+        If ``values`` does not have n rows, or the nodes are invalid.
     """
     x_nodes = np.asarray(x_nodes, float)
     values = np.asarray(values, float)
@@ -126,6 +214,23 @@ def legendre_coefficients(values):
     Returns c of the same shape with Σ_i c_i P_i(x_j) = values_j: the Lagrange interpolant in a
     basis that :func:`legendre_series` can evaluate anywhere, symbolic arguments included (the
     barycentric form is 0/0 at a node).
+
+    Parameters
+    ----------
+    values : array_like, shape (n,) or (n, k)
+        Values at the n LGL nodes (any unit).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n,) or (n, k)
+        The coefficients c (unit of ``values``).
+
+    Raises
+    ------
+    TypeError
+        If n is not an integer.
+    ValueError
+        If n < 2.
     """
     values = np.asarray(values, float)
     n = _check_n(len(values))
@@ -137,6 +242,23 @@ def legendre_series(x, coefficients):
 
     ``coefficients`` is a sequence c_0, c_1, ... of numbers, arrays or CasADi matrices (one
     row of :func:`legendre_coefficients` each); the result has their shape.
+
+    Parameters
+    ----------
+    x : float, array_like or casadi.SX
+        Argument in [-1, 1].
+    coefficients : sequence
+        c_0, c_1, ... (numbers, arrays or CasADi matrices).
+
+    Returns
+    -------
+    float, numpy.ndarray or casadi.SX
+        The series, of the coefficients' shape.
+
+    Raises
+    ------
+    ValueError
+        If ``coefficients`` is empty.
     """
     if len(coefficients) == 0:
         raise ValueError("coefficients must hold at least one term")
@@ -187,6 +309,27 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     """Evaluate the piecewise Lagrange interpolant of nodal ``values`` (n_total,) or (n_total, k) at ``x_eval``.
 
     On a knot the later segment's polynomial is used (controls may jump there).
+
+    Parameters
+    ----------
+    segment_nodes : sequence of int
+        LGL node count of each segment.
+    knots : sequence of float
+        Interior segment boundaries in (-1, 1).
+    values : array_like, shape (n_total,) or (n_total, k)
+        Nodal values (any unit).
+    x_eval : float or array_like, shape (m,)
+        Points in [-1, 1].
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,) or (m, k)
+        Interpolated values, in the unit of ``values``.
+
+    Raises
+    ------
+    ValueError
+        If ``values`` does not have n_total rows, or the mesh is invalid.
     """
     nodes, _, slices = segment_mesh(segment_nodes, knots)
     xe = np.atleast_1d(np.asarray(x_eval, float))

@@ -207,7 +207,18 @@ def _endpoint(name, spec, length_ref):
 
 
 def holding_controls(x):
-    """Non-dimensional (u_l, u_ψ, u_θ) that hold a state with zero rates at rest (Eq. 17)."""
+    """Non-dimensional (u_l, u_ψ, u_θ) that hold a state with zero rates at rest (Eq. 17).
+
+    Parameters
+    ----------
+    x : sequence of float, length 6
+        Non-dimensional state (ψ, ψ', l, l', θ, θ').
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        (u_l, u_ψ, u_θ) (non-dimensional).
+    """
     psi, _, l, _, th, _ = x
     c, cp = math.cos(th), math.cos(psi)
     u_l = l * (c**2 - (1 - 3 * c**2 * cp**2))
@@ -258,7 +269,27 @@ def _separation_bound(label, value, default, length_ref, accept, requirement):
 
 def segment_node_counts(nodes, knots, min_nodes=MIN_SEGMENT_NODES):
     """LGL node count of each segment that ``knots`` (fractions of t_f) cut: ``min_nodes`` each,
-    the remaining ``nodes`` shared by duration (largest remainders); one segment gets all."""
+    the remaining ``nodes`` shared by duration (largest remainders); one segment gets all.
+
+    Parameters
+    ----------
+    nodes : int
+        Total node count.
+    knots : sequence of float
+        Interior knots, ascending in (0, 1) (fractions of t_f).
+    min_nodes : int
+        Nodes per segment at least.
+
+    Returns
+    -------
+    tuple of int
+        One count per segment, summing to ``nodes``.
+
+    Raises
+    ------
+    ValueError
+        If ``nodes`` < ``min_nodes`` per segment.
+    """
     n_seg = len(knots) + 1
     if n_seg == 1:
         return (int(nodes),)
@@ -289,6 +320,27 @@ def switching_knots(result, level_tol=1e-3, verdict="pontryagin"):
     nodes between levels are a transition and belong to no arc. A knot goes
     midway between consecutive arcs. The end nodes take their neighbour's
     class: with the end states fixed their control is poorly determined.
+
+    Parameters
+    ----------
+    result : Reconfiguration
+        A solution.
+    level_tol : float
+        Tolerance on a level, as a fraction of the control's range, in
+        (0, 0.5).
+    verdict : {"pontryagin", "solution"}
+        Which control is classed.
+
+    Returns
+    -------
+    tuple of float
+        Knots, ascending in (0, 1) (fractions of t_f); () if no bounded control
+        or no switch.
+
+    Raises
+    ------
+    ValueError
+        If ``level_tol`` or ``verdict`` is out of range.
     """
     if isinstance(level_tol, bool) or not isinstance(level_tol, (int, float)) or not 0 < level_tol < 0.5:
         raise ValueError(f"level_tol must be a fraction of the control range in (0, 0.5), got {level_tol!r}")
@@ -339,6 +391,25 @@ def approach_knots(result, fraction=0.5, pieces=3):
     global polynomial can follow. Returns two or more knots, the first and
     last at the ends of the approach; () if the solution has none (its
     separation never falls below the threshold) or it touches an end.
+
+    Parameters
+    ----------
+    result : Reconfiguration
+        A solution.
+    fraction : float
+        Threshold, a fraction in (0, 1) of the smaller end separation.
+    pieces : int
+        Number of segments across the approach, >= 1.
+
+    Returns
+    -------
+    tuple of float
+        ``pieces + 1`` knots in (0, 1) (fractions of t_f), or ().
+
+    Raises
+    ------
+    ValueError
+        If ``fraction`` or ``pieces`` is out of range.
     """
     if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) or not 0 < fraction < 1:
         raise ValueError(f"fraction must be a number in (0, 1), got {fraction!r}")
@@ -389,6 +460,27 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     higher cost), so a 100-node refinement stays within the issue's 5 s a
     solve. Knots need :data:`MIN_SEGMENT_NODES` nodes a segment; a knot set
     with more switches than that allows is skipped.
+
+    Parameters
+    ----------
+    result : Reconfiguration
+        A converged solution.
+    name : str, optional
+        Problem name of the re-solves.
+    segment_ratio : float or None
+        Bound on each segment's duration relative to its guess, > 1.
+    max_iter : int
+        IPOPT iterations per re-solve, >= 1.
+
+    Returns
+    -------
+    Reconfiguration
+        The best knotted solution, or ``result``.
+
+    Raises
+    ------
+    ValueError
+        If ``segment_ratio`` or ``max_iter`` is out of range.
     """
     _check_segment_ratio(segment_ratio)
     _check_max_iter(max_iter)
@@ -425,6 +517,22 @@ def remesh(result, name=None, segment_ratio=2.0, max_iter=1000):
     a restart inside the bounds, so the bang-bang controls leave them, and
     it settles in another local minimum). The re-solve never raises on
     non-convergence (``result`` converged): check ``success``.
+
+    Parameters
+    ----------
+    result : Reconfiguration
+        A knotted solution.
+    name : str, optional
+        Problem name of the re-solve.
+    segment_ratio : float or None
+        Bound on each segment's duration relative to its solved one, > 1.
+    max_iter : int
+        IPOPT iterations, >= 1.
+
+    Returns
+    -------
+    Reconfiguration
+        The re-solve (check its ``success``).
 
     Raises
     ------
@@ -467,6 +575,19 @@ def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2,
         Re-propagation bound (final-state error / L_ref; the registry's 1e-4).
     passes : int
         Most re-mesh passes (>= 1).
+    segment_ratio, max_iter
+        As :func:`remesh`.
+
+    Returns
+    -------
+    Reconfiguration
+        The kept solution (``result`` itself when no pass was made).
+
+    Raises
+    ------
+    ValueError
+        If ``hamiltonian_tol`` or ``propagation_bound`` is not a positive finite
+        number, or ``passes`` is not a positive integer.
     """
     for label, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:

@@ -39,7 +39,23 @@ EFFICIENCY_D = 13.5e3
 
 
 def reduced_mass(mass1=MASS1, mass2=MASS2):
-    """Reduced mass m = m1 m2 / (m1 + m2) (kg) of Eq. 14."""
+    """Reduced mass m = m1 m2 / (m1 + m2) (kg) of Eq. 14.
+
+    Parameters
+    ----------
+    mass1, mass2 : float
+        Craft masses (kg), > 0.
+
+    Returns
+    -------
+    float
+        m (kg).
+
+    Raises
+    ------
+    ValueError
+        If a mass is not > 0.
+    """
     from repro._checks import positive
 
     m1, m2 = float(positive("mass1", mass1)), float(positive("mass2", mass2))

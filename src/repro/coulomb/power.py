@@ -50,12 +50,43 @@ from repro.coulomb.parameters import (COULOMB_CONSTANT, DEBYE_LENGTH, EFFICIENCY
 
 
 def exhaust_velocity(specific_impulse=SPECIFIC_IMPULSE):
-    """v_e = g I_sp (m/s); ``specific_impulse`` in s, > 0."""
+    """v_e = g I_sp (m/s); ``specific_impulse`` in s, > 0.
+
+    Returns
+    -------
+    float
+        v_e (m/s).
+
+    Raises
+    ------
+    ValueError
+        If ``specific_impulse`` is not > 0.
+    """
     return STANDARD_GRAVITY * positive_scalar("specific_impulse", specific_impulse)
 
 
 def thruster_efficiency(specific_impulse=SPECIFIC_IMPULSE, b=EFFICIENCY_B, d=EFFICIENCY_D):
-    """Xenon thruster efficiency η = b v_e² / (v_e² + d²) (dimensionless), Eq. 33; b in (0, 1], d (m/s) >= 0."""
+    """Xenon thruster efficiency η = b v_e² / (v_e² + d²) (dimensionless), Eq. 33; b in (0, 1], d (m/s) >= 0.
+
+    Parameters
+    ----------
+    specific_impulse : float
+        I_sp (s), > 0.
+    b : float
+        Limit efficiency (dimensionless), in (0, 1].
+    d : float
+        Velocity scale (m/s), >= 0.
+
+    Returns
+    -------
+    float
+        η (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
+    """
     b, d = positive_scalar("b", b), nonnegative_scalar("d", d)
     if b > 1:
         raise ValueError(f"b must be in (0, 1] (an efficiency's limit), got {b!r}")
@@ -64,12 +95,46 @@ def thruster_efficiency(specific_impulse=SPECIFIC_IMPULSE, b=EFFICIENCY_B, d=EFF
 
 
 def ep_power_per_newton(specific_impulse=SPECIFIC_IMPULSE):
-    """EP power per unit thrust v_e / (2 η) (W/N), Eq. 32."""
+    """EP power per unit thrust v_e / (2 η) (W/N), Eq. 32.
+
+    Parameters
+    ----------
+    specific_impulse : float
+        I_sp (s), > 0.
+
+    Returns
+    -------
+    float
+        Power per thrust (W/N).
+
+    Raises
+    ------
+    ValueError
+        If ``specific_impulse`` is not > 0.
+    """
     return exhaust_velocity(specific_impulse) / (2.0 * thruster_efficiency(specific_impulse))
 
 
 def ep_power(force_magnitude, specific_impulse=SPECIFIC_IMPULSE):
-    """EP power P_ep (W) for a total thrust magnitude |F_ψ| + |F_θ| (N, >= 0), Eq. 32."""
+    """EP power P_ep (W) for a total thrust magnitude |F_ψ| + |F_θ| (N, >= 0), Eq. 32.
+
+    Parameters
+    ----------
+    force_magnitude : float or array_like
+        |F_ψ| + |F_θ| (N), >= 0.
+    specific_impulse : float
+        I_sp (s), > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        P_ep (W), shape of ``force_magnitude``.
+
+    Raises
+    ------
+    ValueError
+        If ``force_magnitude`` < 0 or ``specific_impulse`` <= 0.
+    """
     return scalar_or_array(nonnegative("force_magnitude", force_magnitude) * ep_power_per_newton(specific_impulse))
 
 
@@ -79,6 +144,17 @@ def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     ``force`` F_cf (N), ``separation`` L (m, > 0), ``debye_length`` λ_d (m, > 0; ``math.inf``:
     no shielding). With ``lib`` (``casadi``, symbolic) ``force`` must already be |F| and nothing
     is checked; with numpy the inputs are.
+
+    Returns
+    -------
+    float, numpy.ndarray or casadi.SX
+        The shape (N m²), broadcast shape of the inputs.
+
+    Raises
+    ------
+    ValueError
+        Numeric inputs only: ``force`` not finite, ``separation`` not > 0 or
+        ``debye_length`` not > 0.
     """
     if lib is not None:
         return force * separation**2 * lib.exp(separation / debye_length) * debye_length / (separation + debye_length)
@@ -102,12 +178,41 @@ def coulomb_power(force, separation, power_constant, debye_length=DEBYE_LENGTH):
         C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²), calibrated (see notes).
     debye_length : float
         λ_d (m).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        P_cp (W), broadcast shape of ``force`` and ``separation``.
+
+    Raises
+    ------
+    ValueError
+        If ``power_constant`` or ``separation`` is not > 0, or ``force`` is not
+        finite.
     """
     return positive_scalar("power_constant", power_constant) * coulomb_power_shape(force, separation, debye_length)
 
 
 def electron_saturation_current_density(electron_density, electron_temperature):
-    """J_e0 = e n_e (k T_e/(2π m_e))^½ (A/m²), Eq. 31; density in m⁻³, temperature in K."""
+    """J_e0 = e n_e (k T_e/(2π m_e))^½ (A/m²), Eq. 31; density in m⁻³, temperature in K.
+
+    Parameters
+    ----------
+    electron_density : float
+        n_e (m⁻³), > 0.
+    electron_temperature : float
+        T_e (K), > 0.
+
+    Returns
+    -------
+    float
+        J_e0 (A/m²).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0.
+    """
     n = positive_scalar("electron_density", electron_density)
     kT = constants.k * positive_scalar("electron_temperature", electron_temperature)
     return constants.e * n * np.sqrt(kT / (2 * np.pi * constants.m_e))
@@ -117,6 +222,16 @@ def power_constant_from_plasma(electron_density, electron_temperature, coulomb_c
     """C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²): the high-voltage limit of Eqs. 28-31 (module notes).
 
     ``electron_density`` in m⁻³, ``electron_temperature`` in K, ``coulomb_constant`` k_c in N m²/C².
+
+    Returns
+    -------
+    float
+        C_p (W N⁻¹ m⁻²).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0.
     """
     k_c = positive_scalar("coulomb_constant", coulomb_constant)
     j_e0 = electron_saturation_current_density(electron_density, electron_temperature)
@@ -127,6 +242,25 @@ def implied_electron_plasma(power_constant, debye_length=DEBYE_LENGTH, coulomb_c
     """(T_e in K, n_e in m⁻³) of the plasma whose high-voltage C_p is ``power_constant`` and whose
     electron Debye length (ε0 k T_e/(n_e e²))^½ is ``debye_length`` (m): the inverse of
     :func:`power_constant_from_plasma` with n_e fixed by λ_d (module notes).
+
+    Parameters
+    ----------
+    power_constant : float
+        C_p (W N⁻¹ m⁻²), > 0.
+    debye_length : float
+        λ_d (m), > 0.
+    coulomb_constant : float
+        k_c (N m²/C²), > 0.
+
+    Returns
+    -------
+    tuple of float
+        (T_e (K), n_e (m⁻³)).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0 or not finite.
     """
     c_p = positive_scalar("power_constant", power_constant)
     lam = positive_scalar("debye_length", debye_length)
@@ -158,6 +292,16 @@ def coulomb_power_finite_voltage(force, separation, power_constant, electron_tem
         r_sc (m), ≥ 0.
     debye_length, coulomb_constant : float
         λ_d (m), k_c (N m²/C²).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        P_cp (W), broadcast shape of ``force`` and ``separation``.
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range.
     """
     c_p = positive_scalar("power_constant", power_constant)
     kT_over_e = constants.k * positive_scalar("electron_temperature", electron_temperature) / constants.e  # V
@@ -176,6 +320,34 @@ def fit_power_constant(force, separation, weights, target_rms, spacecraft_radius
     the RMS power grows with it). ``force`` (N) and ``separation`` (m) are node values of one solution,
     ``weights`` its time-quadrature weights (summing to 1); ``spacecraft_radius`` = 0 gives the
     high-voltage fit C_p = target_rms / RMS(s).
+
+    Parameters
+    ----------
+    force : array_like, shape (n,)
+        Coulomb force at the nodes (N).
+    separation : array_like, shape (n,)
+        L at the nodes (m).
+    weights : array_like, shape (n,)
+        Time-quadrature weights (dimensionless), summing to 1.
+    target_rms : float
+        Target RMS power (W), > 0.
+    spacecraft_radius : float
+        r_sc (m), >= 0.
+    debye_length : float
+        λ_d (m).
+    coulomb_constant : float
+        k_c (N m²/C²).
+
+    Returns
+    -------
+    tuple of float
+        (C_p (W N⁻¹ m⁻²), T_e (K)).
+
+    Raises
+    ------
+    ValueError
+        If the arrays are not 1-D of one length > 1, the weights are negative
+        or do not sum to 1, or a scalar is out of range.
     """
     force, separation, weights = (np.asarray(v, dtype=float) for v in (force, separation, weights))
     if not (force.shape == separation.shape == weights.shape and force.ndim == 1 and force.size > 1):

@@ -21,7 +21,25 @@ ARRAYS = {
 
 
 def write_study(results: dict, metrics: dict, npz_path, csv_path) -> None:
-    """``results``: problem name -> Reconfiguration; ``metrics``: name -> dict of scalars."""
+    """``results``: problem name -> Reconfiguration; ``metrics``: name -> dict of scalars.
+
+    Parameters
+    ----------
+    results : dict
+        Problem name to Reconfiguration.
+    metrics : dict
+        Problem name to dict of scalars (SI).
+    npz_path : str or Path
+        Output arrays (``<problem>__<column>``, columns as :data:`ARRAYS`
+        values, SI unit in the name).
+    csv_path : str or Path
+        Output metrics table.
+
+    Returns
+    -------
+    None
+        Writes ``npz_path`` (creating its folder) and ``csv_path``.
+    """
     arrays = {}
     for name, r in results.items():
         for attr, col in ARRAYS.items():
@@ -33,7 +51,18 @@ def write_study(results: dict, metrics: dict, npz_path, csv_path) -> None:
 
 
 def read_study(npz_path) -> dict:
-    """problem name -> dict of arrays (keys as :data:`ARRAYS` values)."""
+    """problem name -> dict of arrays (keys as :data:`ARRAYS` values).
+
+    Parameters
+    ----------
+    npz_path : str or Path
+        A file written by :func:`write_study`.
+
+    Returns
+    -------
+    dict
+        Problem name to dict of numpy arrays (SI, unit in the key).
+    """
     data = np.load(npz_path)
     out: dict = {}
     for key in data.files:

@@ -49,7 +49,21 @@ def _common(cfg):
 
 
 def expansion(cfg, nodes):
-    """Table 2 / Fig. 3 problems: dict name -> Reconfiguration."""
+    """Table 2 / Fig. 3 problems: dict name -> Reconfiguration.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    nodes : int
+        LGL node count of each solve.
+
+    Returns
+    -------
+    dict
+        ``time_calibrated``, ``acceleration``, ``power_calibrated`` and
+        ``time_stated`` to :class:`Reconfiguration`.
+    """
     c, ex = _common(cfg), cfg["expansion"]
     a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
     tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
@@ -68,7 +82,28 @@ def expansion(cfg, nodes):
 
 
 def continuation(a, b, cost, nodes, start, name, common):
-    """Lower the Coulomb limit from ``start``'s to the stated rule (None), warm starting each step."""
+    """Lower the Coulomb limit from ``start``'s to the stated rule (None), warm starting each step.
+
+    Parameters
+    ----------
+    a, b : dict
+        Initial and final boundary conditions (``separation`` in m, ...).
+    cost : str
+        Cost of the solves.
+    nodes : int
+        LGL node count.
+    start : Reconfiguration
+        The solution at the larger Coulomb limit.
+    name : str
+        Problem name.
+    common : dict
+        Shared :func:`repro.coulomb.ocp.reconfigure` keyword arguments (SI).
+
+    Returns
+    -------
+    Reconfiguration
+        The last step's solution, 1 % of the excess above the stated limit.
+    """
     result = start
     lim0 = start.coulomb_limit
     # geometric approach to the stated limit
@@ -85,7 +120,20 @@ def continuation(a, b, cost, nodes, start, name, common):
 
 
 def contraction(cfg, nodes):
-    """Table 3 / Fig. 4 problems."""
+    """Table 3 / Fig. 4 problems.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    nodes : int
+        LGL node count of each solve.
+
+    Returns
+    -------
+    dict
+        ``time``, ``acceleration`` and ``power`` to :class:`Reconfiguration`.
+    """
     c, co = _common(cfg), cfg["contraction"]
     a, b = {"separation": co["initial_separation"]}, {"separation": co["final_separation"]}
     tf_acc = co["acceleration_final_time_tau"] / cfg["omega"]
@@ -101,7 +149,23 @@ def contraction(cfg, nodes):
 
 
 def along_track(cfg, nodes, psi_key="natural_psi"):
-    """Table 4 / Fig. 5 (natural, ψ_f = -π/2) problems, warm started from min time."""
+    """Table 4 / Fig. 5 (natural, ψ_f = -π/2) problems, warm started from min time.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    nodes : int
+        LGL node count of each solve.
+    psi_key : str
+        Config key of the final ψ (rad) in ``along_track``.
+
+    Returns
+    -------
+    dict
+        ``time``, ``acceleration``, ``fuel`` and ``power`` to
+        :class:`Reconfiguration`.
+    """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
     b = {"separation": at["separation"], "psi": at[psi_key]}
@@ -166,6 +230,33 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     not solved twice. Each first member of a cost is warm started from the
     min-time member at its separation. Returns (cost, separation) ->
     Reconfiguration.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    nodes : int
+        LGL node count of each solve.
+    separations : sequence of float
+        Final separations (m).
+    costs : sequence of str
+        Costs solved with a free final time.
+    start : dict, optional
+        As above.
+    fixed_final_time_tau : dict, optional
+        As above.
+    hamiltonian_tol : float, optional
+        Certificate that triggers knotting of min-fuel members (dimensionless).
+
+    Returns
+    -------
+    dict
+        (cost, separation (m)) to :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ValueError
+        If ``fixed_final_time_tau`` names a cost of ``costs``.
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
@@ -206,12 +297,54 @@ def remesh_uncertified(results, hamiltonian_tol, propagation_bound):
     the study (the warm-start chains are those of the study). ``hamiltonian_tol``
     and ``propagation_bound`` are the certificate limits (the registry's,
     :func:`repro.coulomb.tables.certificate_limits`).
+
+    Parameters
+    ----------
+    results : dict
+        Problem name to Reconfiguration.
+    hamiltonian_tol : float
+        Certificate tolerance (dimensionless).
+    propagation_bound : float
+        Re-propagation bound (dimensionless).
+
+    Returns
+    -------
+    dict
+        Problem name to the kept Reconfiguration.
     """
     return {name: remesh_until_certified(r, hamiltonian_tol, propagation_bound) for name, r in results.items()}
 
 
 def solution_metrics(r, power_constant, specific_impulse, debye_length):
-    """Tables 2-4 columns of one solution (SI; RMS are time RMS by LGL quadrature)."""
+    """Tables 2-4 columns of one solution (SI; RMS are time RMS by LGL quadrature).
+
+    Parameters
+    ----------
+    r : Reconfiguration
+        A solution.
+    power_constant : float
+        C_p (W N⁻¹ m⁻²).
+    specific_impulse : float
+        I_sp (s).
+    debye_length : float
+        λ_d (m).
+
+    Returns
+    -------
+    dict
+        Solver figures (``status``, ``iterations``, ``solve_time_s`` (s),
+        ``nodes``, ``segments``, ``remesh_passes``); ``final_time_s`` (s),
+        ``final_time_orbits``; ``max_separation_acceleration_m_s2`` (m/s²);
+        ``rms_coulomb_force_N``, ``rms_ep_force_N``, ``max_coulomb_force_N``
+        (N); ``rms_cp_power_W``, ``rms_ep_power_W``, ``max_cp_power_W``,
+        ``max_ep_power_W`` (W); ``final_time_fixed`` (bool); the Hamiltonian
+        certificates ``hamiltonian_theory``, ``hamiltonian_mean``,
+        ``hamiltonian_constancy``, ``hamiltonian_spread``,
+        ``hamiltonian_extreme``, ``hamiltonian_nlp_spread``,
+        ``hamiltonian_raw_spread``, ``propagation_error``,
+        ``control_bound_excess``, ``separation_bound_excess`` (dimensionless);
+        ``coulomb_limit_N`` (N).
+    """
     w = r.quadrature_weights
 
     def rms(v):
@@ -323,6 +456,25 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     not 0 (-0.53, -0.69, -1.15 to -1.17); its constancy about the mean is the
     certificate (``Reconfiguration.hamiltonian_constancy``). Fig. 7's natural
     min-acceleration and min-fuel families are fixed likewise (:func:`family`).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    nodes : int
+        LGL node count of each solve.
+    separations : sequence of float
+        Final separations of the family (m), > 25.
+    start_nodes : int
+        Node count of the cold start.
+    step : float
+        Largest continuation step in separation (m).
+
+    Returns
+    -------
+    dict
+        ``time``, ``acceleration``, ``fuel``, ``power`` and
+        ``family_time_<L>m`` to :class:`Reconfiguration`.
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}

@@ -29,7 +29,29 @@ _SCALE = {"rms_thrust": 1e6}
 
 
 def results_table(name: str, summary: pd.DataFrame, registry: pd.DataFrame):
-    """(table, title) of ``name`` from the study metrics ``summary`` (columns of ``studies.solution_metrics``)."""
+    """(table, title) of ``name`` from the study metrics ``summary`` (columns of ``studies.solution_metrics``).
+
+    Parameters
+    ----------
+    name : str
+        A key of ``TABLES``.
+    summary : pandas.DataFrame
+        The study's metrics table (one row per problem).
+    registry : pandas.DataFrame
+        The published-value registry.
+
+    Returns
+    -------
+    tuple
+        (pandas.DataFrame, str): per cost, ``<column>_computed`` and
+        ``<column>_published`` (units in the title), certificates and solver
+        figures; the title names the units.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a key of ``TABLES``.
+    """
     if name not in TABLES:
         raise ValueError(f"name must be one of {sorted(TABLES)}, got {name!r}")
     tab, title = TABLES[name]
@@ -73,6 +95,16 @@ def certificate_limits(registry: pd.DataFrame):
     The Tables 2-4 ``hamiltonian_constancy`` rows share one absolute tolerance and the
     ``propagation_error`` rows one upper bound (issue 5: 0.05 and 1e-4); the solves with no
     printed table (Figs. 6-8) are held to the same limits.
+
+    Parameters
+    ----------
+    registry : pandas.DataFrame
+        The published-value registry.
+
+    Returns
+    -------
+    tuple of float
+        (Hamiltonian tolerance, re-propagation bound), dimensionless.
 
     Raises
     ------
@@ -238,6 +270,25 @@ def parameters_table(cfg: dict, summaries: dict):
     or none (the min-acceleration solves, whose printed thrust exceeds the
     rule's limit). Values are in Table 1's units (kg, m, µN, s, N m²/C², rad/s;
     C_p in W N⁻¹ m⁻²).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    summaries : dict
+        Study to its metrics table (columns ``problem``, ``coulomb_limit_N``).
+
+    Returns
+    -------
+    tuple
+        (pandas.DataFrame with columns ``parameter``, ``symbol``, ``value``,
+        ``unit``, ``source``; str title).
+
+    Raises
+    ------
+    ValueError
+        If ``summaries`` is empty, has an unknown study, or a table lacks the
+        columns ``problem`` and ``coulomb_limit_N``.
     """
     from repro.coulomb.equilibria import equilibrium_force
     from repro.coulomb.parameters import reduced_mass
