@@ -1,0 +1,46 @@
+"""Every public module-level function states what it returns.
+
+The package is walked whole (every ``.py`` file under ``src/repro``), so a new
+module or function is covered the moment it exists. Plotting modules
+(``*figures``, :mod:`repro.figstyle`) and names starting with ``_`` are left
+out. A docstring passes when it has a numpydoc ``Returns`` or ``Yields``
+section: the word on its own line, followed by a line of dashes.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+SRC = Path(__file__).resolve().parents[1] / "src"
+SECTION = re.compile(r"^[ \t]*(Returns|Yields)[ \t]*\n[ \t]*-{3,}[ \t]*$", re.MULTILINE)
+
+
+def _is_plotting(module: str) -> bool:
+    return module.rsplit(".", 1)[-1].endswith("figures") or module == "repro.figstyle"
+
+
+def _public_functions() -> dict[str, str]:
+    """``module.function`` to docstring ("" when absent) over the whole package."""
+    found: dict[str, str] = {}
+    for path in sorted((SRC / "repro").rglob("*.py")):
+        module = ".".join(path.relative_to(SRC).with_suffix("").parts).removesuffix(".__init__")
+        if _is_plotting(module):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+        for node in tree.body:
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and not node.name.startswith("_"):
+                found[f"{module}.{node.name}"] = ast.get_docstring(node) or ""
+    return found
+
+
+def test_the_walk_finds_the_package():
+    assert len(_public_functions()) > 300
+
+
+def test_every_public_function_documents_its_return():
+    missing = sorted(name for name, doc in _public_functions().items() if not SECTION.search(doc))
+    assert not missing, (
+        f"{len(missing)} public functions have no numpydoc Returns/Yields section:\n  " + "\n  ".join(missing)
+    )
