@@ -127,8 +127,9 @@ def run_sizes(config: dict, area: str) -> dict:
     Returns
     -------
     dict
-        The profile's size entries for ``area`` (integer counts, dimensionless),
-        keyed as in ``config/schema.yaml``.
+        The profile's size entries for ``area``, keyed as in
+        ``config/schema.yaml``: counts, and for some areas a duration (s) or
+        lists of swept values (SI).
 
     Raises
     ------

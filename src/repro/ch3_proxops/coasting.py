@@ -50,8 +50,7 @@ def coast(radius, omega, duration, *, start_angle=None, start_height=0.0) -> Coa
     Raises
     ------
     ValueError
-        If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        If an argument is outside the range given under Parameters.
     TypeError
         If an argument is not a real number.
 
