@@ -227,10 +227,8 @@ def legendre_coefficients(values):
 
     Raises
     ------
-    TypeError
-        If n is not an integer.
     ValueError
-        If n < 2.
+        If ``values`` holds fewer than 2 rows.
     """
     values = np.asarray(values, float)
     n = _check_n(len(values))
