@@ -37,7 +37,9 @@ def table_4_2_asteroids(path=None):
     Returns
     -------
     pandas.DataFrame
-        The five rows, in Table 4.2's order.
+        Columns of :func:`repro.ch4_levitation.lightcurves.load_asteroid_table`
+        (``radius_m`` in m, ``period_s`` in s), one row per Table 4.2 asteroid
+        in ``tables.TABLE_4_2_ASTEROIDS`` order.
     """
     table = load_asteroid_table(path if path is not None else data_dir() / "asteroids.csv")
     rows = table.set_index("name").loc[list(tables.TABLE_4_2_ASTEROIDS)].reset_index()
