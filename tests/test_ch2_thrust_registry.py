@@ -15,7 +15,7 @@ import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
 
 from repro.ch2_thrust.enkf_computed import PREFIX
-from repro.ch2_thrust.enkf_runs import SWEEPS
+from repro.ch2_thrust.enkf_files import SWEEPS
 from repro.scorecard import read_computed_values
 
 pytestmark = [pytest.mark.dag, pytest.mark.solver]

@@ -4,10 +4,10 @@
 # read those. Each sweep point is a wildcard job, so `--cores N` (or a cluster executor, see
 # profiles/slurm/) spreads a sweep over N workers.
 
-from repro.ch2_thrust.enkf_runs import FIGURE_INPUTS as CH2_FIGURES
-from repro.ch2_thrust.enkf_runs import SWEEPS as CH2_SWEEPS
-from repro.ch2_thrust.enkf_runs import figure_input_files as ch2_figure_inputs
-from repro.ch2_thrust.enkf_runs import sweep_result_files as ch2_sweep_files
+from repro.ch2_thrust.enkf_files import FIGURE_INPUTS as CH2_FIGURES
+from repro.ch2_thrust.enkf_files import SWEEPS as CH2_SWEEPS
+from repro.ch2_thrust.enkf_files import figure_input_files as ch2_figure_inputs
+from repro.ch2_thrust.enkf_files import sweep_result_files as ch2_sweep_files
 from repro.ch2_thrust.enkf_tables import TABLES as CH2_TABLES
 
 CH2 = config["ch2_thrust"]

@@ -3,6 +3,7 @@
 import numpy as np
 
 from repro.ch2_thrust import enkf_figures
+from repro.ch2_thrust.enkf_files import FIGURE_INPUTS
 from repro.figstyle import save_figure
 from repro.workflow import logged
 
@@ -10,7 +11,7 @@ snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     args = []
-    for key in enkf_figures.FIGURE_INPUTS[snakemake.params.name]:
+    for key in FIGURE_INPUTS[snakemake.params.name]:
         files = snakemake.input[key]
         files = [files] if isinstance(files, str) else list(files)
         loaded = [dict(np.load(f)) for f in files]

@@ -22,23 +22,15 @@ Modules, in the paper's order:
 - :mod:`~repro.airbearing.figures` -- plotting only.
 """
 
-from repro.airbearing.computed import computed_values
-from repro.airbearing.spiral import (
-    SpiralDesign,
-    design_flat_floor_spiral,
-    escape_radius,
-    escape_time,
-    escape_time_eq2,
-    escape_time_eq6,
-    escape_time_eq7,
-    gamma_ratio,
-    orbital_speed,
-    radius_at_escape,
-    spiral_angle,
-    spiral_state,
-    spiral_waypoints,
-)
-from repro.airbearing.waypoint_lp import InfeasibleWaypointError, Waypoint, WaypointPlan, plan_waypoints
+from repro._lazy import lazy_exports
+
+# each name imports its module on first use: one module of the area (a figure module, say) does not
+# pull in the others' dependencies
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "computed": ["computed_values"],
+    "spiral": ["SpiralDesign", "design_flat_floor_spiral", "escape_radius", "escape_time", "escape_time_eq2", "escape_time_eq6", "escape_time_eq7", "gamma_ratio", "orbital_speed", "radius_at_escape", "spiral_angle", "spiral_state", "spiral_waypoints"],
+    "waypoint_lp": ["InfeasibleWaypointError", "Waypoint", "WaypointPlan", "plan_waypoints"],
+})
 
 __all__ = [
     "InfeasibleWaypointError",

@@ -13,9 +13,21 @@ environment set in :mod:`.environment`), :mod:`.gravity` and :mod:`.forward`
 ``enkf_runs``/``enkf_computed``/``enkf_figures``/``enkf_tables``.
 """
 
-from repro.ch2_thrust.enkf import enkf_update
-from repro.ch2_thrust.forward import propagate_ensemble
+from repro._lazy import lazy_exports
 
-# Part 2 (issue 7, §2.7-2.9): the analytical linear measurement model and its predictor.
-from repro.ch2_thrust.linear_model import posterior_covariance, sensitivity_matrix  # noqa: E402
-from repro.ch2_thrust.maps import predict_acceleration_sd  # noqa: E402
+# each name imports its module on first use: one module of the area (a figure module, say) does not
+# pull in the others' dependencies
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "enkf": ["enkf_update"],
+    "forward": ["propagate_ensemble"],
+    "linear_model": ["posterior_covariance", "sensitivity_matrix"],
+    "maps": ["predict_acceleration_sd"],
+})
+
+__all__ = [
+    "enkf_update",
+    "posterior_covariance",
+    "predict_acceleration_sd",
+    "propagate_ensemble",
+    "sensitivity_matrix",
+]

@@ -12,7 +12,7 @@ import warnings
 
 import numpy as np
 
-from repro.ch2_thrust import enkf_runs
+from repro.ch2_thrust import enkf_files, enkf_runs
 from repro.ch2_thrust.inference import threshold_crossing
 from repro.ch2_thrust.modelerror import order_of_magnitude
 
@@ -70,8 +70,8 @@ def compute_results(config: dict, sizes: dict | None = None, sweeps: bool = True
         results[case] = enkf_runs.run_case(cfg, sizes, seed, case, results["model_error"])
     if sweeps:
         results["sweeps"] = {
-            name: [enkf_runs.sweep_point(cfg, sizes, seed, name, i, results["model_error"]) for i in range(len(enkf_runs.sweep_values(sizes, name)))]
-            for name in enkf_runs.SWEEPS
+            name: [enkf_runs.sweep_point(cfg, sizes, seed, name, i, results["model_error"]) for i in range(len(enkf_files.sweep_values(sizes, name)))]
+            for name in enkf_files.SWEEPS
         }
     return results
 

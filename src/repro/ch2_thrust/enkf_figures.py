@@ -8,9 +8,7 @@ units (µN, µg/km, ng, km, h, min) are chosen here only.
 from __future__ import annotations
 
 import numpy as np
-from scipy import stats
 
-from repro.ch2_thrust.enkf_runs import FIGURE_INPUTS  # noqa: F401  (re-exported for the scripts)
 from repro.figstyle import COLOURS, MEASURED, MODEL, REFERENCE, new_figure
 
 G0 = 9.80665
@@ -35,6 +33,8 @@ def ch2_fig02_truncation_error_histogram(d):
     ax.hist(x, bins=60, density=True, color=MODEL, alpha=0.6, label="70×70 − 30×30")
     grid = np.linspace(x.min(), x.max(), 300)
     mean, sd = d["gaussian_mean_m_s2"][1] * 1e6, d["gaussian_sd_m_s2"][1] * 1e6
+    from scipy import stats  # here, not at import: scipy.stats costs a figure job's start-up
+
     ax.plot(grid, stats.norm.pdf(grid, mean, sd), "-.", color=MEASURED, label=f"Gaussian, σ = {sd:.2f} µm/s²")
     ax.set_xlabel("Along-track acceleration error [µm/s²]")
     ax.set_ylabel("Probability density [s²/µm]")
@@ -86,6 +86,8 @@ def _posterior_hist(ax, samples, scale, unit, true=None, label="Posterior"):
     ax.hist(x, bins=40, density=True, color=MODEL, alpha=0.6, label=label)
     grid = np.linspace(x.min(), x.max(), 300)
     mean, sd = x.mean(), x.std(ddof=1)
+    from scipy import stats  # here, not at import: scipy.stats costs a figure job's start-up
+
     ax.plot(grid, stats.norm.pdf(grid, mean, sd), "-.", color=MEASURED, label=f"Gaussian: {mean:.2f} ± {sd:.3g} {unit}")
     if true is not None:
         ax.axvline(true * scale, color=REFERENCE, ls=":", label=f"True {true * scale:g} {unit}")

@@ -17,84 +17,13 @@ from repro import _checks
 from repro.ch2_thrust import modelerror
 from repro.ch2_thrust.forward import gp_realisations
 from repro.ch2_thrust.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
+from repro.ch2_thrust.enkf_files import sweep_values
 from repro.ch2_thrust.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state
 
 #: Case numbers of the seed streams.
 CASES = {"model_error": 1, "main": 2, "heavy": 3, "one_acceleration": 4, "acceleration": 10, "duration": 11, "interval": 12, "ideal_duration": 13, "ideal_interval": 14,
          "table2_4": 15}
-#: Sweeps (Figs. 2-10 to 2-13) -> the sizes key holding their abscissae.
-SWEEPS = {
-    "acceleration": "sweep_accelerations",
-    "duration": "sweep_durations",
-    "interval": "sweep_intervals",
-    "ideal_duration": "ideal_durations",
-    "ideal_interval": "ideal_intervals",
-}
 AXES = ("radial", "along_track", "cross_track")
-#: Figure name -> the result files it reads (keys of the loaded-results dict).
-FIGURE_INPUTS = {
-    "ch2_fig01_gravity_truncation_error": ["model_error"],
-    "ch2_fig02_truncation_error_histogram": ["model_error"],
-    "ch2_fig03_truncation_error_autocorrelation": ["model_error"],
-    "ch2_fig04_gp_realisation": ["model_error"],
-    "ch2_fig05_radial_position": ["main"],
-    "ch2_fig06_thrust_posterior": ["main"],
-    "ch2_fig07_drag_coefficient_posterior": ["main"],
-    "ch2_fig08_thrust_drag_scatter": ["main"],
-    "ch2_fig09_heavy_thrust_posterior": ["heavy"],
-    "ch2_fig10_sd_vs_acceleration": ["sweep_acceleration"],
-    "ch2_fig11_sd_vs_duration": ["sweep_duration"],
-    "ch2_fig12_sd_vs_interval": ["sweep_interval"],
-    "ch2_fig13_sd_without_model_error": ["sweep_ideal_duration", "sweep_ideal_interval"],
-    "ch2_fig14_analytic_fit": ["one_acceleration"],
-    "ch2_fig15_one_acceleration_posterior": ["one_acceleration"],
-}
-
-
-def sweep_result_files(sizes: dict, sweep: str) -> list[str]:
-    """Result files of every point of one sweep (the workflow's wildcard outputs).
-
-    Parameters
-    ----------
-    sizes : dict
-        Run sizes of the active profile.
-    sweep : str
-        A key of ``SWEEPS``.
-
-    Returns
-    -------
-    list of str
-        ``results/ch2/sweep/<sweep>/<i>.npz``, one per sweep point.
-
-    Raises
-    ------
-    ValueError
-        If ``sweep`` is unknown.
-    """
-    return [f"results/ch2/sweep/{sweep}/{i}.npz" for i in range(len(sweep_values(sizes, sweep)))]
-
-
-def figure_input_files(name: str, sizes: dict) -> dict:
-    """Named input files of one figure rule.
-
-    Parameters
-    ----------
-    name : str
-        A key of ``FIGURE_INPUTS``.
-    sizes : dict
-        Run sizes of the active profile.
-
-    Returns
-    -------
-    dict
-        Input name to one ``.npz`` path (str), or a list of paths for a sweep.
-    """
-    return {
-        key: sweep_result_files(sizes, key[len("sweep_") :]) if key.startswith("sweep_") else f"results/ch2/{key}.npz"
-        for key in FIGURE_INPUTS[name]
-    }
-
-
 def _rng(seed: int, case: str, index: int = 0) -> np.random.Generator:
     return np.random.default_rng([seed, CASES[case], index])
 
@@ -319,31 +248,6 @@ def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
         "fit_r0_sd_m": np.float64(np.sqrt(pcov[0, 0])), "fit_a_p_sd_m_s2": np.float64(np.sqrt(pcov[1, 1])),
         "fit_radius_m": radius,
     }
-
-
-def sweep_values(sizes: dict, sweep: str) -> list[float]:
-    """Abscissae of one sweep (SI) from the profile's sizes.
-
-    Parameters
-    ----------
-    sizes : dict
-        Run sizes of the active profile.
-    sweep : str
-        A key of ``SWEEPS``.
-
-    Returns
-    -------
-    list of float
-        The swept values: acceleration (m/s²), duration or interval (s).
-
-    Raises
-    ------
-    ValueError
-        If ``sweep`` is unknown.
-    """
-    if sweep not in SWEEPS:
-        raise ValueError(f"unknown sweep {sweep!r}; one of {sorted(SWEEPS)}")
-    return list(sizes[SWEEPS[sweep]])
 
 
 def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model_error_data: dict | None) -> dict:

@@ -6,26 +6,22 @@ controllability (§3.2), baseline orbit (§3.3), maneuver library (§3.4), plume
 impingement (§3.5) and examples (§3.6). SI units, angles in rad.
 """
 
-from repro.ch3_proxops.baseline import (
-    max_orbit_frequency,
-    orbit_period,
-    orbits_per_propellant_mass,
-    propellant_per_orbit,
-)
-from repro.ch3_proxops.coasting import coast
-from repro.ch3_proxops.controllability import (
-    controllability_matrix,
-    controllability_rank,
-    inertial_linear_model,
-    rotating_linear_model,
-)
-from repro.ch3_proxops.frequency_change import change_frequency, frequency_change_profile_time
-from repro.ch3_proxops.joining import join_orbit, join_profile_time, leave_orbit
-from repro.ch3_proxops.maneuver import Maneuver, ManeuverSample
-from repro.ch3_proxops.plane_translation import change_height, height_change_profile_time
-from repro.ch3_proxops.plume import maneuver_plume_map, minimum_safe_radius, plume_map
-from repro.ch3_proxops.radius_change import change_radius, radius_change_profile_times
-from repro.ch3_proxops.stitching import Segment, stitch
+from repro._lazy import lazy_exports
+
+# each name imports its module on first use: one module of the area (a figure module, say) does not
+# pull in the others' dependencies
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "baseline": ["max_orbit_frequency", "orbit_period", "orbits_per_propellant_mass", "propellant_per_orbit"],
+    "coasting": ["coast"],
+    "controllability": ["controllability_matrix", "controllability_rank", "inertial_linear_model", "rotating_linear_model"],
+    "frequency_change": ["change_frequency", "frequency_change_profile_time"],
+    "joining": ["join_orbit", "join_profile_time", "leave_orbit"],
+    "maneuver": ["Maneuver", "ManeuverSample"],
+    "plane_translation": ["change_height", "height_change_profile_time"],
+    "plume": ["maneuver_plume_map", "minimum_safe_radius", "plume_map"],
+    "radius_change": ["change_radius", "radius_change_profile_times"],
+    "stitching": ["Segment", "stitch"],
+})
 
 __all__ = [
     "Maneuver",

@@ -20,24 +20,16 @@ Modules, in the chapter's order:
 - :mod:`~repro.ch4_levitation.figures` -- plotting only.
 """
 
-from repro.ch4_levitation.anchoring import anchoring_force, anchoring_potential, attractive_force
-from repro.ch4_levitation.charging import (
-    disk_capacitance,
-    equilibrium_charge,
-    field_reduction_factor,
-    sphere_capacitance,
-    surface_field,
-    surface_gravity,
-    vehicle_charge,
-)
-from repro.ch4_levitation.computed import computed_values
-from repro.ch4_levitation.levitation import (
-    levitation_potential,
-    max_levitation_height,
-    normalized_max_levitation_height,
-    repulsive_force,
-    surface_charging_time,
-)
+from repro._lazy import lazy_exports
+
+# each name imports its module on first use: one module of the area (a figure module, say) does not
+# pull in the others' dependencies
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "anchoring": ["anchoring_force", "anchoring_potential", "attractive_force"],
+    "charging": ["disk_capacitance", "equilibrium_charge", "field_reduction_factor", "sphere_capacitance", "surface_field", "surface_gravity", "vehicle_charge"],
+    "computed": ["computed_values"],
+    "levitation": ["levitation_potential", "max_levitation_height", "normalized_max_levitation_height", "repulsive_force", "surface_charging_time"],
+})
 
 __all__ = [
     "anchoring_force",

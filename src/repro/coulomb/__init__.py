@@ -7,6 +7,21 @@ Formation in Circular Orbits*, AAS/AIAA Astrodynamics Specialist Conference,
 the results of Tables 2-4 (issue 5). Modules: parameters, dynamics, equilibria, lgl, power, ocp, certificates, studies, computed, tables, figures, store.
 """
 
-from repro.coulomb.dynamics import coulomb_force  # noqa: E402,F401
-from repro.coulomb.equilibria import equilibrium_charge, equilibrium_force  # noqa: E402,F401
-from repro.coulomb.ocp import Reconfiguration, ReconfigurationError, reconfigure  # noqa: E402,F401
+from repro._lazy import lazy_exports
+
+# each name imports its module on first use: one module of the area (a figure module, say) does not
+# pull in the others' dependencies
+__getattr__, __dir__ = lazy_exports(__name__, {
+    "dynamics": ["coulomb_force"],
+    "equilibria": ["equilibrium_charge", "equilibrium_force"],
+    "ocp": ["Reconfiguration", "ReconfigurationError", "reconfigure"],
+})
+
+__all__ = [
+    "Reconfiguration",
+    "ReconfigurationError",
+    "coulomb_force",
+    "equilibrium_charge",
+    "equilibrium_force",
+    "reconfigure",
+]
