@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import filecmp
+import os
 import shutil
 import subprocess
 import sys
@@ -33,14 +35,28 @@ def run_snakemake(*args, cwd=REPO_ROOT, timeout=1200):
     )
 
 
+#: A finished build of this checkout's default DAG, made by the caller, for the tests to read instead
+#: of building their own (the OpenBLAS kernel check builds one per kernel: tests/kernels/).
+PREBUILT = "REPRO_DEFAULT_BUILD"
+
+
 @pytest.fixture(scope="session")
 def default_build(tmp_path_factory):
     """The whole default DAG built once, in a temporary working directory (copies of config/ and data/).
 
     Tests of the expensive ensemble results (the Ch. 2 sweeps, Table 2.4's
     EnKF column) read this build's ``results/`` instead of recomputing
-    them. A failed build is a failure of every test that uses it.
+    them. A failed build is a failure of every test that uses it. With
+    ``REPRO_DEFAULT_BUILD`` set, its directory is the build; it must hold the
+    checkout's own config/ and data/ and a finished scorecard.
     """
+    if os.environ.get(PREBUILT):
+        workdir = Path(os.environ[PREBUILT])
+        for folder in ("config", "data"):
+            same = filecmp.dircmp(REPO_ROOT / folder, workdir / folder)
+            assert not (same.left_only or same.right_only or same.diff_files), f"{workdir}/{folder} is not the checkout's"
+        assert (workdir / "tables" / "scorecard.csv").is_file(), f"{workdir} holds no finished build"
+        return workdir
     workdir = tmp_path_factory.mktemp("dag")
     shutil.copytree(REPO_ROOT / "config", workdir / "config")
     shutil.copytree(REPO_ROOT / "data", workdir / "data")
