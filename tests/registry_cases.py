@@ -2,9 +2,13 @@
 
 An area's ``tests/test_<area>_registry.py`` computes its values once and calls
 :func:`registry_cases` to get one pytest parameter per registry row of its
-prefix, named by the row id; rows whose miss is understood are strict xfails
-(the registry note carries the explanation), rows the text gives no inputs
-for are left out and checked separately with :func:`check_coverage`.
+prefix, named by the row id. The registry's ``expected`` column is the one
+place a verdict is declared: a row whose category is ``reproduced`` must
+pass, and every other row (``errata``, ``missing-input``, ``inconsistent``,
+``hardware``, ``unreproduced``) is a strict xfail, so a documented miss that
+starts to pass fails the suite until its category and docs section are
+revised. Rows the text gives no inputs for are left out and checked
+separately with :func:`check_coverage`.
 """
 
 from __future__ import annotations
@@ -14,19 +18,21 @@ import pytest
 from repro.published import load_registry, to_registry_unit, within_tolerance
 
 
-def area_rows(prefix: str):
+def area_rows(prefix: str | tuple[str, ...]):
     """Registry rows whose id starts with ``prefix`` (e.g. ``"thesis.ch4."``)."""
     registry = load_registry()
     return registry[registry["id"].str.startswith(prefix)]
 
 
-def registry_cases(prefix: str, known_deviations: dict[str, str], not_computable: dict[str, str]):
-    """One ``pytest.param(row, id=row.id)`` per row, known deviations as strict xfails."""
+def registry_cases(prefix: str | tuple[str, ...], not_computable: dict[str, str]):
+    """One ``pytest.param(row, id=row.id)`` per computed row; rows not ``reproduced`` are strict xfails."""
     cases = []
     for row in area_rows(prefix).itertuples(index=False):
         if row.id in not_computable:
             continue
-        marks = [pytest.mark.xfail(strict=True, reason=known_deviations[row.id])] if row.id in known_deviations else []
+        marks = []
+        if row.expected != "reproduced":
+            marks = [pytest.mark.xfail(strict=True, reason=f"{row.expected} ({row.see}): {row.note}")]
         cases.append(pytest.param(row, id=row.id, marks=marks))
     return cases
 
@@ -41,15 +47,16 @@ def assert_row_reproduced(row, computed_si: dict[str, float]) -> None:
     )
 
 
-def check_coverage(prefix: str, computed_si: dict[str, float], known_deviations: dict[str, str], not_computable: dict[str, str]) -> None:
-    """Every row is computed or declared not computable, the declarations are current, and every
-    known deviation's registry note explains the miss (says FAIL or ERRATA)."""
-    ids = set(area_rows(prefix)["id"])
+def check_coverage(prefix: str | tuple[str, ...], computed_si: dict[str, float], not_computable: dict[str, str]) -> None:
+    """Every row is computed or declared not computable, the declarations are current, and a row
+    nothing computes is not categorised ``reproduced``."""
+    rows = area_rows(prefix)
+    ids = set(rows["id"])
     missing = ids - set(computed_si) - set(not_computable)
     assert not missing, f"rows nothing computes: {sorted(missing)}"
     assert not set(not_computable) & set(computed_si), "a not-computable row is now computed: move it to the regression"
-    assert set(not_computable) <= ids and set(known_deviations) <= ids, "declarations name ids not in the registry"
+    assert set(not_computable) <= ids, "declarations name ids not in the registry"
     assert set(computed_si) <= set(load_registry()["id"]), "computed ids not in the registry"
-    notes = area_rows(prefix).set_index("id")["note"]
-    unexplained = [i for i in known_deviations if not any(w in notes[i].lower() for w in ("fail", "errata"))]
-    assert not unexplained, f"known deviations whose registry note does not explain the miss: {unexplained}"
+    expected = rows.set_index("id")["expected"]
+    claimed = [i for i in not_computable if expected[i] == "reproduced"]
+    assert not claimed, f"rows nothing computes cannot be 'reproduced': {claimed}"

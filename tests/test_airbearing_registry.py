@@ -4,7 +4,7 @@ Each test recomputes the row from the default configuration and checks it
 against the published value with the row's own tolerance; the §V.B findings
 measured on the simulated escape run are read from the default build (the
 session fixture ``default_build``). Rows whose miss is understood and
-documented in their registry note are strict xfails.
+categorised in the registry (``expected`` not ``reproduced``) are strict xfails.
 """
 
 from __future__ import annotations
@@ -20,14 +20,9 @@ from repro.scorecard import read_computed_values
 PREFIX = "airbearing."
 COMPUTED = computed_values(load_config())
 
-#: Understood misses of the simulated platform (the registry notes give the evidence).
-KNOWN_DEVIATIONS: dict[str, str] = {
-    "airbearing.s5b.initial_error_exceedance": "the 'slightly overdamped' 5.67 kg platform catches the reference within 1.6 cm",
-    "airbearing.s5b.rotation_error_exceedance": "no post-rotation spike: no fired position force for the torque to mask",
-}
 #: Rows the text gives no inputs for (none).
 NOT_COMPUTABLE: dict[str, str] = {}
-_CASES = registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+_CASES = registry_cases(PREFIX, NOT_COMPUTABLE)
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +47,7 @@ def test_airbearing_rows_are_all_accounted_for(dag_computed):
     # the build and the in-process computation agree on everything they share
     for row_id in COMPUTED:
         assert abs(dag_computed[row_id] - COMPUTED[row_id]) <= 1e-9 * abs(COMPUTED[row_id]), row_id
-    check_coverage(PREFIX, dag_computed, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+    check_coverage(PREFIX, dag_computed, NOT_COMPUTABLE)
 
 
 def test_airbearing_has_rows():

@@ -1,10 +1,10 @@
 """Registry-driven regression for thesis §2.7-2.9 (Tables 2.4-2.6, §2.7 examples, §2.9): one test per row.
 
 Each test recomputes the row from the default configuration and checks it
-against the published value with the row's own tolerance. Rows whose miss is
-understood are strict xfails: their registry note begins "Expected to fail"
-and gives the computed/published ratio and the reason (a lost Table 2.3, an
-erratum); if one starts to pass the test fails and the note must be revised.
+against the published value with the row's own tolerance. Rows whose registry
+category (``expected``) is not ``reproduced`` are strict xfails (the map
+cells and Table 2.4 are ``missing-input``: Table 2.3 lost its numbers); if
+one starts to pass the test fails and the category must be revised.
 Table 2.4's numerical (EnKF) and % columns are read from the default DAG's
 build (the session fixture ``default_build``), which runs the seven EnKF
 cases as workflow jobs.
@@ -22,15 +22,12 @@ from repro.scorecard import read_computed_values
 PREFIX = ("thesis.table2_", "thesis.s2_7.", "thesis.s2_8.", "thesis.s2_9.")
 COMPUTED = computed_values(load_config())
 _NOTES = area_rows(PREFIX).set_index("id")["note"]
+_EXPECTED = area_rows(PREFIX).set_index("id")["expected"]
 
-#: Understood misses; the explanation (ratio, cause) is each row's note.
-KNOWN_DEVIATIONS = {
-    row_id: note[:90] for row_id, note in _NOTES.items() if note.startswith("Expected to fail")
-}
 NOT_COMPUTABLE: dict[str, str] = {}
 #: Table 2.4's EnKF-based rows (numerical and % columns), checked from the DAG's build.
 ENKF_ROWS = {row_id for row_id in _NOTES.index if row_id.startswith("thesis.table2_4.") and not row_id.endswith(".analytical")}
-_CASES = registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+_CASES = registry_cases(PREFIX, NOT_COMPUTABLE)
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +52,7 @@ def test_ch2_linear_rows_are_all_accounted_for(dag_computed):
     # the build and the in-process computation agree on everything they share
     for row_id in set(COMPUTED) & set(dag_computed):
         assert abs(dag_computed[row_id] - COMPUTED[row_id]) <= 1e-9 * abs(COMPUTED[row_id]), row_id
-    check_coverage(PREFIX, {**COMPUTED, **dag_computed}, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+    check_coverage(PREFIX, {**COMPUTED, **dag_computed}, NOT_COMPUTABLE)
 
 
 
@@ -69,7 +66,7 @@ def test_every_printed_map_cell_is_a_row():
 def test_the_timing_rows_pass():
     """The no-model-error §2.9 numbers depend only on the stated prior and noise: they must reproduce."""
     for row_id in ("thesis.s2_9.uniform_sd", "thesis.s2_9.optimised_sd", "thesis.s2_9.reduction"):
-        assert row_id not in KNOWN_DEVIATIONS
+        assert _EXPECTED[row_id] == "reproduced"
 
 
 @pytest.mark.dag
@@ -93,7 +90,7 @@ def test_fig20_prediction_matches_the_ensemble_away_from_one_period(default_buil
 
 
 def test_one_model_error_factor_explains_both_maps(config, registry):
-    """The registry notes' explanation of the map misses: one intensity factor (2.9, fitted to Table 2.5's level)
+    """The docs' explanation of the map misses: one intensity factor (2.9, fitted to Table 2.5's level)
     also brings Table 2.6 to the printed level, so the difference is the GP's intensity, not its altitude trend."""
     import numpy as np
 

@@ -4,8 +4,8 @@ The ensemble results are the default DAG's (the session fixture
 ``default_build``: the workflow's own compute jobs at the default profile's
 sizes, whose ``results/computed/ch2_thrust.csv`` the scorecard also reads),
 so the tests check what the scorecard shows and nothing is run twice.
-Rows whose miss is understood and documented in their registry note are
-strict xfails.
+Rows whose registry category (``expected``) is not ``reproduced`` are strict
+xfails.
 """
 
 from __future__ import annotations
@@ -20,11 +20,6 @@ from repro.scorecard import read_computed_values
 
 pytestmark = pytest.mark.dag
 
-KNOWN_DEVIATIONS = {
-    PREFIX + "tab2_1.sun_order": "5.0e-3 km/hr^2 rounds to 10^-2; the thesis floors the log (registry note)",
-    PREFIX + "fig2_7.drag_coefficient_mean": "NRLMSISE-00 (F10.7 150, Ap 4, our epoch) is not GMAT's MSISE90 (registry note)",
-    PREFIX + "fig2_11.duration_exponent": "-0.55 with 1000 members vs -0.8; the linear model gives -0.41 (registry note)",
-}
 NOT_COMPUTABLE: dict[str, str] = {}
 
 
@@ -45,13 +40,13 @@ def computed(default_build):
     return read_computed_values([default_build / "results" / "computed" / "ch2_thrust.csv"])
 
 
-@pytest.mark.parametrize("row", registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE))
+@pytest.mark.parametrize("row", registry_cases(PREFIX, NOT_COMPUTABLE))
 def test_ch2_thrust_registry_row(row, computed):
     assert_row_reproduced(row, computed)
 
 
 def test_ch2_thrust_rows_are_all_accounted_for(computed):
-    check_coverage(PREFIX, computed, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+    check_coverage(PREFIX, computed, NOT_COMPUTABLE)
 
 
 

@@ -1,9 +1,9 @@
 """Registry-driven regression: one test per Chapter 3 row, named by its id.
 
 Each test recomputes the row from the default configuration and checks it
-against the published value with the row's own tolerance. Rows whose miss is
-understood and documented in their registry note would be strict xfails
-(none today).
+against the published value with the row's own tolerance. Rows whose registry
+category (``expected``) is not ``reproduced`` would be strict xfails (none
+today).
 """
 
 from __future__ import annotations
@@ -17,22 +17,20 @@ from repro.config import load_config
 PREFIX = "thesis.ch3."
 COMPUTED = computed_values(load_config())
 
-#: Printed numbers whose miss is understood (none: every Ch. 3 row is reproduced).
-KNOWN_DEVIATIONS: dict[str, str] = {}
 #: Rows the text gives no inputs for (none).
 NOT_COMPUTABLE: dict[str, str] = {}
 
 
-@pytest.mark.parametrize("row", registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE))
+@pytest.mark.parametrize("row", registry_cases(PREFIX, NOT_COMPUTABLE))
 def test_ch3_registry_row(row):
     assert_row_reproduced(row, COMPUTED)
 
 
 def test_ch3_rows_are_all_accounted_for():
-    check_coverage(PREFIX, COMPUTED, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+    check_coverage(PREFIX, COMPUTED, NOT_COMPUTABLE)
 
 
-def test_ch3_registry_has_the_issue_rows():
+def test_ch3_registry_has_the_section_3_3_rows():
     ids = set(area_rows(PREFIX)["id"])
     for suffix in ("eq3_7.inertial_controllability_rank", "eq3_17.rotating_controllability_rank",
                    "s3_3.max_orbit_frequency", "s3_3.orbit_period", "s3_3.propellant_per_orbit_electrospray",

@@ -4,7 +4,7 @@ Every row is read from the default DAG's build (the session fixture
 ``default_build``: the workflow's own IPOPT solves at the default profile's
 node counts, whose ``results/computed/coulomb.csv`` the scorecard reads), so
 the tests check what the scorecard shows and nothing is solved twice. Rows
-whose miss is understood and documented in their registry note are strict
+whose registry category (``expected``) is not ``reproduced`` are strict
 xfails.
 """
 
@@ -25,24 +25,6 @@ from repro.scorecard import read_computed_values
 PREFIX = "coulomb."
 pytestmark = pytest.mark.dag
 
-#: Understood misses; the registry note of each row explains it.
-KNOWN_DEVIATIONS = {
-    "coulomb.tab2.min_time.final_time": "stated Coulomb limit (41.87 uN) is degenerate: 1.32 orbits, not 0.7437",
-    "coulomb.tab2.min_power.final_time": "min power follows min time here (0.7427 vs 0.7554 orbits)",
-    "coulomb.tab2.min_power.max_accel": "the printed value is the 25 m free drift: the paper's solution brakes less than ours",
-    "coulomb.tab4.min_acceleration.max_accel": "ill-posed: u_l cancels L'' exactly, max L'' -> 0",
-    "coulomb.tab4.min_acceleration.rms_cp_power": "ill-posed problem: controls not unique",
-    "coulomb.tab4.min_acceleration.rms_ep_power": "ill-posed problem: controls not unique",
-    "coulomb.tab4.min_fuel.final_time": "Eq. 26 has no bounded minimum; 30 nodes stop at another interior stationary point",
-    "coulomb.tab4.min_fuel.max_accel": "another interior stationary point of Eq. 26",
-    "coulomb.tab4.min_fuel.rms_cp_power": "another interior stationary point of Eq. 26",
-    "coulomb.tab4.min_fuel.rms_ep_power": "another interior stationary point of Eq. 26",
-    "coulomb.tab4.min_power.final_time": "the printed point is not a minimum of Eq. 27 with our calibrated power model",
-    "coulomb.tab4.min_power.rms_cp_power": "the free-t_f minimum drops the Coulomb force (power model)",
-    "coulomb.tab3.min_time.max_accel": "the resolved coast is deeper than the printed one",
-    "coulomb.tab3.min_power.max_accel": "the resolved coast is deeper than the printed one",
-    "coulomb.tab4.min_fuel.propagation_error": "bang-off-bang L1 controls ring between nodes (1.9e-3 at 75)",
-}
 #: Rows that are inputs or calibration targets, not results (see computed.INPUT_ROWS).
 NOT_COMPUTABLE = {
     "coulomb.tab2.min_acceleration.final_time": "the fixed final time (Omega t_f = 5) is inferred from this very row",
@@ -58,21 +40,21 @@ def computed(default_build):
     return read_computed_values([default_build / "results" / "computed" / "coulomb.csv"])
 
 
-@pytest.mark.parametrize("row", registry_cases(PREFIX, KNOWN_DEVIATIONS, NOT_COMPUTABLE))
+@pytest.mark.parametrize("row", registry_cases(PREFIX, NOT_COMPUTABLE))
 def test_coulomb_registry_row(row, computed):
     assert_row_reproduced(row, computed)
 
 
 def test_coulomb_rows_are_all_accounted_for(computed):
-    check_coverage(PREFIX, computed, KNOWN_DEVIATIONS, NOT_COMPUTABLE)
+    check_coverage(PREFIX, computed, NOT_COMPUTABLE)
 
 
-#: Solves whose re-propagation misses the issue's 1e-4 (of the separation) at the default profile.
+#: Solves whose re-propagation misses the package's 1e-4 (of the separation) at the default profile.
 PROPAGATION_EXCEPTIONS = {
     ("along_track", "fuel"): "bang-bang L1 controls on 30 nodes at an interior stationary point of Eq. 26 (1.9e-3 at 75 nodes, on the 500 m bound)",
 }
-#: Solves whose pointwise Hamiltonian misses the issue's 0.05 at the default profile (a Tables 2-4
-#: one would also be a KNOWN_DEVIATIONS row).
+#: Solves whose pointwise Hamiltonian misses the package's 0.05 at the default profile (a Tables 2-4
+#: one would also be a registry row categorised as a miss).
 HAMILTONIAN_EXCEPTIONS = {
     ("family", "fuel_125m"): "Fig. 7 min fuel at its assumed fixed t_f: eight switches do not fit 40 nodes knotted, so one "
                              "polynomial steps H at the switches (0.10)",

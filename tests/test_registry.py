@@ -1,18 +1,28 @@
-"""The registry of published numbers: format and checks of load_registry."""
+"""The registry of published numbers: format and checks of load_registry, verdict categories, docs pointers."""
 
 from __future__ import annotations
+
+import re
+from pathlib import Path
 
 import pytest
 
 from repro.published import (
+    CATEGORIES,
+    NOTE_MAX_CHARS,
     PAPERS,
     REGISTRY_COLUMNS,
     UNIT_SCALE,
     load_registry,
     published_si,
+    see_target,
     to_registry_unit,
     within_tolerance,
 )
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+#: At most this many rows may be the real misses (``unreproduced``), each explained in docs/.
+MAX_UNREPRODUCED = 25
 
 HEADER = ",".join(REGISTRY_COLUMNS)
 
@@ -66,8 +76,8 @@ def _write(tmp_path, *rows, header=HEADER):
     return path
 
 
-GOOD = "a.b,001_b6aea43f65f44efd.txt,Table 4.2,x,2.8,kV,0.03,0,,note"
-LIMIT = "a.c,001_b6aea43f65f44efd.txt,§2.6,y,0.2,N,0,0,upper,note"
+GOOD = "a.b,001_b6aea43f65f44efd.txt,Table 4.2,x,2.8,kV,0.03,0,,reproduced,docs/deviations/ch4.md#a-b,note"
+LIMIT = "a.c,001_b6aea43f65f44efd.txt,§2.6,y,0.2,N,0,0,upper,errata,docs/errata.md#x,note"
 
 
 def test_load_registry_reads_a_good_file(tmp_path):
@@ -88,8 +98,59 @@ def test_load_registry_reads_a_good_file(tmp_path):
         ([LIMIT.replace(",upper,", ",below,")], HEADER, "bound"),
         ([GOOD.replace(",kV,", ",furlong,")], HEADER, "unit"),
         ([GOOD.replace(",Table 4.2,", ",,")], HEADER, "empty"),
+        ([GOOD.replace(",reproduced,", ",passes,")], HEADER, "expected"),
+        ([GOOD.replace("docs/deviations/ch4.md#a-b", "../elsewhere/NOTES.md")], HEADER, "see"),
+        ([GOOD.replace("#a-b", "")], HEADER, "see"),
+        ([GOOD.replace(",note", ",")], HEADER, "notes"),
+        ([GOOD.replace(",note", "," + "x" * (NOTE_MAX_CHARS + 1))], HEADER, "notes"),
     ],
 )
 def test_load_registry_rejects_bad_files(tmp_path, rows, header, message):
     with pytest.raises(ValueError, match=message):
         load_registry(_write(tmp_path, *rows, header=header))
+
+
+def _anchors(path: Path) -> set[str]:
+    """The explicit ``<a id="…">`` anchors of a docs page."""
+    return set(re.findall(r'<a id="([a-z0-9-]+)"></a>', path.read_text(encoding="utf-8")))
+
+
+def test_every_row_has_a_category_and_a_docs_section_that_exists(registry):
+    assert set(registry["expected"]) <= set(CATEGORIES)
+    anchors: dict[str, set[str]] = {}
+    for see in registry["see"]:
+        file, anchor = see_target(see)
+        path = REPO_ROOT / file
+        assert path.is_file(), see
+        anchors.setdefault(file, _anchors(path))
+        assert anchor in anchors[file], f"{see}: no such anchor"
+
+
+def test_notes_are_short_and_quote_no_tracker_or_outside_path(registry):
+    assert registry["note"].str.len().max() <= NOTE_MAX_CHARS
+    assert not registry["note"].str.contains(r"issue [0-9]|\.\./|NOTES\.md|Expected to fail", regex=True).any()
+
+
+def test_at_most_25_rows_are_unreproduced_and_each_has_its_own_section(registry):
+    unreproduced = registry[registry["expected"] == "unreproduced"]
+    assert 0 < len(unreproduced) <= MAX_UNREPRODUCED
+    # the real misses are explained in the deviations docs, not in a section shared with rows that pass
+    shared = set(registry.loc[registry["expected"] == "reproduced", "see"])
+    assert not set(unreproduced["see"]) & shared, sorted(set(unreproduced["see"]) & shared)
+    assert unreproduced["see"].str.startswith("docs/deviations/").all()
+
+
+def test_errata_rows_cite_the_errata_page(registry):
+    errata = registry[registry["expected"] == "errata"]
+    assert len(errata) and errata["see"].str.startswith("docs/errata.md#").all()
+
+
+@pytest.mark.parametrize("see", ["docs/errata.md#x", "docs/deviations/ch2.md#uncertainty-maps"])
+def test_see_target_splits_file_and_anchor(see):
+    file, anchor = see_target(see)
+    assert f"{file}#{anchor}" == see
+
+
+def test_see_target_rejects_paths_outside_docs():
+    with pytest.raises(ValueError, match="see"):
+        see_target("../outside/NOTES.md#x")

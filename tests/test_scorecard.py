@@ -10,68 +10,71 @@ import pytest
 from repro.published import REGISTRY_COLUMNS
 from repro.scorecard import (
     SCORECARD_COLUMNS,
+    area_of,
     build_scorecard,
     chapter_of,
     read_computed_values,
     scorecard_markdown,
     summary_line,
+    verdict_mismatches,
     write_computed_values,
 )
 
 THESIS = "001_b6aea43f65f44efd.txt"
 COULOMB = "003_0c21f41b546dc5ca.txt"
+SEE = "docs/deviations/ch4.md#s"
 
 
 @pytest.fixture
 def registry():
     rows = [
-        ["t.pass", THESIS, "Table 4.2", "potential", 2.8, "kV", 0.03, 0.0, "", "n1"],
-        ["t.fail", THESIS, "§4.7", "ratio", 1500.0, "1", 0.01, 0.0, "", "n2"],
-        ["t.todo", THESIS, "Eq. 2.8", "length", 1.0, "m", 0.1, 0.0, "", "n3"],
-        ["c.pass", COULOMB, "Eq. 18", "charge", 1.45, "µC", 0.01, 0.0, "", "n4"],
+        ["thesis.ch4.pass", THESIS, "Table 4.2", "potential", 2.8, "kV", 0.03, 0.0, "", "reproduced", SEE, "n1"],
+        ["thesis.ch4.fail", THESIS, "§4.7", "ratio", 1500.0, "1", 0.01, 0.0, "", "errata", "docs/errata.md#e", "n2"],
+        ["thesis.ch2.todo", THESIS, "Eq. 2.8", "length", 1.0, "m", 0.1, 0.0, "", "missing-input", SEE, "n3"],
+        ["coulomb.pass", COULOMB, "Eq. 18", "charge", 1.45, "µC", 0.01, 0.0, "", "reproduced", SEE, "n4"],
     ]
     return pd.DataFrame(rows, columns=REGISTRY_COLUMNS)
 
 
 def test_build_scorecard_statuses_and_units(registry):
-    card = build_scorecard(registry, {"t.pass": 2841.0, "t.fail": 1000.0, "c.pass": 1.451e-6})
+    card = build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0, "coulomb.pass": 1.451e-6})
     assert list(card.columns) == SCORECARD_COLUMNS
     status = card.set_index("id")["status"]
-    assert status.to_dict() == {"t.pass": "pass", "t.fail": "fail", "t.todo": "not yet", "c.pass": "pass"}
-    row = card.set_index("id").loc["t.pass"]
+    assert status.to_dict() == {"thesis.ch4.pass": "pass", "thesis.ch4.fail": "fail", "thesis.ch2.todo": "not yet", "coulomb.pass": "pass"}
+    row = card.set_index("id").loc["thesis.ch4.pass"]
     assert row["computed"] == pytest.approx(2.841)
     assert row["rel_error"] == pytest.approx(0.041 / 2.8)
-    assert math.isnan(card.set_index("id").loc["t.todo", "computed"])
+    assert math.isnan(card.set_index("id").loc["thesis.ch2.todo", "computed"])
 
 
 def test_a_stated_limit_passes_on_its_allowed_side(registry):
     limits = pd.DataFrame(
-        [["t.upper", THESIS, "§2.6", "peak", 0.2, "N", 0.0, 0.0, "upper", "n"],
-         ["t.lower", THESIS, "§2.6", "ratio", 10.0, "1", 0.0, 0.0, "lower", "n"]],
+        [["thesis.ch2.upper", THESIS, "§2.6", "peak", 0.2, "N", 0.0, 0.0, "upper", "reproduced", SEE, "n"],
+         ["thesis.ch2.lower", THESIS, "§2.6", "ratio", 10.0, "1", 0.0, 0.0, "lower", "unreproduced", SEE, "n"]],
         columns=REGISTRY_COLUMNS,
     )
-    card = build_scorecard(limits, {"t.upper": 0.03, "t.lower": 5.0}).set_index("id")
-    assert card["status"].to_dict() == {"t.upper": "pass", "t.lower": "fail"}
+    card = build_scorecard(limits, {"thesis.ch2.upper": 0.03, "thesis.ch2.lower": 5.0}).set_index("id")
+    assert card["status"].to_dict() == {"thesis.ch2.upper": "pass", "thesis.ch2.lower": "fail"}
     text = scorecard_markdown(card.reset_index())
     assert "| ≤ 0.2 |" in text and "| ≥ 10 |" in text
 
 
 def test_build_scorecard_rejects_ids_not_in_the_registry(registry):
     with pytest.raises(ValueError, match="not in the registry"):
-        build_scorecard(registry, {"t.typo": 1.0})
+        build_scorecard(registry, {"thesis.ch4.typo": 1.0})
 
 
 def test_summary_line_counts(registry):
-    card = build_scorecard(registry, {"t.pass": 2841.0, "t.fail": 1000.0})
+    card = build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0})
     assert summary_line(card) == "1 reproduced within tolerance of 4; 1 outside tolerance; 2 not yet computed."
 
 
 def test_markdown_groups_by_paper_and_chapter(registry):
-    text = scorecard_markdown(build_scorecard(registry, {"t.pass": 2841.0}))
+    text = scorecard_markdown(build_scorecard(registry, {"thesis.ch4.pass": 2841.0}))
     # chapters in numerical order, whatever the registry order
     assert text.index("## Jia-Richards") < text.index("### Chapter 2") < text.index("### Chapter 4")
     assert text.index("### Chapter 4") < text.index("## Inampudi & Schaub")
-    assert "| `t.fail` | §4.7 |" in text and "**not yet**" in text
+    assert "| `thesis.ch4.fail` | §4.7 |" in text and "**not yet**" in text
 
 
 @pytest.mark.parametrize(
@@ -89,3 +92,33 @@ def test_computed_value_files_round_trip_and_reject_duplicates(tmp_path):
     write_computed_values({"x": 3.0}, second)
     with pytest.raises(ValueError, match="computed twice"):
         read_computed_values([first, second])
+
+
+def test_markdown_opens_with_the_two_summaries_and_links_each_row_to_its_section(registry):
+    text = scorecard_markdown(build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0}))
+    summary = text[: text.index("## Jia-Richards")]
+    assert "| area | pass | fail | not yet | rows |" in summary
+    assert "| area | reproduced | errata | missing-input | inconsistent | hardware | unreproduced | rows |" in summary
+    assert "| thesis Ch. 4 | 1 | 1 | 0 | 2 |" in summary and "| **all** | 1 | 1 | 2 | 4 |" in summary
+    assert "| thesis Ch. 4 | 1 | 1 | 0 | 0 | 0 | 0 | 2 |" in summary
+    assert "[reproduced](../docs/deviations/ch4.md#s)" in text and "[errata](../docs/errata.md#e)" in text
+
+
+def test_a_note_repeated_on_consecutive_rows_is_printed_once(registry):
+    same = registry.assign(note="one shared note")
+    text = scorecard_markdown(build_scorecard(same, {}))
+    assert text.count("one shared note") == 3  # once per table: Chapter 2, Chapter 4, the Coulomb paper
+    assert "as above" in text
+
+
+def test_verdict_mismatches_flags_both_directions(registry):
+    card = build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0, "coulomb.pass": 1.451e-6})
+    assert verdict_mismatches(card).empty
+    # a reproduced row that fails, and an expected miss that passes
+    card = build_scorecard(registry, {"thesis.ch4.pass": 1000.0, "thesis.ch4.fail": 1500e0, "coulomb.pass": 1.451e-6})
+    assert set(verdict_mismatches(card)["id"]) == {"thesis.ch4.pass", "thesis.ch4.fail"}
+
+
+def test_area_of_rejects_an_unknown_prefix():
+    with pytest.raises(ValueError, match="area"):
+        area_of("nowhere.x")

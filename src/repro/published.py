@@ -1,10 +1,13 @@
 """The registry of published numbers (``data/published.csv``).
 
 Every number of the three works that the package reproduces is one row of the
-registry, with its source (the paper's file name in ``shared/papers``), its
+registry, with its source (the paper's file name, :data:`PAPERS`), its
 location (``Table 4.2``, ``Eq. 4.15``, ``§4.7``), the value and unit *as
-printed*, a tolerance and a note. Tests and the scorecard read it through
-:func:`load_registry`; no other file types a published number.
+printed*, a tolerance, the expected verdict (``expected``, one of
+:data:`CATEGORIES`), a pointer into ``docs/`` (``see``: the section that
+explains the reading behind the row) and a short note. Tests and the
+scorecard read it through :func:`load_registry`; no other file types a
+published number.
 
 Computed values are SI throughout the package; :func:`to_registry_unit`
 converts one to the unit the registry row prints, which is the only place a
@@ -14,6 +17,7 @@ kV, mN or µs appears.
 from __future__ import annotations
 
 import math
+import re
 from importlib import resources
 from pathlib import Path
 
@@ -29,14 +33,31 @@ REGISTRY_COLUMNS = [
     "rel_tol",
     "abs_tol",
     "bound",
+    "expected",
+    "see",
     "note",
 ]
+
+#: A ``see`` pointer: a Markdown file under docs/ and an anchor in it.
+SEE_PATTERN = r"docs/[a-z0-9_/-]+\.md#[a-z0-9-]+"
+
+#: ``expected`` values, the verdict category of a row. ``reproduced``: the row passes. The others
+#: are expected misses (strict xfails in the tests): ``errata``, the printed number is a slip in the
+#: source (docs/errata.md gives the corrected form); ``missing-input``, the source omits a number the
+#: computation needs; ``inconsistent``, the source contradicts itself and ours agrees with another
+#: printed number; ``hardware``, measured data that a simulation cannot rerun; ``unreproduced``, it
+#: should follow from the text and does not.
+CATEGORIES = ("reproduced", "errata", "missing-input", "inconsistent", "hardware", "unreproduced")
+
+#: Longest registry note (characters): the note says which reading produced the number and why the
+#: tolerance is what it is; a longer explanation belongs in the ``see`` section of docs/.
+NOTE_MAX_CHARS = 300
 
 #: ``bound`` values: "" = the value is a number to match (two-sided band); "upper" / "lower" =
 #: the text states a limit ("never exceeded 0.2 N", "over an order of magnitude").
 BOUNDS = ("", "upper", "lower")
 
-#: The papers of ``shared/papers`` by file name, as the scorecard titles them.
+#: The three source documents by file name, as the scorecard titles them.
 PAPERS = {
     "001_b6aea43f65f44efd.txt": "Jia-Richards (2022), Exploration of Planetary Bodies with "
     "Electrospray Thrusters, Sc.D. thesis, MIT",
@@ -145,10 +166,11 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``id, source, location, quantity, value, unit, rel_tol,
-        abs_tol, bound, note`` in that order; ``value``, ``rel_tol`` and
-        ``abs_tol`` are floats (a blank tolerance reads as 0), the rest
-        strings; ``bound`` is one of :data:`BOUNDS`.
+        Columns :data:`REGISTRY_COLUMNS` in that order; ``value``,
+        ``rel_tol`` and ``abs_tol`` are floats (a blank tolerance reads as
+        0), the rest strings; ``bound`` is one of :data:`BOUNDS`,
+        ``expected`` one of :data:`CATEGORIES`, ``see`` a ``docs/<file>.md#<anchor>``
+        pointer.
 
     Raises
     ------
@@ -156,7 +178,9 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
         If the columns differ from :data:`REGISTRY_COLUMNS`, an id repeats, a
         value or tolerance is not a number, a tolerance is negative, both
         tolerances are zero on a two-sided row, ``bound`` is not in
-        :data:`BOUNDS`, or a unit is not in :data:`UNIT_SCALE`.
+        :data:`BOUNDS`, a unit is not in :data:`UNIT_SCALE`, ``expected`` is
+        not in :data:`CATEGORIES`, ``see`` is not a ``docs/…md#anchor``
+        pointer, or a note is empty or longer than :data:`NOTE_MAX_CHARS`.
     """
     path = Path(path) if path is not None else registry_path()
     table = pd.read_csv(path, dtype=str, keep_default_na=False, encoding="utf-8")
@@ -193,7 +217,25 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
     empty = table["id"][(table["id"] == "") | (table["source"] == "") | (table["location"] == "")]
     if len(empty):
         raise ValueError(f"{path}: rows with an empty id, source or location: {empty.tolist()}")
+    bad_category = table["id"][~table["expected"].isin(CATEGORIES)].tolist()
+    if bad_category:
+        raise ValueError(f"{path}: expected must be one of {CATEGORIES}, bad for id(s) {bad_category}")
+    bad_see = table["id"][~table["see"].str.fullmatch(SEE_PATTERN)].tolist()
+    if bad_see:
+        raise ValueError(f"{path}: see must be a docs/<file>.md#<anchor> pointer, bad for id(s) {bad_see}")
+    lengths = table["note"].str.len()
+    bad_note = table["id"][(lengths == 0) | (lengths > NOTE_MAX_CHARS)].tolist()
+    if bad_note:
+        raise ValueError(f"{path}: notes must be 1-{NOTE_MAX_CHARS} characters, bad for id(s) {bad_note}")
     return table
+
+
+def see_target(see: str) -> tuple[str, str]:
+    """Split a ``see`` pointer into the docs file (relative to the repository root) and the anchor."""
+    if not re.fullmatch(SEE_PATTERN, see):
+        raise ValueError(f"see must be a docs/<file>.md#<anchor> pointer, got {see!r}")
+    file, anchor = see.split("#")
+    return file, anchor
 
 
 def to_registry_unit(value_si: float, unit: str) -> float:

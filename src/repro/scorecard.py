@@ -3,8 +3,15 @@
 Each area writes the values it computes (SI) to a small CSV,
 ``results/computed/<area>.csv`` with columns ``id,value_si``
 (:func:`write_computed_values`); :func:`build_scorecard` joins all of them
-with the registry and :func:`scorecard_markdown` renders the result grouped
-by paper and chapter. A registry row no area computes is ``not yet``.
+with the registry and :func:`scorecard_markdown` renders the result: two
+summaries (area × status, area × verdict category), then one table per paper
+and chapter whose notes link to the docs/ section of each row. A registry
+row no area computes is ``not yet``.
+
+The status is a judgement of the numbers alone; the category (the registry's
+``expected``) is the verdict the documentation gives. :func:`verdict_mismatches`
+lists the rows where the two disagree (a ``reproduced`` row that does not
+pass, or an expected miss that passes); the tests require there be none.
 """
 
 from __future__ import annotations
@@ -16,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.published import PAPERS, to_registry_unit, within_tolerance
+from repro.published import CATEGORIES, PAPERS, to_registry_unit, within_tolerance
 
 #: How the Markdown scorecard marks a stated limit in the published column.
 LIMIT_SIGN = {"": "", "upper": "≤ ", "lower": "≥ "}
@@ -31,8 +38,21 @@ SCORECARD_COLUMNS = [
     "unit",
     "rel_error",
     "status",
+    "expected",
+    "see",
     "note",
 ]
+
+#: Short names of the package areas, by registry id prefix, in scorecard order.
+AREAS = {
+    "thesis.ch2.": "thesis Ch. 2",
+    "thesis.s2_": "thesis Ch. 2",
+    "thesis.table2_": "thesis Ch. 2",
+    "thesis.ch3.": "thesis Ch. 3",
+    "thesis.ch4.": "thesis Ch. 4",
+    "airbearing.": "air bearing",
+    "coulomb.": "Coulomb",
+}
 
 STATUSES = ("pass", "fail", "not yet")
 
@@ -110,10 +130,53 @@ def build_scorecard(registry: pd.DataFrame, computed_si: Mapping[str, float]) ->
                 "unit": row.unit,
                 "rel_error": rel_error,
                 "status": status,
+                "expected": row.expected,
+                "see": row.see,
                 "note": row.note,
             }
         )
     return pd.DataFrame(rows, columns=SCORECARD_COLUMNS)
+
+
+def area_of(row_id: str) -> str:
+    """The package area of a registry id (:data:`AREAS`); ``ValueError`` for an unknown prefix."""
+    for prefix, area in AREAS.items():
+        if row_id.startswith(prefix):
+            return area
+    raise ValueError(f"registry id {row_id!r} has no area prefix among {list(AREAS)}")
+
+
+def verdict_mismatches(scorecard: pd.DataFrame) -> pd.DataFrame:
+    """Rows whose status disagrees with their category.
+
+    A row whose ``expected`` is ``reproduced`` must have status ``pass``;
+    a row with any other category must not (an expected miss that passes
+    means its documentation is out of date). Returns the offending rows of
+    ``scorecard`` (empty when every verdict holds).
+    """
+    passed = scorecard["status"] == "pass"
+    reproduced = scorecard["expected"] == "reproduced"
+    return scorecard[passed != reproduced]
+
+
+def _crosstab(scorecard: pd.DataFrame, column: str, values: Iterable[str]) -> list[str]:
+    """Markdown table: one row per area (scorecard order), one column per value, with totals."""
+    values = list(values)
+    areas = list(dict.fromkeys(area_of(i) for i in scorecard["id"]))
+    frame = scorecard.assign(_area=[area_of(i) for i in scorecard["id"]])
+    lines = ["| area | " + " | ".join(values) + " | rows |", "|---" * (len(values) + 2) + "|"]
+    for area in [*areas, "all"]:
+        part = frame if area == "all" else frame[frame["_area"] == area]
+        counts = part[column].value_counts()
+        cells = [str(int(counts.get(v, 0))) for v in values]
+        name = "**all**" if area == "all" else area
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {len(part)} |")
+    return lines
+
+
+def _docs_link(see: str, text: str) -> str:
+    """A Markdown link from tables/scorecard.md to a ``docs/…#anchor`` pointer."""
+    return f"[{text}](../{see})"
 
 
 def chapter_of(source: str, location: str) -> str:
@@ -152,14 +215,34 @@ def _format_number(value: float) -> str:
 
 
 def scorecard_markdown(scorecard: pd.DataFrame) -> str:
-    """Render the scorecard as Markdown, grouped by paper and chapter."""
+    """Render the scorecard as Markdown.
+
+    The page opens with the overall summary line and two summaries, area ×
+    status and area × category (:data:`repro.published.CATEGORIES`), then
+    one table per paper and thesis chapter. Each row's category links to the
+    docs/ section of its ``see`` pointer; a note repeated on consecutive rows
+    of one table is printed once, the rows below it say "as above".
+    """
     lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}**", ""]
     lines += [
         "Published values are as printed; computed values are converted to the printed unit. "
         "`rel error` = (computed − published) / |published|. A row passes when "
         "|computed − published| ≤ abs_tol + rel_tol·|published| (tolerances in "
         "`data/published.csv`); a published value marked ≤ or ≥ is a limit the text states, "
-        "and the row passes on the allowed side of it (plus the tolerance).",
+        "and the row passes on the allowed side of it (plus the tolerance). The status judges "
+        "the numbers alone; the category is the verdict the documentation gives "
+        "([docs/README.md](../docs/README.md) defines the categories), and its link opens the "
+        "section that explains the row.",
+        "",
+        "## Summary",
+        "",
+        "Status by area:",
+        "",
+        *_crosstab(scorecard, "status", STATUSES),
+        "",
+        "Category by area (`reproduced` rows pass; every other category is an expected miss):",
+        "",
+        *_crosstab(scorecard, "expected", CATEGORIES),
         "",
     ]
     for source in scorecard["source"].drop_duplicates():
@@ -171,15 +254,19 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
             if chapter != "All sections":
                 lines += [f"### {chapter}", "", summary_line(part), ""]
             lines += [
-                "| id | location | quantity | published | computed | unit | rel error | status | note |",
-                "|---|---|---|---|---|---|---|---|---|",
+                "| id | location | quantity | published | computed | unit | rel error | status | category | note |",
+                "|---|---|---|---|---|---|---|---|---|---|",
             ]
+            previous_note = None
             for row in part.itertuples(index=False):
                 rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
                 note = str(row.note).replace("|", "\\|").replace("\n", " ")
+                shown = "as above" if note == previous_note else note
+                previous_note = note
                 lines.append(
                     f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
-                    f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | {note} |"
+                    f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | "
+                    f"{_docs_link(row.see, row.expected)} | {shown} |"
                 )
             lines.append("")
     return "\n".join(lines)
