@@ -1,4 +1,4 @@
-"""Benchmark: the air-bearing speed claims of issue 4, measured in one run.
+"""Benchmark: the air-bearing speed budgets (Fig. 4 LP within 1 s, escape run within 30 s), measured in one run.
 
 Run:  PYTHONPATH=src python benchmarks/airbearing_timings.py
 - the Fig. 4 waypoint LP (linprog, HiGHS) must solve in under 1 s;

@@ -1,10 +1,10 @@
-"""Benchmark: vectorised ensemble forward model vs a per-member satkit loop (issue 6).
+"""Benchmark: vectorised ensemble forward model vs a per-member satkit loop.
 
 Both propagate the Table 2.2 orbit for 16 h with JGM-3 30 x 30 gravity, drag
 (the forward model's constant kappa = 5e-13 kg/m; satkit's NRLMSISE-00 with
 C_D A / m = 0.025 m^2/kg, the thesis spacecraft) and a 100 µN thrust arc along
 h x r for 8 h, Sun/Moon/tides/relativity/SRP off, sampled at the 97
-measurement times. ``--no-drag`` drops drag from both. The claim (issue 6): the vectorised model is at least
+measurement times. ``--no-drag`` drops drag from both. The claim: the vectorised model is at least
 3x faster per member. The ratio is measured in one run.
 
 Usage::

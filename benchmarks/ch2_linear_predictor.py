@@ -1,11 +1,11 @@
 """Benchmark: one uncertainty-map cell by the analytical predictor vs by an ensemble Kalman update.
 
 Run:  PYTHONPATH=src python benchmarks/ch2_linear_predictor.py
-Prints the ratio of the two timings measured in this one run (issue 7 asks >= 1000x).
+Prints the ratio of the two timings measured in this one run (the target is >= 1000x).
 
 What is compared (say it plainly): the predictor is the §2.7.4 linear model
 (Eq. 2.96, with the modeling-error covariance for the map cell; without it
-for the like-for-like cell); the ensemble is issue 6's ``enkf_update`` with
+for the like-for-like cell); the ensemble is Part 1's ``enkf_update`` with
 the planar two-body forward model of Fig. 2-19 (no modeling error), NOT the
 30x30-gravity ensemble forward model with process noise -- that one costs
 far more per member, so the ratio printed here is a lower bound.
@@ -43,19 +43,19 @@ def main() -> None:
     start = time.perf_counter()
     maps.uncertainty_map(410e3, np.arange(1, 11) * 3600.0, np.array([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 20, 30]) * 60.0,
                          100 / 3, gp_radial=gp["radial"], gp_along=gp["along"])
-    print(f"one 120-cell map (Table 2.5): {time.perf_counter() - start:.2f} s (issue 7 asks < 5 s on 2 cores)")
+    print(f"one 120-cell map (Table 2.5): {time.perf_counter() - start:.2f} s (target < 5 s on 2 cores)")
     print(f"predictor, map cell with model error: {predictor * 1e3:.2f} ms  (sd {sd * 1e6:.3f} um/s^2)")
     print(f"predictor, no model error:             {predictor_plain * 1e3:.2f} ms")
     print(f"EnKF ({members} members, planar forward model, no model error): {ensemble:.2f} s "
           f"(sd ratio EnKF/analytical {data['enkf_m_s2'][0] / data['analytical_m_s2'][0]:.3f})")
     print(f"speed-up: {ensemble / predictor:.0f}x (model-error cell), {ensemble / predictor_plain:.0f}x (like for like)")
     full = full_enkf_cell(members)
-    print(f"full EnKF cell (issue-6 30x30 forward model + enkf_update, {members} members, no process noise): {full:.1f} s")
-    print(f"speed-up vs the full EnKF: {full / predictor:.0f}x (issue 7 asks >= 1000x)")
+    print(f"full EnKF cell (Part 1 30x30 forward model + enkf_update, {members} members, no process noise): {full:.1f} s")
+    print(f"speed-up vs the full EnKF: {full / predictor:.0f}x (target >= 1000x)")
 
 
 def full_enkf_cell(members, firing=5 * 3600.0, interval=600.0):
-    """Seconds for one Table 2.5 cell by the issue-6 ensemble: propagate + update (Cartesian positions)."""
+    """Seconds for one Table 2.5 cell by the Part 1 ensemble: propagate + update (Cartesian positions)."""
     import datetime
 
     from repro.ch2_thrust.enkf import enkf_update

@@ -1,4 +1,4 @@
-"""Benchmark: the Pontryagin certificate's adjoint fit in CVODES vs scipy's DOP853 (issue 5).
+"""Benchmark: the Pontryagin certificate's adjoint fit in CVODES vs scipy's DOP853.
 
 Run:  PYTHONPATH=src python benchmarks/coulomb_adjoint_fit.py [nodes]
 Solves the Fig. 7 family's 75 m minimum-time maneuver (75 LGL nodes by default), then fits

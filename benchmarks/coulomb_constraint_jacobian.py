@@ -1,4 +1,4 @@
-"""Benchmark: the Coulomb NLP's constraint Jacobian, CasADi's own vs collocation part + dynamics part (issue 5).
+"""Benchmark: the Coulomb NLP's constraint Jacobian, CasADi's own vs collocation part + dynamics part.
 
 Run:  PYTHONPATH=src python benchmarks/coulomb_constraint_jacobian.py [nodes]
 On Table 4's minimum time (radial -> along-track at 25 m, 75 LGL nodes by default), in one run:

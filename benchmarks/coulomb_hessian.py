@@ -1,4 +1,4 @@
-"""Benchmark: exact-Hessian vs limited-memory (L-BFGS) IPOPT on the expansion solve (issue 5).
+"""Benchmark: exact-Hessian vs limited-memory (L-BFGS) IPOPT on the expansion solve.
 
 Run:  PYTHONPATH=src python benchmarks/coulomb_hessian.py [nodes]
 Solves the Table 2 minimum-time expansion 25 -> 35 m (calibrated Coulomb limit, 100 LGL nodes by

@@ -589,7 +589,7 @@ properties:
           measurements: {type: integer, minimum: 2, description: Number of measurements (count).}
           min_spacing: {$ref: "#/$defs/positive", description: Minimum time between measurements (s).}
   coulomb:
-    description: Coulomb-formation paper (Inampudi & Schaub 2010), issue 5.
+    description: Coulomb-formation paper (Inampudi & Schaub 2010).
     type: object
     additionalProperties: false
     required: [mass1, mass2, omega, debye_length, coulomb_constant, ep_limit, specific_impulse, power_constant, ipopt_tol, ipopt_acceptable_tol, equilibrium_separations, power_model_radii, expansion, contraction, along_track]

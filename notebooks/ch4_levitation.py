@@ -130,7 +130,7 @@ figures.ch4_fig12_attractive_run(curves.fig12_attractive_run(cfg, 200));
 # ## Chapter 4 on the scorecard
 #
 # Every Chapter 4 number of the registry beside the computed value. Misses are
-# explained in the notes (typos listed in `NOTES.md`, numbers the thesis rounded
+# explained in the notes and in `docs/` (typos listed in `docs/errata.md`, numbers the thesis rounded
 # before using them, and the experiment areas no reading reproduces exactly).
 
 # %%

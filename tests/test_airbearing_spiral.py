@@ -70,7 +70,7 @@ def test_hispeed_geo_case():
     assert t_esc == pytest.approx(v0 / A_HISPEED * (1 - (2 * gamma) ** 0.25), rel=1e-14)
     assert 79 * 86400 < t_esc < 81 * 86400  # ~80 days
     assert radius_at_escape(R_GEO, A_HISPEED, MU_EARTH) == pytest.approx(R_GEO / np.sqrt(2 * gamma), rel=1e-14)
-    # NOTES.md: "less than 10.3 km" is 10^3 km; Eq. 1 gives ~800 km per revolution at GEO
+    # docs/errata.md: "less than 10.3 km" is 10^3 km; Eq. 1 gives ~800 km per revolution at GEO
     assert 700e3 < spiral.revolution_spacing(R_GEO, A_HISPEED, MU_EARTH) < 1e6
 
 

@@ -46,7 +46,7 @@ def test_trial_points_may_be_unsorted_tied_or_out_of_bounds():
 
 
 def test_section_2_9_uniform_and_optimised():
-    """Published: 1.63 ng uniform -> 1.31 ng optimised (-20 %); issue 7 asks within 5 %."""
+    """Published: 1.63 ng uniform -> 1.31 ng optimised (-20 %); the target is within 5 % (a local optimum)."""
     best = [r for r in linear_curves.timing_optimisation(CFG, 1, None) if r.start == "uniform"][0]
     assert best.uniform_sd / NANO_G == pytest.approx(1.63, rel=0.05)
     assert best.sd / NANO_G == pytest.approx(1.31, rel=0.05)

@@ -9,7 +9,7 @@ from repro.ch2_thrust.linear_curves import planar_positions, verification_sample
 from repro.config import load_config
 
 CFG = load_config()["ch2_linear"]
-TOL = CFG["verification"]["ratio_tolerance"]  # 5 % (issue 7)
+TOL = CFG["verification"]["ratio_tolerance"]  # 5 %: the verification target of Figs. 2-16 to 2-19
 
 
 @pytest.mark.parametrize("case", ["one", "a1", "a2"])
@@ -41,7 +41,7 @@ def test_bad_case_raises():
 
 
 def test_fig2_19_analytical_agrees_with_the_enkf_except_near_the_orbital_period():
-    """Fig. 2-19 (no modeling error): EnKF (issue 6's enkf_update, planar forward model) vs Eq. 2.96."""
+    """Fig. 2-19 (no modeling error): EnKF (Part 1's enkf_update, planar forward model) vs Eq. 2.96."""
     cfg = dict(CFG)
     cfg["fig19"] = dict(CFG["fig19"], durations=[1800.0, 7200.0, 36000.0, 72000.0])
     data = __import__("repro.ch2_thrust.linear_curves", fromlist=["x"]).fig19_enkf_vs_analytical(

@@ -30,7 +30,7 @@ def test_thesis_eq_3_5_inertial_model_rank_is_4_for_any_heading():
 
 
 def test_thesis_eq_3_7_corrected_first_column_is_b():
-    # ERRATA (NOTES.md): the printed row 4 of M_c starts "0, -cos/m"; the first column is B
+    # ERRATA (docs/errata.md): the printed row 4 of M_c starts "0, -cos/m"; the first column is B
     phi0, m, i_z = 0.4, 4.0, 0.02
     a, b = inertial_linear_model(phi0, m, i_z)
     mc = controllability_matrix(a, b)

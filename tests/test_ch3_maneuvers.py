@@ -31,7 +31,7 @@ from repro.ch3_proxops.maneuver import heading_and_rate
 
 #: Relative slack on the acceleration bounds (round-off only).
 BOUND_RTOL = 1e-12
-#: Position error of the re-integration, as a fraction of the orbit radius (issue 3, item 5).
+#: Position error of the re-integration, as a fraction of the orbit radius (the re-integration check of the maneuver library).
 REINTEGRATION_RTOL = 1e-6
 N_RANDOM = 6
 DENSE = 4001

@@ -1,5 +1,5 @@
 # Thesis Ch. 2 part 1 -- thrust inference with an ensemble Kalman update (src/repro/ch2_thrust,
-# issue 6). Compute once, plot many: the model-error record, three EnKF cases and every sweep
+# Part 1). Compute once, plot many: the model-error record, three EnKF cases and every sweep
 # point are their own jobs writing results/ch2/*.npz; figures, tables and the registry values
 # read those. Each sweep point is a wildcard job, so `--cores N` (or a cluster executor, see
 # profiles/slurm/) spreads a sweep over N workers.

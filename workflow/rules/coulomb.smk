@@ -1,4 +1,4 @@
-# Coulomb-formation paper (Inampudi & Schaub 2010) -- src/repro/coulomb, issue 5.
+# Coulomb-formation paper (Inampudi & Schaub 2010) -- src/repro/coulomb.
 # Compute once, plot many: each study is one IPOPT compute rule writing results/coulomb/<study>.npz
 # (node arrays) and <study>_summary.csv (metrics, certificates, solver records); figures, tables
 # and the computed values read those. A non-converged solve raises and fails its rule, naming the problem.

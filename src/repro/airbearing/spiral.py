@@ -347,7 +347,7 @@ def revolution_spacing(r0, accel, mu):
     -----
     ``dr/dt`` of Eq. 1 at t = 0 (``2 a_p r0^(3/2) / sqrt(mu)``) times the orbital
     period ``2 pi sqrt(r0^3 / mu)``: ``4 pi gamma r0``. §III prints "less than
-    10.3 km" for HiSPEED at GEO; ERRATA (NOTES.md): 10^3 km, superscript lost.
+    10.3 km" for HiSPEED at GEO; ERRATA (docs/errata.md): 10^3 km, superscript lost.
     """
     gamma = np.asarray(gamma_ratio(r0, accel, mu))
     return scalar_or_array(4.0 * np.pi * gamma * np.asarray(r0, dtype=float))

@@ -1,6 +1,6 @@
 """Numbers that follow from the platform's hardware limits and the scaling (§III, §V, §VI).
 
-Timing model (the paper's timing statements disagree -- NOTES.md -- and this
+Timing model (the paper's timing statements disagree -- docs/errata.md -- and this
 is how they are reconciled here):
 
 - the flight software runs its control step every ``control_step`` = 10 ms,
@@ -174,7 +174,7 @@ def scaled_error(floor_error, mission_length, floor_length):
 
     §III: trajectory ~1e7 km on a ~1 m floor, so 1 mm of Vicon error is ~1e4 km;
     §VI.A: 4 cm is "on the order of 10^5 km" (ERRATA: printed "104 km",
-    "105 km", superscripts lost, NOTES.md).
+    "105 km", superscripts lost, docs/errata.md).
     """
     return float(nonnegative("floor_error", floor_error)) * float(positive("mission_length", mission_length)) / float(
         positive("floor_length", floor_length)

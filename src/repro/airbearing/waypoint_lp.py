@@ -111,7 +111,7 @@ def transition_matrix(dt, printed=False):
     ERRATA: Eq. 14 prints ``[[0,0,1,0],[0,0,0,1],[0,0,0,0],[0,0,0,0]]``, which
     forgets the previous position and velocity; the exact zero-order-hold
     discretisation of ``x'' = u`` is ``[[1,0,dt,0],[0,1,0,dt],[0,0,1,0],[0,0,0,1]]``
-    (NOTES.md; the Fig. 4 problem is infeasible with the printed matrix).
+    (docs/errata.md; the Fig. 4 problem is infeasible with the printed matrix).
     """
     dt = float(positive("dt", dt))
     if printed:
@@ -265,7 +265,7 @@ def plan_waypoints(waypoints, dt, u_max, x0=(0.0, 0.0, 0.0, 0.0), printed_transi
     -----
     ERRATA: Eq. 14's transition matrix is corrected (:func:`transition_matrix`);
     Eq. 15 prints the strict ``|u| < u_max``, a linear program needs the closed
-    set ``|u| <= u_max`` (NOTES.md). Infeasibility is located by solving the
+    set ``|u| <= u_max`` (docs/errata.md). Infeasibility is located by solving the
     prefixes ``W[0..j]``: the first infeasible prefix names the waypoint.
     """
 

@@ -341,7 +341,7 @@ def planar_measurements(radius, times, switch_time, a1, a2, r0, s0, vr0, vs0, mu
 def fig19_enkf_vs_analytical(cfg, members, rng):
     """Fig. 2-19: posterior sd of a₁ vs maneuver duration, analytical (Eq. 2.96) and EnKF, no modeling error.
 
-    The EnKF (``repro.ch2_thrust.enkf.enkf_update``, issue 6) updates an
+    The EnKF (``repro.ch2_thrust.enkf.enkf_update``, Part 1) updates an
     ensemble drawn from the §2.7.4 prior; its forward model is the planar
     two-body orbit with the along-track accelerations a₁ (first half) and a₂
     (always) -- the dynamics the linear model linearises, with no modeling

@@ -32,7 +32,7 @@ def inertial_linear_model(heading: float, mass: float, inertia: float):
     Notes
     -----
     Thesis Eqs. 3.1-3.5. ERRATA: Eq. 3.4 prints v_x ≡ ẍ, v_y ≡ ÿ, ω ≡ φ̈; the
-    state and A of Eq. 3.5 need the first derivatives (NOTES.md). The printed
+    state and A of Eq. 3.5 need the first derivatives (docs/errata.md). The printed
     state vector of Eq. 3.5 also repeats φ and B has seven rows (conversion
     artefacts); the six-state form is used.
     """
@@ -97,7 +97,7 @@ def controllability_matrix(a, b):
     Notes
     -----
     ERRATA: the printed Eq. 3.7 starts row 4 with ``0, -cos φ₀/m``; the first
-    column is B, so it reads ``-cos φ₀/m, 0, …`` (NOTES.md). The rank, 4, is
+    column is B, so it reads ``-cos φ₀/m, 0, …`` (docs/errata.md). The rank, 4, is
     unchanged (checked numerically in tests/test_ch3_controllability.py).
     """
     a = np.asarray(a, dtype=float)

@@ -14,7 +14,7 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     -----
     From Eq. 3.86 (a₃ t_p,3⁵ = 30 r_d (Ω_d - Ω₀)) and the corrected Eq. 3.94,
     (1/6√3) |a₃| t_p,3³ = r_d Ω³(t_p,3/2) with Ω(t_p,3/2) = (Ω₀ + Ω_d)/2 (Eq. 3.95).
-    ERRATA (NOTES.md): Eq. 3.94 is printed with a minus sign and signed a₃.
+    ERRATA (docs/errata.md): Eq. 3.94 is printed with a minus sign and signed a₃.
     """
     w0 = positive("omega_start", omega_start)
     wd = positive("omega_end", omega_end)
@@ -29,7 +29,7 @@ class ChangeFrequency(Maneuver):
     a_x = -a₃ t² (t - t_p,3)² (Eq. 3.81), Ω(t) = Ω₀ + ΔΩ(t) (Eq. 3.84),
     a_y = -r_d Ω² (Eq. 3.87), Δθ(t) = Ω₀ t + a₃ t⁴ (2t² - 6 t_p,3 t + 5 t_p,3²)/(60 r_d).
 
-    ERRATA (NOTES.md): Eq. 3.96 prints a₃ with (Ω_d + Ω₀) for (Ω_d + Ω₀)⁶ (wrong
+    ERRATA (docs/errata.md): Eq. 3.96 prints a₃ with (Ω_d + Ω₀) for (Ω_d + Ω₀)⁶ (wrong
     units); a₃ = 30 r_d (Ω_d - Ω₀) / t_p,3⁵ (Eq. 3.86) is used. Eq. 3.100 prints
     Ω₀ t_p,3 for Ω₀ t. Eq. 3.90 prints r_4 for r_d.
     """

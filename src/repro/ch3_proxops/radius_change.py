@@ -44,7 +44,7 @@ class ChangeRadius(Maneuver):
     t_p = max(Eq. 3.76, Eq. 3.79), or a longer ``duration``.
 
     ERRATA: the text after Eq. 3.68 says a_x(0) = a_x(t_p,2) = 0; Eq. 3.68
-    gives the derivative, ȧ_x(0) = ȧ_x(t_p,2) = 0 (NOTES.md).
+    gives the derivative, ȧ_x(0) = ȧ_x(t_p,2) = 0 (docs/errata.md).
     """
 
     name = "change_radius"

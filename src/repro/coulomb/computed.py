@@ -53,7 +53,7 @@ TABLE_COLUMNS = {
     "tab3": ("final_time", "max_accel", "rms_thrust", "rms_cp_power", "mean_hamiltonian"),
     "tab4": ("final_time", "max_accel", "rms_cp_power", "rms_ep_power", "mean_hamiltonian"),
 }
-#: Optimality certificates (issue 5 item 5), on the scorecard for every Tables 2-4 solve: the
+#: Optimality certificates (docs/deviations/coulomb.md#certificates), on the scorecard for every Tables 2-4 solve: the
 #: pointwise Hamiltonian against its §IV value (-1 / 0) and the re-propagation error against
 #: the paper's "closely matched" (quantified as 1e-4 of the separation).
 CERTIFICATE_COLUMNS = {

@@ -6,7 +6,7 @@ dimensional functions use seconds and metres, non-dimensional ones
 
 Notes
 -----
-ERRATA (NOTES.md): printed Eq. 14c reads ``2 (L/L) θ̇``, correct is
+ERRATA (docs/errata.md): printed Eq. 14c reads ``2 (L/L) θ̇``, correct is
 2 (L̇/L) θ̇; printed Eq. 17b reads ``(l/l)``, correct is l′/l. Both follow
 from the Lagrangian of Eqs. 10-13 and are used corrected here.
 

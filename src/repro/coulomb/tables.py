@@ -3,7 +3,7 @@
 Pure functions: :func:`results_table` takes a study's metrics table and the
 registry and returns a :class:`pandas.DataFrame` in printed units (orbits,
 m/s², µN, W); :func:`certificates_table` lists both optimality certificates
-(issue 5 item 5) of every solve, the Figs. 6-8 families included, against
+(feasibility by re-propagation, Pontryagin by the Hamiltonian) of every solve, the Figs. 6-8 families included, against
 the limits of the registry's certificate rows (:func:`certificate_limits`);
 :func:`power_model_table` checks the calibrated power model against the
 printed RMS powers.
@@ -71,7 +71,7 @@ def certificate_limits(registry: pd.DataFrame):
     """(Hamiltonian tolerance, re-propagation bound), both dimensionless, of the registry's certificate rows.
 
     The Tables 2-4 ``hamiltonian_constancy`` rows share one absolute tolerance and the
-    ``propagation_error`` rows one upper bound (issue 5: 0.05 and 1e-4); the solves with no
+    ``propagation_error`` rows one upper bound (0.05 and 1e-4, docs/deviations/coulomb.md#certificates); the solves with no
     printed table (Figs. 6-8) are held to the same limits.
 
     Raises
@@ -111,7 +111,7 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
         not -1 / 0); ``hamiltonian_within`` and ``propagation_within`` flag
         the limits. ``control_bound_excess`` and ``separation_bound_excess``
         say how far the re-propagated controls and path leave their bounds
-        between the nodes (fractions of the bound; the issue sets no limit on
+        between the nodes (fractions of the bound; the package sets no limit on
         them, so they are reported, not flagged). ``remesh_passes`` counts
         the re-mesh passes kept where the certificate missed
         (:func:`repro.coulomb.ocp.remesh_until_certified`).
@@ -139,7 +139,7 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
     table["hamiltonian_check"] = table["hamiltonian_constancy"].where(fixed, table["hamiltonian_spread"])
     table["hamiltonian_within"] = table["hamiltonian_check"] <= hamiltonian_tol
     table["propagation_within"] = table["propagation_error"] < propagation_bound
-    title = (f"Optimality certificates of every Coulomb solve (issue 5 item 5): hamiltonian_check = "
+    title = (f"Optimality certificates of every Coulomb solve: hamiltonian_check = "
              f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; H_theory = -1 / 0 with a "
              f"free final time, the mean H with a fixed one), within {hamiltonian_tol:g}; "
              f"propagation_error = DOP853 re-propagation final-state error / L_ref, below {propagation_bound:g}; "
@@ -229,7 +229,7 @@ def parameters_table(cfg: dict, summaries: dict):
     """(table, title): Table 1's simulation parameters as the workflow uses them.
 
     Table 1 prints one Coulomb limit, u_l,max = 30 µN; §V fixes it per maneuver
-    at the maneuver's largest equilibrium force (``NOTES.md``). So beside the
+    at the maneuver's largest equilibrium force (``docs/errata.md``). So beside the
     configured parameters (``cfg``, the config's ``coulomb`` section) the
     table lists the limit each solve was made with (``summaries``: study ->
     its metrics table, column ``coulomb_limit_N``), grouped by value, and
