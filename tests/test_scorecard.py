@@ -16,6 +16,7 @@ from repro.scorecard import (
     read_computed_values,
     scorecard_markdown,
     summary_line,
+    table_shape,
     verdict_mismatches,
     write_computed_values,
 )
@@ -104,11 +105,11 @@ def test_markdown_opens_with_the_two_summaries_and_links_each_row_to_its_section
     assert "[reproduced](../docs/deviations/ch4.md#s)" in text and "[errata](../docs/errata.md#e)" in text
 
 
-def test_a_note_repeated_on_consecutive_rows_is_printed_once(registry):
-    same = registry.assign(note="one shared note")
+def test_a_note_and_section_repeated_on_consecutive_rows_are_printed_once(registry):
+    same = registry.assign(note="one shared note", see="docs/deviations/ch4.md#s")
     text = scorecard_markdown(build_scorecard(same, {}))
     assert text.count("one shared note") == 3  # once per table: Chapter 2, Chapter 4, the Coulomb paper
-    assert "as above" in text
+    assert text.count("as above") == 1 and text.count("](../docs/deviations/ch4.md#s)") == 3
 
 
 def test_verdict_mismatches_flags_both_directions(registry):
@@ -122,3 +123,29 @@ def test_verdict_mismatches_flags_both_directions(registry):
 def test_area_of_rejects_an_unknown_prefix():
     with pytest.raises(ValueError, match="area"):
         area_of("nowhere.x")
+
+
+def test_table_shape_fits_one_factor_in_log_space():
+    # a table whose cells are the printed ones times 0.6, one cell 20 % off the pattern
+    printed = [1.0, 2.0, 4.0, 8.0]
+    computed = [0.6, 1.2, 2.4, 8.0 * 0.6 * 1.2]
+    rows = [[f"thesis.table2_5.c{i}", THESIS, "Table 2.5", "sd", p, "µm/s^2", 0.25, 0.0, "", "missing-input", SEE, "n"]
+            for i, p in enumerate(printed)]
+    registry = pd.DataFrame(rows, columns=REGISTRY_COLUMNS)
+    card = build_scorecard(registry, {f"thesis.table2_5.c{i}": c * 1e-6 for i, c in enumerate(computed)})
+    shape = table_shape(card).set_index("table")
+    row = shape.loc["Table 2.5 (410 km)"]
+    expected = math.exp(sum(math.log(c / p) for c, p in zip(computed, printed)) / 4)
+    assert row["cells"] == 4 and row["scale_factor"] == pytest.approx(expected)
+    assert row["within"] == 3  # the off-pattern cell is 15 % away after scaling
+    assert "Table 2.6 (700 km)" not in shape.index  # no cells, no row
+    assert "## Shape of the uncertainty tables (not counted as a pass)" in scorecard_markdown(card)
+
+
+def test_the_scorecard_of_the_whole_registry_stays_under_150_kB():
+    """The page a researcher reads: every registry row with a computed value (1.2345678 x printed) fits 150 kB."""
+    from repro.published import UNIT_SCALE, load_registry
+
+    registry = load_registry()
+    computed = {r.id: 1.2345678 * r.value * UNIT_SCALE[r.unit] for r in registry.itertuples()}
+    assert len(scorecard_markdown(build_scorecard(registry, computed)).encode("utf-8")) <= 150_000

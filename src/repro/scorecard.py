@@ -174,6 +174,65 @@ def _crosstab(scorecard: pd.DataFrame, column: str, values: Iterable[str]) -> li
     return lines
 
 
+#: The tables whose *shape* the scorecard measures apart from the pass/fail verdict: label, the id
+#: prefix of their cells, and the id suffixes that count as cells (None: every row of the prefix).
+SHAPE_TABLES = (
+    ("Table 2.5 (410 km)", "thesis.table2_5.", None),
+    ("Table 2.6 (700 km)", "thesis.table2_6.", None),
+    ("Table 2.4 (400 km, analytical and numerical)", "thesis.table2_4.", (".analytical", ".numerical")),
+)
+#: A cell's shape is matched when, after the table's one scale factor, it is within this of the printed value.
+SHAPE_TOLERANCE = 0.05
+
+
+def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
+    """One scale factor per table of :data:`SHAPE_TABLES`, fitted to computed/printed in log space.
+
+    For each table the factor is ``s = exp(mean(log(computed / published)))``
+    over its computed cells, the least-squares fit of ``log computed = log s
+    + log published``. A table whose cells are all the printed ones times
+    ``s`` has the printed *shape* at another level. Returns columns
+    ``table, cells, scale_factor, log_sd`` (the sd of the log ratio about
+    the fit) and ``within`` (cells whose ``computed / s`` is within
+    :data:`SHAPE_TOLERANCE` of the printed value). This is never a pass:
+    the rows keep their own status.
+    """
+    rows = []
+    for label, prefix, suffixes in SHAPE_TABLES:
+        cells = scorecard[scorecard["id"].str.startswith(prefix)]
+        if suffixes is not None:
+            cells = cells[cells["id"].str.endswith(suffixes)]
+        cells = cells[(cells["status"] != "not yet") & (cells["published"] > 0) & (cells["computed"] > 0)]
+        if cells.empty:
+            continue
+        log_ratio = (cells["computed"] / cells["published"]).map(math.log)
+        scale = math.exp(log_ratio.mean())
+        within = ((cells["computed"] / scale / cells["published"] - 1).abs() <= SHAPE_TOLERANCE).sum()
+        rows.append({"table": label, "cells": len(cells), "scale_factor": scale,
+                     "log_sd": float(log_ratio.std(ddof=0)), "within": int(within)})
+    return pd.DataFrame(rows, columns=["table", "cells", "scale_factor", "log_sd", "within"])
+
+
+def _shape_lines(scorecard: pd.DataFrame) -> list[str]:
+    shape = table_shape(scorecard)
+    if shape.empty:
+        return []
+    lines = [
+        "## Shape of the uncertainty tables (not counted as a pass)",
+        "",
+        "One scale factor per table, fitted to computed/printed by least squares in log space over all of "
+        "its computed cells; `within 5 %` counts the cells whose computed value divided by the factor is "
+        "within 5 % of the printed one. A factor away from one with most cells within 5 % means the "
+        "printed shape at another level ([the model-error level](../docs/deviations/ch2.md#model-error-level)).",
+        "",
+        "| table | cells | scale factor | sd of log ratio | within 5 % after scaling |",
+        "|---|---|---|---|---|",
+    ]
+    for row in shape.itertuples(index=False):
+        lines.append(f"| {row.table} | {row.cells} | {row.scale_factor:.3f} | {row.log_sd:.3f} | {row.within} of {row.cells} |")
+    return lines + [""]
+
+
 def _docs_link(see: str, text: str) -> str:
     """A Markdown link from tables/scorecard.md to a ``docs/…#anchor`` pointer."""
     return f"[{text}](../{see})"
@@ -219,9 +278,11 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
 
     The page opens with the overall summary line and two summaries, area ×
     status and area × category (:data:`repro.published.CATEGORIES`), then
-    one table per paper and thesis chapter. Each row's category links to the
-    docs/ section of its ``see`` pointer; a note repeated on consecutive rows
-    of one table is printed once, the rows below it say "as above".
+    the shape of the uncertainty tables (:func:`table_shape`, never a pass),
+    then one table per paper and thesis chapter. Each row's category links to the
+    docs/ section of its ``see`` pointer; consecutive rows of one table with
+    the same note and section (the map cells) show the note and the link
+    once, and the rows below say "as above".
     """
     lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}**", ""]
     lines += [
@@ -244,6 +305,7 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
         "",
         *_crosstab(scorecard, "expected", CATEGORIES),
         "",
+        *_shape_lines(scorecard),
     ]
     for source in scorecard["source"].drop_duplicates():
         paper = scorecard[scorecard["source"] == source]
@@ -257,16 +319,18 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
                 "| id | location | quantity | published | computed | unit | rel error | status | category | note |",
                 "|---|---|---|---|---|---|---|---|---|---|",
             ]
-            previous_note = None
+            previous = None
             for row in part.itertuples(index=False):
                 rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
                 note = str(row.note).replace("|", "\\|").replace("\n", " ")
-                shown = "as above" if note == previous_note else note
-                previous_note = note
+                # a run of rows with one note and one section (the map cells) links and explains once
+                repeated = (note, row.see) == previous
+                previous = (note, row.see)
+                category = row.expected if repeated else _docs_link(row.see, row.expected)
                 lines.append(
                     f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
                     f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | "
-                    f"{_docs_link(row.see, row.expected)} | {shown} |"
+                    f"{category} | {'as above' if repeated else note} |"
                 )
             lines.append("")
     return "\n".join(lines)
