@@ -1,4 +1,4 @@
-"""Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-21, Table 2.5/2.6 heat maps) -> PDF + PNG."""
+"""Snakemake script: one §2.7-2.9 figure (Figs. 2-16 to 2-21, Tables 2.4-2.6 heat maps) -> PDF + PNG."""
 
 import os
 import sys
@@ -10,7 +10,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # the checkout's code
 
 sys.path.insert(0, snakemake.scriptdir)
 
@@ -19,6 +19,7 @@ from ch2_linear_io import read_timing, read_verification  # noqa: E402
 
 from repro.ch2_thrust import linear_curves, linear_figures  # noqa: E402
 from repro.figstyle import save_figure  # noqa: E402
+from repro.scorecard import scale_fit  # noqa: E402
 from repro.workflow import logged  # noqa: E402
 
 CASES = {
@@ -39,6 +40,19 @@ with logged(snakemake):
     elif name == "ch2_fig21_kalman_gain":
         best = [r for r in read_timing(snakemake.input[0]) if r.start == "uniform"][0]
         data = linear_curves.fig21_kalman_gain(cfg, best)
+    elif name.endswith(("_ratio", "_ratio_410km", "_ratio_700km")):
+        # computed/printed of a table's cells, with the one scale factor fitted to them (the scorecard's shape)
+        table = pd.read_csv(snakemake.input[0])
+        if name == "ch2_tab04_ratio":
+            columns = ("analytical", "numerical")
+            computed = pd.concat([table[f"{c}_um_s2"] for c in columns])
+            printed = pd.concat([table[f"published_{c}_um_s2"] for c in columns])
+        else:
+            computed, printed = table["computed_um_s2"], table["published_um_s2"]
+        fig = getattr(linear_figures, name)(table, scale_fit(computed, printed))
+        save_figure(fig, snakemake.output.pdf, snakemake.output.png)
+        data = None
     else:
         data = pd.read_csv(snakemake.input[0])
-    save_figure(getattr(linear_figures, name)(data), snakemake.output.pdf, snakemake.output.png)
+    if data is not None:
+        save_figure(getattr(linear_figures, name)(data), snakemake.output.pdf, snakemake.output.png)

@@ -10,7 +10,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # the checkout's code
 
 sys.path.insert(0, snakemake.scriptdir)
 
@@ -36,7 +36,7 @@ with logged(snakemake):
         data["ratio"] = data["computed_um_s2"] / data["published_um_s2"]
         title = (f"Table {2.5 if altitude == 410e3 else 2.6} -- posterior sd of the propulsive acceleration at "
                  f"{altitude / 1e3:g} km (this model: linear measurement model, modeling-error GP derived here; "
-                 "published values beside; see the registry notes).")
+                 "published values beside; see docs/deviations/ch2.md).")
     elif table == "ch2_tab04_uncertainty_comparison":
         enkf = [dict(np.load(path)) for path in snakemake.input.enkf]
         data = linear_curves.table_2_4(cfg, sizes, np.random.default_rng([snakemake.params.seed, 24]), enkf)
@@ -50,7 +50,7 @@ with logged(snakemake):
         title = ("Table 2.4 -- 400 km: numerical (EnKF: satkit data, GP process noise, "
                  f"{int(enkf[0]['members'])} members), analytical (direct model-error covariance) and "
                  "semi-analytical (KL + PCE) posterior sd of a_1, the % difference |analytical - numerical| / numerical, "
-                 "and the printed columns (see the registry notes).")
+                 "and the printed columns (see docs/deviations/ch2.md).")
     else:  # ch2_s2_9_timing
         results = read_timing(snakemake.input.timing)
         data = pd.DataFrame({
