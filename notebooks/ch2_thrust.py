@@ -222,10 +222,32 @@ print(f"EnKF {case['acceleration_sd_m_s2'] * 1e6:.3f} µm/s² in {time.perf_coun
 # 0.59 of the printed level (0.70 at 700 km): the thesis's modeling-error GP
 # (its Table 2.3 lost its numbers) was about 2.9× more intense than the one
 # derived here — one factor that brings both Table 2.5 and Table 2.6 to the
-# printed level. See the registry notes and `tables/ch2/ch2_tab05_uncertainty_map_410km.md`.
+# printed level. See `docs/deviations/ch2.md` (the model-error level) and
+# `tables/ch2/ch2_tab05_uncertainty_map_410km.md`.
 # The printed maps are also about twice the thesis's own §2.6 EnKF level
 # (30 ng reached by a 16 h maneuver, where Table 2.5 prints 58 ng for 8 h of
 # firing), which our EnKF does reproduce.
+#
+# The shape, cell by cell: computed over printed for Table 2.5, with the one
+# scale factor fitted to all 120 cells (least squares in log space; the
+# scorecard's shape section). A uniform colour is the printed shape at
+# another level; the one-orbit (1 h) column is where it departs.
+
+# %%
+from repro.ch2_thrust import linear_figures
+from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+from repro.published import load_registry
+from repro.scorecard import scale_fit
+
+printed = load_registry().set_index("id")["value"]
+table_2_5 = linear_curves.uncertainty_table(CFG, 410e3)
+table_2_5["computed_um_s2"] = table_2_5.pop("sd_m_s2") * 1e6
+table_2_5["published_um_s2"] = [printed[map_id(MAP_TABLES[410e3], r.firing_time_h * 3600, r.interval_min * 60)]
+                                for r in table_2_5.itertuples()]
+table_2_5["ratio"] = table_2_5["computed_um_s2"] / table_2_5["published_um_s2"]
+fit = scale_fit(table_2_5["computed_um_s2"], table_2_5["published_um_s2"])
+print(f"one factor {fit['scale_factor']:.3f}; {fit['within']} of {fit['cells']} cells within 5 % after scaling")
+linear_figures.ch2_tab05_ratio_410km(table_2_5, fit);
 
 # %% [markdown]
 # ### How long to fire for a target uncertainty?

@@ -105,7 +105,7 @@ for name, g in cfg["levitation"]["bodies"].items():
 # %% [markdown]
 # Table 4.3, recomputed. The printed heights and speeds use the 10 cm
 # characteristic dimension as the length and the charging rows the 10 kV of
-# Table 4.1 — the reading the registry notes document.
+# Table 4.1 — the reading `docs/deviations/ch4.md` documents.
 
 # %%
 lev = cfg["levitation"]

@@ -185,17 +185,51 @@ SHAPE_TABLES = (
 SHAPE_TOLERANCE = 0.05
 
 
-def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
-    """One scale factor per table of :data:`SHAPE_TABLES`, fitted to computed/printed in log space.
+def scale_fit(computed: Iterable[float], published: Iterable[float], tolerance: float = SHAPE_TOLERANCE) -> dict:
+    """One scale factor between two positive series, fitted by least squares in log space.
 
-    For each table the factor is ``s = exp(mean(log(computed / published)))``
-    over its computed cells, the least-squares fit of ``log computed = log s
-    + log published``. A table whose cells are all the printed ones times
-    ``s`` has the printed *shape* at another level. Returns columns
-    ``table, cells, scale_factor, log_sd`` (the sd of the log ratio about
-    the fit) and ``within`` (cells whose ``computed / s`` is within
-    :data:`SHAPE_TOLERANCE` of the printed value). This is never a pass:
-    the rows keep their own status.
+    Parameters
+    ----------
+    computed, published : iterables of float
+        Paired positive values in one unit (cells of one table).
+    tolerance : float
+        Relative band (1) for ``within``.
+
+    Returns
+    -------
+    dict
+        ``cells`` (count), ``scale_factor`` ``s = exp(mean(log(computed /
+        published)))`` (the least-squares fit of ``log computed = log s +
+        log published``), ``log_sd`` (population sd of the log ratio about
+        the fit) and ``within`` (cells with ``|computed / s / published - 1|
+        <= tolerance``).
+
+    Raises
+    ------
+    ValueError
+        If the series differ in length, are empty, or hold a value that is
+        not positive and finite.
+    """
+    computed, published = [float(c) for c in computed], [float(p) for p in published]
+    if len(computed) != len(published) or not computed:
+        raise ValueError(f"need two non-empty series of one length, got {len(computed)} and {len(published)}")
+    if not all(math.isfinite(v) and v > 0 for v in computed + published):
+        raise ValueError("scale_fit needs positive finite values")
+    log_ratio = [math.log(c / p) for c, p in zip(computed, published)]
+    mean = sum(log_ratio) / len(log_ratio)
+    scale = math.exp(mean)
+    log_sd = math.sqrt(sum((r - mean) ** 2 for r in log_ratio) / len(log_ratio))
+    within = sum(abs(c / scale / p - 1) <= tolerance for c, p in zip(computed, published))
+    return {"cells": len(computed), "scale_factor": scale, "log_sd": log_sd, "within": int(within)}
+
+
+def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
+    """:func:`scale_fit` of each table of :data:`SHAPE_TABLES` over its computed cells.
+
+    A table whose cells are all the printed ones times one factor has the
+    printed *shape* at another level. Returns columns ``table, cells,
+    scale_factor, log_sd, within`` (one row per table with computed cells).
+    This is never a pass: the rows keep their own status.
     """
     rows = []
     for label, prefix, suffixes in SHAPE_TABLES:
@@ -205,11 +239,7 @@ def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
         cells = cells[(cells["status"] != "not yet") & (cells["published"] > 0) & (cells["computed"] > 0)]
         if cells.empty:
             continue
-        log_ratio = (cells["computed"] / cells["published"]).map(math.log)
-        scale = math.exp(log_ratio.mean())
-        within = ((cells["computed"] / scale / cells["published"] - 1).abs() <= SHAPE_TOLERANCE).sum()
-        rows.append({"table": label, "cells": len(cells), "scale_factor": scale,
-                     "log_sd": float(log_ratio.std(ddof=0)), "within": int(within)})
+        rows.append({"table": label, **scale_fit(cells["computed"], cells["published"])})
     return pd.DataFrame(rows, columns=["table", "cells", "scale_factor", "log_sd", "within"])
 
 

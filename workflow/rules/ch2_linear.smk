@@ -15,7 +15,13 @@ CH2L_VERIFICATION = {
 }
 CH2L_MAPS = ["ch2_tab05_uncertainty_map_410km", "ch2_tab06_uncertainty_map_700km"]
 CH2L_TABLES = ["ch2_tab04_uncertainty_comparison", "ch2_s2_9_timing"] + CH2L_MAPS
-ALL_OUTPUTS += [f for name in list(CH2L_VERIFICATION) + CH2L_MAPS for f in figure_outputs("ch2", name)]
+#: Shape of Tables 2.4-2.6: computed/printed per cell, drawn from each table's CSV.
+CH2L_RATIOS = {
+    "ch2_tab04_ratio": "ch2_tab04_uncertainty_comparison",
+    "ch2_tab05_ratio_410km": "ch2_tab05_uncertainty_map_410km",
+    "ch2_tab06_ratio_700km": "ch2_tab06_uncertainty_map_700km",
+}
+ALL_OUTPUTS += [f for name in list(CH2L_VERIFICATION) + CH2L_MAPS + list(CH2L_RATIOS) for f in figure_outputs("ch2", name)]
 ALL_OUTPUTS += [f for name in CH2L_TABLES for f in table_outputs("ch2", name)]
 COMPUTED_VALUES.append("results/computed/ch2_linear.csv")
 #: The EnKF ("numerical") column of Table 2.4: one job per case.
@@ -135,6 +141,26 @@ for _name in CH2L_MAPS:
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
         log:
             f"logs/ch2/{_name}_heatmap.log",
+        params:
+            name=_name,
+            cfg=CH2L,
+        script:
+            "../scripts/ch2_linear_figure.py"
+
+
+# computed/printed heat maps of Tables 2.4-2.6 with their one fitted scale factor
+for _name, _table in CH2L_RATIOS.items():
+
+    rule:
+        name:
+            _name
+        input:
+            f"tables/ch2/{_table}.csv",
+        output:
+            pdf=f"figures/ch2/{_name}.pdf",
+            png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
+        log:
+            f"logs/ch2/{_name}.log",
         params:
             name=_name,
             cfg=CH2L,

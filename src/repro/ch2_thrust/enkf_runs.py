@@ -160,7 +160,7 @@ def fit_radius(kind: str, measured, scenario: Scenario) -> np.ndarray:
 
     ``"geocentric"``: ``|r|``; ``"geodetic"``: equatorial radius + geodetic
     altitude (:func:`repro.ch2_thrust.truth.geodetic_radius`), the reading
-    that reproduces the published Fig. 2-14 interval (registry note).
+    that reproduces the published Fig. 2-14 interval (docs/deviations/ch2.md#curve-fit).
     """
     if kind == "geocentric":
         return np.linalg.norm(measured, axis=1)

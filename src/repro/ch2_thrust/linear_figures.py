@@ -125,3 +125,69 @@ def ch2_tab05_uncertainty_map_410km(table):
 def ch2_tab06_uncertainty_map_700km(table):
     """Heat map of Table 2.6 (700 km)."""
     return uncertainty_heatmap(table, "Table 2.6 map, 700 km (this model)")
+
+
+def ratio_heatmap(ratio, row_labels, col_labels, xlabel, ylabel, fit, title):
+    """Heat map of computed/printed per cell, with the table's fitted scale factor.
+
+    Parameters
+    ----------
+    ratio : array_like, shape (rows, columns)
+        Computed over printed value (1) per cell.
+    row_labels, col_labels : sequences of str
+        Tick labels.
+    xlabel, ylabel, title : str
+        Axis labels and title.
+    fit : dict
+        :func:`repro.scorecard.scale_fit` of the same cells (``scale_factor``,
+        ``within``, ``cells``), shown in the title; a uniform colour means the
+        printed shape at another level.
+    """
+    ratio = np.asarray(ratio, float)
+    fig, ax = new_figure(THESIS_WIDTH, 0.7)
+    image = ax.imshow(ratio, aspect="auto", origin="upper", cmap="viridis")
+    ax.set_xticks(range(len(col_labels)), list(col_labels))
+    ax.set_yticks(range(len(row_labels)), list(row_labels))
+    for i in range(ratio.shape[0]):
+        for j in range(ratio.shape[1]):
+            ax.text(j, i, f"{ratio[i, j]:.2f}", ha="center", va="center", fontsize=5.5, color="white")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(False)
+    bar = fig.colorbar(image, ax=ax)
+    bar.set_label("computed / printed (1)")
+    ax.set_title(f"{title}: one factor {fit['scale_factor']:.3f}; "
+                 f"{fit['within']} of {fit['cells']} cells within 5 % after scaling", loc="left", fontsize=7)
+    return fig
+
+
+def _map_ratio(table, fit, title):
+    firing = np.sort(table["firing_time_h"].unique())
+    intervals = np.sort(table["interval_min"].unique())
+    grid = table.pivot(index="interval_min", columns="firing_time_h", values="ratio").loc[intervals, firing].to_numpy()
+    return ratio_heatmap(grid, [f"{i:g}" for i in intervals], [f"{f:g}" for f in firing],
+                         "firing time (h)", "measurement interval (min)", fit, title)
+
+
+def ch2_tab05_ratio_410km(table, fit):
+    """Computed/printed per cell of Table 2.5 (columns firing_time_h, interval_min, ratio)."""
+    return _map_ratio(table, fit, "Table 2.5 (410 km)")
+
+
+def ch2_tab06_ratio_700km(table, fit):
+    """Computed/printed per cell of Table 2.6 (columns firing_time_h, interval_min, ratio)."""
+    return _map_ratio(table, fit, "Table 2.6 (700 km)")
+
+
+def ch2_tab04_ratio(table, fit):
+    """Computed/printed per case of Table 2.4's analytical and numerical columns.
+
+    ``table`` has the columns of ``tables/ch2/ch2_tab04_uncertainty_comparison.csv``
+    (``firing_time_h``, ``interval_min``, ``sensor_noise_3sigma_m``, and
+    ``<column>_um_s2`` beside ``published_<column>_um_s2``).
+    """
+    columns = ("analytical", "numerical")
+    grid = np.column_stack([table[f"{c}_um_s2"] / table[f"published_{c}_um_s2"] for c in columns])
+    rows = [f"{k + 1}: {r.firing_time_h:g} h, {r.interval_min:g} min, {r.sensor_noise_3sigma_m:g} m"
+            for k, r in enumerate(table.itertuples())]
+    return ratio_heatmap(grid, rows, columns, "column", "case (firing, interval, 3σ noise)", fit, "Table 2.4 (400 km)")

@@ -31,7 +31,7 @@ EARTH_RADIUS = 6378136.3
 PRIOR_POSITION_SD = 3.33
 PRIOR_VELOCITY_SD = 33.3e-3
 #: Prior sd of the accelerations in the maps (m/s²): the §2.7.4 value, 100 ng (nano standard
-#: gravity, see the registry notes), cannot give the printed map values above 1 µm/s², so the
+#: gravity, see docs/deviations/ch2.md#uncertainty-maps), cannot give the printed map values above 1 µm/s², so the
 #: maps use a wide prior, 25 µm/s² = the nominal propulsive acceleration of §2.6.
 MAP_ACCELERATION_SD = 25.0e-6
 #: Modeling-error GP (sd in m/s², length in s) per axis, radial and along-track: derived in

@@ -103,7 +103,7 @@ def levitation_summary_table(
 
     Notes
     -----
-    Reading that reproduces the printed table (registry notes): the
+    Reading that reproduces the printed table (docs/deviations/ch4.md#table-4-3-reading): the
     potential is the smallest that allows ``h*/r_v = 0.1`` (Eq. 4.27
     inverted); the height and speed are quoted with the 10 cm characteristic
     dimension as length (``h̄ L`` and ``L / t_c``, the "1 cm" and "33 m/s");

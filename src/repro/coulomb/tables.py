@@ -153,7 +153,7 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
 
 #: The rows whose printed RMS CP power a power model has to match: the Tables 2-4 solves we reproduce
 #: (Table 4's min acceleration, fuel and power are not the paper's solutions: ill-posed, no bounded
-#: minimum, a C_p-dependent optimum; see their registry notes). The first is the calibration point.
+#: minimum, a C_p-dependent optimum; see docs/deviations/coulomb.md#power-model). The first is the calibration point.
 POWER_MODEL_ROWS = ("tab3.min_time", "tab2.min_time_calibrated", "tab2.min_acceleration", "tab2.min_power",
                     "tab3.min_acceleration", "tab3.min_power", "tab4.min_time")
 
