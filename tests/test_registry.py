@@ -154,3 +154,24 @@ def test_see_target_splits_file_and_anchor(see):
 def test_see_target_rejects_paths_outside_docs():
     with pytest.raises(ValueError, match="see"):
         see_target("../outside/NOTES.md#x")
+
+
+def test_readme_counts_by_category_are_the_registry_s(registry):
+    """The README's area x category table is the registry's (a stale count fails here)."""
+    from repro.scorecard import area_of
+
+    text = (REPO_ROOT / "README.md").read_text(encoding="utf-8")
+    header = "| area | " + " | ".join(CATEGORIES) + " | rows |"
+    assert header in text
+    lines = text[text.index(header):].splitlines()[2:]
+    printed = {}
+    for line in lines:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        printed[cells[0]] = [int(c) for c in cells[1:]]
+    areas = registry.assign(area=[area_of(i) for i in registry["id"]])
+    expected = {"all": [int((registry["expected"] == c).sum()) for c in CATEGORIES] + [len(registry)]}
+    for area, part in areas.groupby("area"):
+        expected[area] = [int((part["expected"] == c).sum()) for c in CATEGORIES] + [len(part)]
+    assert printed == expected
