@@ -105,7 +105,7 @@ for name, g in cfg["levitation"]["bodies"].items():
 # %% [markdown]
 # Table 4.3, recomputed. The printed heights and speeds use the 10 cm
 # characteristic dimension as the length and the charging rows the 10 kV of
-# Table 4.1 — the reading the registry notes document.
+# Table 4.1 — the reading `docs/deviations/ch4.md` documents.
 
 # %%
 lev = cfg["levitation"]
@@ -130,7 +130,7 @@ figures.ch4_fig12_attractive_run(curves.fig12_attractive_run(cfg, 200));
 # ## Chapter 4 on the scorecard
 #
 # Every Chapter 4 number of the registry beside the computed value. Misses are
-# explained in the notes (typos listed in `NOTES.md`, numbers the thesis rounded
+# explained in the notes and in `docs/` (typos listed in `docs/errata.md`, numbers the thesis rounded
 # before using them, and the experiment areas no reading reproduces exactly).
 
 # %%

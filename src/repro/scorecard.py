@@ -3,8 +3,15 @@
 Each area writes the values it computes (SI) to a small CSV,
 ``results/computed/<area>.csv`` with columns ``id,value_si``
 (:func:`write_computed_values`); :func:`build_scorecard` joins all of them
-with the registry and :func:`scorecard_markdown` renders the result grouped
-by paper and chapter. A registry row no area computes is ``not yet``.
+with the registry and :func:`scorecard_markdown` renders the result: two
+summaries (area × status, area × verdict category), then one table per paper
+and chapter whose notes link to the docs/ section of each row. A registry
+row no area computes is ``not yet``.
+
+The status is a judgement of the numbers alone; the category (the registry's
+``expected``) is the verdict the documentation gives. :func:`verdict_mismatches`
+lists the rows where the two disagree (a ``reproduced`` row that does not
+pass, or an expected miss that passes); the tests require there be none.
 """
 
 from __future__ import annotations
@@ -16,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.published import PAPERS, to_registry_unit, within_tolerance
+from repro.published import CATEGORIES, PAPERS, to_registry_unit, within_tolerance
 
 #: How the Markdown scorecard marks a stated limit in the published column.
 LIMIT_SIGN = {"": "", "upper": "≤ ", "lower": "≥ "}
@@ -31,8 +38,21 @@ SCORECARD_COLUMNS = [
     "unit",
     "rel_error",
     "status",
+    "expected",
+    "see",
     "note",
 ]
+
+#: Short names of the package areas, by registry id prefix, in scorecard order.
+AREAS = {
+    "thesis.ch2.": "thesis Ch. 2",
+    "thesis.s2_": "thesis Ch. 2",
+    "thesis.table2_": "thesis Ch. 2",
+    "thesis.ch3.": "thesis Ch. 3",
+    "thesis.ch4.": "thesis Ch. 4",
+    "airbearing.": "air bearing",
+    "coulomb.": "Coulomb",
+}
 
 STATUSES = ("pass", "fail", "not yet")
 
@@ -140,10 +160,142 @@ def build_scorecard(registry: pd.DataFrame, computed_si: Mapping[str, float]) ->
                 "unit": row.unit,
                 "rel_error": rel_error,
                 "status": status,
+                "expected": row.expected,
+                "see": row.see,
                 "note": row.note,
             }
         )
     return pd.DataFrame(rows, columns=SCORECARD_COLUMNS)
+
+
+def area_of(row_id: str) -> str:
+    """The package area of a registry id (:data:`AREAS`); ``ValueError`` for an unknown prefix."""
+    for prefix, area in AREAS.items():
+        if row_id.startswith(prefix):
+            return area
+    raise ValueError(f"registry id {row_id!r} has no area prefix among {list(AREAS)}")
+
+
+def verdict_mismatches(scorecard: pd.DataFrame) -> pd.DataFrame:
+    """Rows whose status disagrees with their category.
+
+    A row whose ``expected`` is ``reproduced`` must have status ``pass``;
+    a row with any other category must not (an expected miss that passes
+    means its documentation is out of date). Returns the offending rows of
+    ``scorecard`` (empty when every verdict holds).
+    """
+    passed = scorecard["status"] == "pass"
+    reproduced = scorecard["expected"] == "reproduced"
+    return scorecard[passed != reproduced]
+
+
+def _crosstab(scorecard: pd.DataFrame, column: str, values: Iterable[str]) -> list[str]:
+    """Markdown table: one row per area (scorecard order), one column per value, with totals."""
+    values = list(values)
+    areas = list(dict.fromkeys(area_of(i) for i in scorecard["id"]))
+    frame = scorecard.assign(_area=[area_of(i) for i in scorecard["id"]])
+    lines = ["| area | " + " | ".join(values) + " | rows |", "|---" * (len(values) + 2) + "|"]
+    for area in [*areas, "all"]:
+        part = frame if area == "all" else frame[frame["_area"] == area]
+        counts = part[column].value_counts()
+        cells = [str(int(counts.get(v, 0))) for v in values]
+        name = "**all**" if area == "all" else area
+        lines.append(f"| {name} | " + " | ".join(cells) + f" | {len(part)} |")
+    return lines
+
+
+#: The tables whose *shape* the scorecard measures apart from the pass/fail verdict: label, the id
+#: prefix of their cells, and the id suffixes that count as cells (None: every row of the prefix).
+SHAPE_TABLES = (
+    ("Table 2.5 (410 km)", "thesis.table2_5.", None),
+    ("Table 2.6 (700 km)", "thesis.table2_6.", None),
+    ("Table 2.4 (400 km, analytical and numerical)", "thesis.table2_4.", (".analytical", ".numerical")),
+)
+#: A cell's shape is matched when, after the table's one scale factor, it is within this of the printed value.
+SHAPE_TOLERANCE = 0.05
+
+
+def scale_fit(computed: Iterable[float], published: Iterable[float], tolerance: float = SHAPE_TOLERANCE) -> dict:
+    """One scale factor between two positive series, fitted by least squares in log space.
+
+    Parameters
+    ----------
+    computed, published : iterables of float
+        Paired positive values in one unit (cells of one table).
+    tolerance : float
+        Relative band (1) for ``within``.
+
+    Returns
+    -------
+    dict
+        ``cells`` (count), ``scale_factor`` ``s = exp(mean(log(computed /
+        published)))`` (the least-squares fit of ``log computed = log s +
+        log published``), ``log_sd`` (population sd of the log ratio about
+        the fit) and ``within`` (cells with ``|computed / s / published - 1|
+        <= tolerance``).
+
+    Raises
+    ------
+    ValueError
+        If the series differ in length, are empty, or hold a value that is
+        not positive and finite.
+    """
+    computed, published = [float(c) for c in computed], [float(p) for p in published]
+    if len(computed) != len(published) or not computed:
+        raise ValueError(f"need two non-empty series of one length, got {len(computed)} and {len(published)}")
+    if not all(math.isfinite(v) and v > 0 for v in computed + published):
+        raise ValueError("scale_fit needs positive finite values")
+    log_ratio = [math.log(c / p) for c, p in zip(computed, published)]
+    mean = sum(log_ratio) / len(log_ratio)
+    scale = math.exp(mean)
+    log_sd = math.sqrt(sum((r - mean) ** 2 for r in log_ratio) / len(log_ratio))
+    within = sum(abs(c / scale / p - 1) <= tolerance for c, p in zip(computed, published))
+    return {"cells": len(computed), "scale_factor": scale, "log_sd": log_sd, "within": int(within)}
+
+
+def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
+    """:func:`scale_fit` of each table of :data:`SHAPE_TABLES` over its computed cells.
+
+    A table whose cells are all the printed ones times one factor has the
+    printed *shape* at another level. Returns columns ``table, cells,
+    scale_factor, log_sd, within`` (one row per table with computed cells).
+    This is never a pass: the rows keep their own status.
+    """
+    rows = []
+    for label, prefix, suffixes in SHAPE_TABLES:
+        cells = scorecard[scorecard["id"].str.startswith(prefix)]
+        if suffixes is not None:
+            cells = cells[cells["id"].str.endswith(suffixes)]
+        cells = cells[(cells["status"] != "not yet") & (cells["published"] > 0) & (cells["computed"] > 0)]
+        if cells.empty:
+            continue
+        rows.append({"table": label, **scale_fit(cells["computed"], cells["published"])})
+    return pd.DataFrame(rows, columns=["table", "cells", "scale_factor", "log_sd", "within"])
+
+
+def _shape_lines(scorecard: pd.DataFrame) -> list[str]:
+    shape = table_shape(scorecard)
+    if shape.empty:
+        return []
+    lines = [
+        "## Shape of the uncertainty tables (not counted as a pass)",
+        "",
+        "One scale factor per table, fitted to computed/printed by least squares in log space over all of "
+        "its computed cells; `within 5 %` counts the cells whose computed value divided by the factor is "
+        "within 5 % of the printed one. A factor away from one with most cells within 5 % means the "
+        "printed shape at another level ([the model-error level](../docs/deviations/ch2.md#model-error-level)).",
+        "",
+        "| table | cells | scale factor | sd of log ratio | within 5 % after scaling |",
+        "|---|---|---|---|---|",
+    ]
+    for row in shape.itertuples(index=False):
+        lines.append(f"| {row.table} | {row.cells} | {row.scale_factor:.3f} | {row.log_sd:.3f} | {row.within} of {row.cells} |")
+    return lines + [""]
+
+
+def _docs_link(see: str, text: str) -> str:
+    """A Markdown link from tables/scorecard.md to a ``docs/…#anchor`` pointer."""
+    return f"[{text}](../{see})"
 
 
 def chapter_of(source: str, location: str) -> str:
@@ -206,7 +358,15 @@ def _format_number(value: float) -> str:
 
 
 def scorecard_markdown(scorecard: pd.DataFrame) -> str:
-    """Render the scorecard as Markdown, grouped by paper and chapter.
+    """Render the scorecard as Markdown.
+
+    The page opens with the overall summary line and two summaries, area ×
+    status and area × category (:data:`repro.published.CATEGORIES`), then
+    the shape of the uncertainty tables (:func:`table_shape`, never a pass),
+    then one table per paper and thesis chapter. Each row's category links to the
+    docs/ section of its ``see`` pointer; consecutive rows of one table with
+    the same note and section (the map cells) show the note and the link
+    once, and the rows below say "as above".
 
     Parameters
     ----------
@@ -216,8 +376,7 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     Returns
     -------
     str
-        The Markdown document: a summary line, then one table per paper and
-        thesis chapter.
+        The Markdown document.
     """
     lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}**", ""]
     lines += [
@@ -225,8 +384,22 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
         "`rel error` = (computed − published) / |published|. A row passes when "
         "|computed − published| ≤ abs_tol + rel_tol·|published| (tolerances in "
         "`data/published.csv`); a published value marked ≤ or ≥ is a limit the text states, "
-        "and the row passes on the allowed side of it (plus the tolerance).",
+        "and the row passes on the allowed side of it (plus the tolerance). The status judges "
+        "the numbers alone; the category is the verdict the documentation gives "
+        "([docs/README.md](../docs/README.md) defines the categories), and its link opens the "
+        "section that explains the row.",
         "",
+        "## Summary",
+        "",
+        "Status by area:",
+        "",
+        *_crosstab(scorecard, "status", STATUSES),
+        "",
+        "Category by area (`reproduced` rows pass; every other category is an expected miss):",
+        "",
+        *_crosstab(scorecard, "expected", CATEGORIES),
+        "",
+        *_shape_lines(scorecard),
     ]
     for source in scorecard["source"].drop_duplicates():
         paper = scorecard[scorecard["source"] == source]
@@ -237,15 +410,21 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
             if chapter != "All sections":
                 lines += [f"### {chapter}", "", summary_line(part), ""]
             lines += [
-                "| id | location | quantity | published | computed | unit | rel error | status | note |",
-                "|---|---|---|---|---|---|---|---|---|",
+                "| id | location | quantity | published | computed | unit | rel error | status | category | note |",
+                "|---|---|---|---|---|---|---|---|---|---|",
             ]
+            previous = None
             for row in part.itertuples(index=False):
                 rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
                 note = str(row.note).replace("|", "\\|").replace("\n", " ")
+                # a run of rows with one note and one section (the map cells) links and explains once
+                repeated = (note, row.see) == previous
+                previous = (note, row.see)
+                category = row.expected if repeated else _docs_link(row.see, row.expected)
                 lines.append(
                     f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
-                    f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | {note} |"
+                    f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | "
+                    f"{category} | {'as above' if repeated else note} |"
                 )
             lines.append("")
     return "\n".join(lines)

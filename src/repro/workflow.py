@@ -13,6 +13,9 @@ from pathlib import Path
 
 from repro.figstyle import save_figure
 
+#: The folder of the package this process imported (first line of every job's log).
+PACKAGE_DIR = Path(__file__).resolve().parent
+
 
 def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path, png: str | Path, **extra) -> None:
     """Compute ``repro.<area>.curves.<short>`` and plot ``repro.<area>.figures.<name>``.
@@ -50,6 +53,10 @@ def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path,
 def logged(smk):
     """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file.
 
+    The log's first line names the package folder the job imported, so a build
+    shows whether its jobs ran the checkout's code (the Snakefile hands them
+    its ``src/`` through ``PYTHONPATH``) or an installed copy.
+
     Parameters
     ----------
     smk : snakemake.script.Snakemake
@@ -64,4 +71,5 @@ def logged(smk):
     log_path.parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w", encoding="utf-8") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         logging.captureWarnings(True)
+        print(f"repro: {PACKAGE_DIR}")
         yield

@@ -6,7 +6,7 @@ ensemble Kalman update (§2.2), models (§2.3-2.5), results (§2.6), linear
 measurement model (§2.7), uncertainty maps (§2.8) and measurement timing
 (§2.9).
 
-Part 1 (issue 6, §2.1-2.7.1): :mod:`.truth` (satkit 'observed' data, offline
+Part 1 (§2.1-2.7.1, the ensemble Kalman update): :mod:`.truth` (satkit 'observed' data, offline
 environment set in :mod:`.environment`), :mod:`.gravity` and :mod:`.forward`
 (vectorised ensemble forward model, Eq. 2.5), :mod:`.modelerror` (§2.4),
 :mod:`.enkf` (Algorithm 1), :mod:`.inference` (§2.5-2.6), workflow glue in
