@@ -242,7 +242,23 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
 
 
 def see_target(see: str) -> tuple[str, str]:
-    """Split a ``see`` pointer into the docs file (relative to the repository root) and the anchor."""
+    """Split a ``see`` pointer into the docs file and the anchor.
+
+    Parameters
+    ----------
+    see : str
+        A ``docs/<file>.md#<anchor>`` pointer (the registry's ``see`` column).
+
+    Returns
+    -------
+    tuple of str
+        The file, relative to the repository root, and the anchor.
+
+    Raises
+    ------
+    ValueError
+        If ``see`` is not such a pointer.
+    """
     if not re.fullmatch(SEE_PATTERN, see):
         raise ValueError(f"see must be a docs/<file>.md#<anchor> pointer, got {see!r}")
     file, anchor = see.split("#")

@@ -169,7 +169,23 @@ def build_scorecard(registry: pd.DataFrame, computed_si: Mapping[str, float]) ->
 
 
 def area_of(row_id: str) -> str:
-    """The package area of a registry id (:data:`AREAS`); ``ValueError`` for an unknown prefix."""
+    """The package area of a registry id (:data:`AREAS`).
+
+    Parameters
+    ----------
+    row_id : str
+        A registry id.
+
+    Returns
+    -------
+    str
+        The area, e.g. ``"coulomb"``.
+
+    Raises
+    ------
+    ValueError
+        If the id has no known area prefix.
+    """
     for prefix, area in AREAS.items():
         if row_id.startswith(prefix):
             return area
@@ -181,8 +197,17 @@ def verdict_mismatches(scorecard: pd.DataFrame) -> pd.DataFrame:
 
     A row whose ``expected`` is ``reproduced`` must have status ``pass``;
     a row with any other category must not (an expected miss that passes
-    means its documentation is out of date). Returns the offending rows of
-    ``scorecard`` (empty when every verdict holds).
+    means its documentation is out of date).
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows with ``status`` and ``expected``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The offending rows (empty when every verdict holds).
     """
     passed = scorecard["status"] == "pass"
     reproduced = scorecard["expected"] == "reproduced"
@@ -257,9 +282,19 @@ def table_shape(scorecard: pd.DataFrame) -> pd.DataFrame:
     """:func:`scale_fit` of each table of :data:`SHAPE_TABLES` over its computed cells.
 
     A table whose cells are all the printed ones times one factor has the
-    printed *shape* at another level. Returns columns ``table, cells,
-    scale_factor, log_sd, within`` (one row per table with computed cells).
-    This is never a pass: the rows keep their own status.
+    printed *shape* at another level. This is never a pass: the rows keep
+    their own status.
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows (``id``, ``status``, ``published``, ``computed``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``table, cells, scale_factor, log_sd, within``, one row per
+        table with computed cells.
     """
     rows = []
     for label, prefix, suffixes in SHAPE_TABLES:
