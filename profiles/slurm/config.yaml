@@ -1,7 +1,9 @@
 # Snakemake profile for a SLURM cluster (Snakemake >= 8 with the SLURM executor plugin):
 #
-#   pip install snakemake-executor-plugin-slurm
+#   pip install ".[cluster]"
 #   snakemake --workflow-profile profiles/slurm --config profile=paper
+#
+# Verified on a one-node SLURM 22.05 by profiles/slurm/test/run-local-cluster (see README.md).
 #
 # Every Chapter 2 sweep point (results/ch2/sweep/{sweep}/{index}.npz), EnKF case and Table 2.4 case is its own
 # job, so the paper profile's sweeps run in parallel across nodes. Edit the account/partition
