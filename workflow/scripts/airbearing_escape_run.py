@@ -5,7 +5,7 @@ import time
 from pathlib import Path
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # the checkout's code
 
 from repro.airbearing import curves  # noqa: E402
 from repro.workflow import logged  # noqa: E402

@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # the checkout's code
 
 import numpy as np  # noqa: E402
 

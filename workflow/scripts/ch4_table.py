@@ -4,7 +4,7 @@ import sys
 from pathlib import Path
 
 snakemake = globals()["snakemake"]  # injected by Snakemake
-sys.path.insert(0, str(Path(snakemake.scriptdir).parents[1] / "src"))  # the checkout's code
+sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1] / "src"))  # the checkout's code
 
 from repro.ch4_levitation.computed import table_4_2_asteroids  # noqa: E402
 from repro.ch4_levitation.printed import table_4_2_printed, table_4_3_printed  # noqa: E402
