@@ -18,6 +18,10 @@ sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 configfile: "config/config.yaml"
 
 
+# The front page of `snakemake --report`: links to the scorecard, the notebooks and the figures.
+report: "workflow/report/workflow.rst"
+
+
 # A bad value stops the run here, before any rule, naming the key.
 validate(config, "config/schema.yaml")
 
@@ -35,6 +39,7 @@ include: "workflow/rules/ch4_levitation.smk"
 include: "workflow/rules/airbearing.smk"
 include: "workflow/rules/coulomb.smk"
 include: "workflow/rules/scorecard.smk"
+include: "workflow/rules/notebooks.smk"
 
 
 rule all:
@@ -42,3 +47,4 @@ rule all:
         ALL_OUTPUTS,
         "tables/scorecard.csv",
         "tables/scorecard.md",
+        "reports/scorecard_summary.html",

@@ -14,6 +14,7 @@ from repro.scorecard import (
     chapter_of,
     read_computed_values,
     scorecard_markdown,
+    scorecard_summary_html,
     summary_line,
     write_computed_values,
 )
@@ -89,3 +90,12 @@ def test_computed_value_files_round_trip_and_reject_duplicates(tmp_path):
     write_computed_values({"x": 3.0}, second)
     with pytest.raises(ValueError, match="computed twice"):
         read_computed_values([first, second])
+
+
+def test_summary_page_carries_the_totals_per_work():
+    card = pd.DataFrame({"source": ["thesis", "thesis", "coulomb"], "status": ["pass", "fail", "not yet"]})
+    page = scorecard_summary_html(card)
+    assert summary_line(card) in page
+    assert "<td>coulomb</td><td>0</td><td>0</td><td>1</td><td>1</td>" in page
+    with pytest.raises(TypeError, match="scorecard"):
+        scorecard_summary_html(card.drop(columns="status"))

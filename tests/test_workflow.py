@@ -8,14 +8,21 @@ expected output exists. A missing output is a failure, never a skip.
 
 from __future__ import annotations
 
+import base64
+import html
+import json
+import re
+from pathlib import Path
+
 import pandas as pd
 import pytest
+from docutils.core import publish_parts
 from conftest import REPO_ROOT
 from conftest import run_snakemake as snakemake
 
 from repro.ch4_levitation.curves import FIGURES as CH4_FIGURES
 from repro.published import load_registry
-from repro.scorecard import SCORECARD_COLUMNS, STATUSES
+from repro.scorecard import SCORECARD_COLUMNS, STATUSES, summary_line
 
 pytestmark = pytest.mark.dag
 
@@ -78,10 +85,41 @@ def test_scorecard_has_every_registry_row(built):
     assert "reproduced within tolerance of" in text and "### Chapter 4" in text
 
 
-def test_report_builds(built):
+def _report_variable(page: str, name: str):
+    """A ``var <name> = <JSON>;`` line of Snakemake's HTML report, decoded."""
+    match = re.search(rf"^\s*var {name} = (.*);\s*$", page, re.MULTILINE)
+    assert match, f"report has no '{name}' data"
+    return json.loads(match.group(1))
+
+
+def _plain_text(html: str) -> str:
+    return " ".join(re.sub(r"<[^>]+>", " ", html).split())
+
+
+def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_the_notebooks(built):
     result = snakemake("--directory", str(built), "--report", str(built / "report.html"), cwd=built)
     assert result.returncode == 0, result.stderr[-3000:]
-    assert (built / "report.html").stat().st_size > 10_000
+    page = (built / "report.html").read_text(encoding="utf-8")
+    results = _report_variable(page, "results")
+    # every figure of the build, with the text of its caption file
+    figures = sorted(str(p.relative_to(built)) for p in (built / "figures").rglob("*.png"))
+    assert len(figures) > 50
+    for figure in figures:
+        assert figure in results, f"{figure} is not in the report"
+        caption_file = REPO_ROOT / "workflow" / "report" / Path(figure).parent.name / f"{Path(figure).stem}.rst"
+        expected = _plain_text(publish_parts(caption_file.read_text(encoding="utf-8"), writer_name="html")["body"])
+        assert expected and expected in _plain_text(results[figure]["caption"]), f"{figure}: caption missing"
+    # the scorecard's totals, as the build computed them
+    card = pd.read_csv(built / "tables" / "scorecard.csv", keep_default_na=False)
+    summary = results["reports/scorecard_summary.html"]
+    summary_page = base64.b64decode(summary["data_uri"].split("base64,", 1)[1]).decode("utf-8")
+    assert html.escape(summary_line(card)) in summary_page
+    assert "tables/scorecard.csv" in results
+    # each rendered notebook is in the report, and the front page links to it
+    front = _report_variable(page, "workflow_desc")
+    for notebook in sorted((REPO_ROOT / "notebooks").glob("*.py")):
+        assert f"reports/notebooks/{notebook.stem}.html" in results
+        assert re.search(rf"showResultInfo\('[^']*{notebook.stem}\.html'\)", front), f"no link to {notebook.stem}"
 
 
 def test_same_config_gives_the_same_files(built):

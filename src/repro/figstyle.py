@@ -8,11 +8,16 @@ the data handed to it are SI.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg")  # headless: the workflow and CI have no screen
+# Headless by default: the workflow and CI have no screen. A notebook kernel names its
+# inline backend in MPLBACKEND; forcing Agg there would keep every figure out of the
+# notebook's outputs (and so out of its rendered page).
+if not os.environ.get("MPLBACKEND"):
+    matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 #: Figure widths (inches).

@@ -9,6 +9,7 @@ by paper and chapter. A registry row no area computes is ``not yet``.
 
 from __future__ import annotations
 
+import html
 import math
 import re
 from collections.abc import Iterable, Mapping
@@ -142,6 +143,39 @@ def summary_line(scorecard: pd.DataFrame) -> str:
     return (
         f"{n_pass} reproduced within tolerance of {len(scorecard)}; "
         f"{n_fail} outside tolerance; {n_todo} not yet computed."
+    )
+
+
+def scorecard_summary_html(scorecard: pd.DataFrame) -> str:
+    """The scorecard's summary as a small HTML page: the overall line and one row per paper.
+
+    For the Snakemake report, which shows the full scorecard as a table but
+    has no place for its totals.
+    """
+    if not isinstance(scorecard, pd.DataFrame) or not {"source", "status"} <= set(scorecard.columns):
+        raise TypeError("scorecard must be a DataFrame with 'source' and 'status' columns (from build_scorecard)")
+    rows = []
+    for source in scorecard["source"].drop_duplicates():
+        paper = scorecard[scorecard["source"] == source]
+        counts = paper["status"].value_counts()
+        cells = [html.escape(PAPERS.get(source, source)), html.escape(source)]
+        cells += [str(int(counts.get(status, 0))) for status in STATUSES] + [str(len(paper))]
+        rows.append("<tr>" + "".join(f"<td>{cell}</td>" for cell in cells) + "</tr>")
+    header = "".join(f"<th>{h}</th>" for h in ("work", "source", *STATUSES, "rows"))
+    return "\n".join(
+        [
+            '<!DOCTYPE html>',
+            '<html><head><meta charset="utf-8"><title>Scorecard summary</title></head><body>',
+            "<h1>Reproduction scorecard: summary</h1>",
+            f'<p class="scorecard-summary"><strong>{html.escape(summary_line(scorecard))}</strong></p>',
+            f"<table><thead><tr>{header}</tr></thead><tbody>",
+            *rows,
+            "</tbody></table>",
+            "<p>The full scorecard, row by row with notes: <code>tables/scorecard.md</code> and the "
+            "<em>Scorecard</em> table of this report.</p>",
+            "</body></html>",
+            "",
+        ]
     )
 
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 import contextlib
 import importlib
 import logging
+import os
+import traceback
 from pathlib import Path
 
 from repro.figstyle import save_figure
@@ -43,9 +45,73 @@ def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path,
 
 @contextlib.contextmanager
 def logged(smk):
-    """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file."""
+    """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file.
+
+    An exception is written to the log too before it propagates: Snakemake
+    prints it only after the redirection ends, to its own terminal.
+    """
     log_path = Path(smk.log[0])
     log_path.parent.mkdir(parents=True, exist_ok=True)
     with open(log_path, "w", encoding="utf-8") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         logging.captureWarnings(True)
-        yield
+        try:
+            yield
+        except BaseException:
+            traceback.print_exc()
+            raise
+
+
+#: Seconds one notebook cell may run before the rendering fails (the slowest cells solve a
+#: Coulomb reconfiguration or run an ensemble, well under a minute each).
+NOTEBOOK_CELL_TIMEOUT = 600
+
+
+def render_notebook(source: str | Path, html: str | Path, workdir: str | Path, pythonpath: str | Path) -> None:
+    """Execute a jupytext notebook headless and write it as one HTML page with its figures embedded.
+
+    Parameters
+    ----------
+    source : str or Path
+        Notebook in jupytext's percent format (``notebooks/<name>.py``).
+    html : str or Path
+        Output page.
+    workdir : str or Path
+        The kernel's working directory: the build's, so relative paths in a
+        notebook read the build's own files.
+    pythonpath : str or Path
+        Put first on the kernel's ``PYTHONPATH`` (the checkout's ``src/``, so
+        the notebook imports the code the build used).
+
+    Raises
+    ------
+    nbclient.exceptions.CellExecutionError
+        A cell raised; the message carries the cell's source and traceback.
+    """
+    # Imported here: the figure and table scripts import this module and need none of them.
+    import jupytext
+    import nbclient
+    import nbconvert
+
+    notebook = jupytext.read(source)
+    # jupytext draws random cell ids, which the page carries; number them instead, so the
+    # same notebook and build give the same page
+    for index, cell in enumerate(notebook.cells):
+        cell["id"] = f"cell-{index}"
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(pythonpath), env.get("PYTHONPATH")]))
+    # The inline backend puts each figure in its cell's outputs, whatever the caller's
+    # MPLBACKEND says (CI sets Agg, which would leave the page without figures).
+    env["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
+    client = nbclient.NotebookClient(
+        notebook,
+        timeout=NOTEBOOK_CELL_TIMEOUT,
+        kernel_name="python3",
+        # no execution timestamps in the cells, so the same build gives the same page
+        record_timing=False,
+        resources={"metadata": {"path": str(workdir)}},
+    )
+    client.execute(env=env)
+    exporter = nbconvert.HTMLExporter(embed_images=True)
+    body, _ = exporter.from_notebook_node(notebook)
+    Path(html).parent.mkdir(parents=True, exist_ok=True)
+    Path(html).write_text(body, encoding="utf-8")

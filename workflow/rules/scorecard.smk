@@ -14,3 +14,15 @@ rule scorecard:
         "logs/scorecard.log",
     script:
         "../scripts/scorecard.py"
+
+
+# Its totals as a page of the Snakemake report (the report shows the CSV, not the totals).
+rule scorecard_summary:
+    input:
+        "tables/scorecard.csv",
+    output:
+        report("reports/scorecard_summary.html", caption="../report/scorecard_summary.rst", category="Scorecard"),
+    log:
+        "logs/scorecard_summary.log",
+    script:
+        "../scripts/scorecard_summary.py"
