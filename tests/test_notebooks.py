@@ -55,7 +55,9 @@ def test_rendered_page_embeds_its_figures_and_has_no_error(path, default_build):
     html = page.read_text(encoding="utf-8")
     images = re.findall(r"<img\b[^>]*>", html)
     embedded = [tag for tag in images if 'src="data:image/png;base64,' in tag]
-    assert embedded, f"{page.name}: no figure on the page"
+    # a notebook that draws (ch2_thrust only prints numbers and tables) shows its figures
+    if re.search(r"\bfigures\.\w+\(|\bplt\.", path.read_text(encoding="utf-8")):
+        assert embedded, f"{page.name}: no figure on the page"
     assert len(embedded) == len(images), f"{page.name}: an image is linked, not embedded"
     # an error output carries IPython's traceback header; warnings on stderr do not
     assert "Traceback (most recent call last)" not in html

@@ -87,7 +87,8 @@ def test_scorecard_has_every_registry_row(built):
 
 def _report_variable(page: str, name: str):
     """A ``var <name> = <JSON>;`` line of Snakemake's HTML report, decoded."""
-    match = re.search(rf"^\s*var {name} = (.*);\s*$", page, re.MULTILINE)
+    # the data lines start with a JSON object or string (a bundled library has its own "var results")
+    match = re.search(rf'^\s*var {name} = ([{{"].*);\s*$', page, re.MULTILINE)
     assert match, f"report has no '{name}' data"
     return json.loads(match.group(1))
 
