@@ -15,6 +15,7 @@ from repro.scorecard import (
     chapter_of,
     read_computed_values,
     scorecard_markdown,
+    scorecard_summary_html,
     summary_line,
     table_shape,
     verdict_mismatches,
@@ -149,3 +150,12 @@ def test_the_scorecard_of_the_whole_registry_stays_under_150_kB():
     registry = load_registry()
     computed = {r.id: 1.2345678 * r.value * UNIT_SCALE[r.unit] for r in registry.itertuples()}
     assert len(scorecard_markdown(build_scorecard(registry, computed)).encode("utf-8")) <= 150_000
+
+
+def test_summary_page_carries_the_totals_per_work():
+    card = pd.DataFrame({"source": ["thesis", "thesis", "coulomb"], "status": ["pass", "fail", "not yet"]})
+    page = scorecard_summary_html(card)
+    assert summary_line(card) in page
+    assert "<td>coulomb</td><td>0</td><td>0</td><td>1</td><td>1</td>" in page
+    with pytest.raises(TypeError, match="scorecard"):
+        scorecard_summary_html(card.drop(columns="status"))
