@@ -132,3 +132,13 @@ def test_same_config_gives_the_same_files(built):
     assert result.returncode == 0, result.stderr[-3000:]
     for path, content in before.items():
         assert path.read_bytes() == content, f"{path} changed on rebuild"
+
+
+def test_every_figure_caption_is_clean_restructured_text():
+    """A caption with an unescaped |x| (an RST substitution) shows docutils' error text in the report."""
+    captions = sorted((REPO_ROOT / "workflow" / "report").glob("*/*.rst"))
+    assert len(captions) > 50
+    broken = [str(p.relative_to(REPO_ROOT)) for p in captions
+              if "system-message" in publish_parts(p.read_text(encoding="utf-8"), writer_name="html",
+                                                   settings_overrides={"warning_stream": False})["body"]]
+    assert not broken, broken
