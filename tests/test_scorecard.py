@@ -159,3 +159,13 @@ def test_summary_page_carries_the_totals_per_work():
     assert "<td>coulomb</td><td>0</td><td>0</td><td>1</td><td>1</td>" in page
     with pytest.raises(TypeError, match="scorecard"):
         scorecard_summary_html(card.drop(columns="status"))
+    with pytest.raises(TypeError, match="details"):
+        scorecard_summary_html(card, details=3)
+
+
+def test_summary_page_renders_the_markdown_summaries_and_tables(registry):
+    card = build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0})
+    page = scorecard_summary_html(card, scorecard_markdown(card))
+    assert "<th>reproduced</th>" in page and "<th>unreproduced</th>" in page  # area × category
+    assert "<td>thesis Ch. 4</td>" in page and page.count("<table>") >= 4
+    assert "](" not in page and "# Reproduction scorecard" not in page  # links kept as text, one title

@@ -115,6 +115,9 @@ def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_th
     summary = results["reports/scorecard_summary.html"]
     summary_page = base64.b64decode(summary["data_uri"].split("base64,", 1)[1]).decode("utf-8")
     assert html.escape(summary_line(card)) in summary_page
+    # and the scorecard's own summaries and per-area tables, as a page of its own
+    assert "<th>reproduced</th>" in summary_page and "<th>not yet</th>" in summary_page
+    assert all(f"<td><code>{row_id}</code></td>" in summary_page for row_id in card["id"])
     assert "tables/scorecard.csv" in results
     # each rendered notebook is in the report, and the front page links to it
     front = _report_variable(page, "workflow_desc")

@@ -387,14 +387,36 @@ def summary_line(scorecard: pd.DataFrame) -> str:
     )
 
 
-def scorecard_summary_html(scorecard: pd.DataFrame) -> str:
-    """The scorecard's summary as a small HTML page: the overall line and one row per paper.
+def scorecard_summary_html(scorecard: pd.DataFrame, details: str | None = None) -> str:
+    """The scorecard as an HTML page: the overall line and one row per paper, then the details.
 
-    For the Snakemake report, which shows the full scorecard as a table but
-    has no place for its totals.
+    For the Snakemake report, which shows the scorecard CSV as a table but has
+    no place for its totals or its notes.
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows (from :func:`build_scorecard`, or its CSV).
+    details : str, optional
+        The scorecard's Markdown (:func:`scorecard_markdown`: area × status,
+        area × category, the tables' shape and the per-area tables with their
+        notes), rendered below the totals.
+
+    Returns
+    -------
+    str
+        The page.
+
+    Raises
+    ------
+    TypeError
+        If ``scorecard`` is not a DataFrame with ``source`` and ``status``
+        columns, or ``details`` is not a string.
     """
     if not isinstance(scorecard, pd.DataFrame) or not {"source", "status"} <= set(scorecard.columns):
         raise TypeError("scorecard must be a DataFrame with 'source' and 'status' columns (from build_scorecard)")
+    if details is not None and not isinstance(details, str):
+        raise TypeError(f"details must be the scorecard's Markdown text, got {type(details).__name__}")
     rows = []
     for source in scorecard["source"].drop_duplicates():
         paper = scorecard[scorecard["source"] == source]
@@ -403,17 +425,26 @@ def scorecard_summary_html(scorecard: pd.DataFrame) -> str:
         cells += [str(int(counts.get(status, 0))) for status in STATUSES] + [str(len(paper))]
         rows.append("<tr>" + "".join(f"<td>{cell}</td>" for cell in cells) + "</tr>")
     header = "".join(f"<th>{h}</th>" for h in ("work", "source", *STATUSES, "rows"))
+    if details is None:
+        body = ["<p>The full scorecard, row by row with notes: <code>tables/scorecard.md</code> and the "
+                "<em>Scorecard</em> table of this report.</p>"]
+    else:
+        from markdown_it import MarkdownIt  # jupytext's Markdown parser; only this page needs it
+
+        # the page's own title and summary line are above; links into docs/ stay as text
+        markdown = re.sub(r"\[([^\]]+)\]\([^)]*\)", r"\1", details.split("\n", 1)[1] if details.startswith("# ") else details)
+        body = [MarkdownIt("commonmark").enable("table").render(markdown)]
     return "\n".join(
         [
             '<!DOCTYPE html>',
-            '<html><head><meta charset="utf-8"><title>Scorecard summary</title></head><body>',
+            '<html><head><meta charset="utf-8"><title>Scorecard summary</title>'
+            "<style>table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style></head><body>",
             "<h1>Reproduction scorecard: summary</h1>",
             f'<p class="scorecard-summary"><strong>{html.escape(summary_line(scorecard))}</strong></p>',
             f"<table><thead><tr>{header}</tr></thead><tbody>",
             *rows,
             "</tbody></table>",
-            "<p>The full scorecard, row by row with notes: <code>tables/scorecard.md</code> and the "
-            "<em>Scorecard</em> table of this report.</p>",
+            *body,
             "</body></html>",
             "",
         ]

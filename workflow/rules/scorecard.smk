@@ -16,10 +16,12 @@ rule scorecard:
         "../scripts/scorecard.py"
 
 
-# Its totals as a page of the Snakemake report (the report shows the CSV, not the totals).
+# The scorecard as a page of the Snakemake report: totals per work, then the Markdown's summaries
+# and per-area tables with their notes (the report shows the CSV, not these).
 rule scorecard_summary:
     input:
-        "tables/scorecard.csv",
+        csv="tables/scorecard.csv",
+        md="tables/scorecard.md",
     output:
         report("reports/scorecard_summary.html", caption="../report/scorecard_summary.rst", category="Scorecard"),
     log:
