@@ -16,7 +16,8 @@ min_version("8.20")
 # (run by a Python of their own, locally or on a cluster node) inherit PYTHONPATH.
 SRC = str(Path(workflow.basedir) / "src")
 sys.path.insert(0, SRC)
-os.environ["PYTHONPATH"] = os.pathsep.join([SRC, *filter(None, [os.environ.get("PYTHONPATH")])])
+# (set, not read: nothing here depends on the caller exporting it)
+os.environ.update(PYTHONPATH=os.pathsep.join([SRC, *filter(None, [os.environ.get("PYTHONPATH")])]))
 
 
 configfile: "config/config.yaml"

@@ -105,6 +105,11 @@ def render_notebook(source: str | Path, html: str | Path, workdir: str | Path, p
         Put first on the kernel's ``PYTHONPATH`` (the checkout's ``src/``, so
         the notebook imports the code the build used).
 
+    Returns
+    -------
+    None
+        The page is written to ``html``.
+
     Raises
     ------
     nbclient.exceptions.CellExecutionError
