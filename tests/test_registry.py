@@ -70,6 +70,16 @@ def test_within_tolerance_of_a_stated_limit_is_one_sided():
         within_tolerance(1.0, 1.0, 0.1, 0.0, "below")
 
 
+def test_within_tolerance_of_a_decade_is_the_half_open_decade():
+    # "a few kV" = the decade of 1 kV: [1, 10) kV, both edges exact
+    assert within_tolerance(1.0, 1.0, 0.0, 0.0, "decade") and within_tolerance(9.99, 1.0, 0.0, 0.0, "decade")
+    assert not within_tolerance(10.0, 1.0, 0.0, 0.0, "decade") and not within_tolerance(0.999, 1.0, 0.0, 0.0, "decade")
+    # "10s of kV", "100s of kV" and a decade below one
+    assert within_tolerance(1000.0, 1000.0, 0.0, 0.0, "decade") and within_tolerance(0.05, 0.01, 0.0, 0.0, "decade")
+    assert not within_tolerance(0.0, 1.0, 0.0, 0.0, "decade") and not within_tolerance(-5.0, 1.0, 0.0, 0.0, "decade")
+    assert not within_tolerance(float("nan"), 1.0, 0.0, 0.0, "decade")
+
+
 def _write(tmp_path, *rows, header=HEADER):
     path = tmp_path / "published.csv"
     path.write_text("\n".join([header, *rows]) + "\n", encoding="utf-8")
@@ -85,6 +95,8 @@ def test_load_registry_reads_a_good_file(tmp_path):
     assert table.loc[0, "value"] == 2.8 and table.loc[0, "rel_tol"] == 0.03
     # a stated limit may be exact (both tolerances zero); a number to match may not
     assert table["bound"].tolist() == ["", "upper"]
+    decade = LIMIT.replace(",0.2,N,0,0,upper,", ",100,kV,0,0,decade,")
+    assert load_registry(_write(tmp_path, decade))["bound"].tolist() == ["decade"]
 
 
 @pytest.mark.parametrize(
@@ -96,6 +108,8 @@ def test_load_registry_reads_a_good_file(tmp_path):
         ([GOOD.replace(",0.03,", ",-0.03,")], HEADER, "negative"),
         ([GOOD.replace(",0.03,0,", ",0,0,")], HEADER, "both zero"),
         ([LIMIT.replace(",upper,", ",below,")], HEADER, "bound"),
+        ([LIMIT.replace(",upper,", ",decade,")], HEADER, "power of ten"),
+        ([LIMIT.replace(",0.2,N,0,0,upper,", ",10,N,0.1,0,decade,")], HEADER, "no tolerance"),
         ([GOOD.replace(",kV,", ",furlong,")], HEADER, "unit"),
         ([GOOD.replace(",Table 4.2,", ",,")], HEADER, "empty"),
         ([GOOD.replace(",reproduced,", ",passes,")], HEADER, "expected"),

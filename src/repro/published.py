@@ -21,6 +21,7 @@ import re
 from importlib import resources
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 REGISTRY_COLUMNS = [
@@ -54,8 +55,10 @@ CATEGORIES = ("reproduced", "errata", "missing-input", "inconsistent", "hardware
 NOTE_MAX_CHARS = 300
 
 #: ``bound`` values: "" = the value is a number to match (two-sided band); "upper" / "lower" =
-#: the text states a limit ("never exceeded 0.2 N", "over an order of magnitude").
-BOUNDS = ("", "upper", "lower")
+#: the text states a limit ("never exceeded 0.2 N", "over an order of magnitude"); "decade" = an
+#: order-of-magnitude claim ("a few kV", "10s of kV"): ``value`` is the decade's lower edge, a power
+#: of ten, and the computed value must lie in ``[value, 10 value)`` (docs/README.md#decade-rows).
+BOUNDS = ("", "upper", "lower", "decade")
 
 #: The three source documents by file name, as the scorecard titles them.
 PAPERS = {
@@ -189,7 +192,8 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
         If the columns differ from :data:`REGISTRY_COLUMNS`, an id repeats, a
         value or tolerance is not a number, a tolerance is negative, both
         tolerances are zero on a two-sided row, ``bound`` is not in
-        :data:`BOUNDS`, a unit is not in :data:`UNIT_SCALE`, ``expected`` is
+        :data:`BOUNDS`, a decade row's value is not a power of ten or it has
+        a tolerance, a unit is not in :data:`UNIT_SCALE`, ``expected`` is
         not in :data:`CATEGORIES`, ``see`` is not a ``docs/…md#anchor``
         pointer, or a note is empty or longer than :data:`NOTE_MAX_CHARS`.
     """
@@ -218,6 +222,14 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
     bad_bound = table["id"][~table["bound"].isin(BOUNDS)].tolist()
     if bad_bound:
         raise ValueError(f"{path}: bound must be one of {BOUNDS} (blank = two-sided), bad for id(s) {bad_bound}")
+    decade = table["bound"] == "decade"
+    exponent = np.log10(table["value"].where(table["value"] > 0, np.nan))
+    off_decade = table["id"][decade & ~(np.abs(exponent - exponent.round()) < 1e-9)].tolist()
+    if off_decade:
+        raise ValueError(f"{path}: a decade row's value must be a positive power of ten, bad for id(s) {off_decade}")
+    tolerated_decade = table["id"][decade & ((table["rel_tol"] != 0) | (table["abs_tol"] != 0))].tolist()
+    if tolerated_decade:
+        raise ValueError(f"{path}: a decade row takes no tolerance (rel_tol = abs_tol = 0), bad for id(s) {tolerated_decade}")
     # a stated limit may be exact ("<= 0.2 N"); a number to match needs a band
     untolerated = table["id"][(table["rel_tol"] == 0) & (table["abs_tol"] == 0) & (table["bound"] == "")].tolist()
     if untolerated:
@@ -324,7 +336,9 @@ def within_tolerance(computed: float, published: float, rel_tol: float, abs_tol:
 
     Two-sided (``bound=""``): ``|computed - published| <= tol``; ``"upper"``:
     ``computed <= published + tol``; ``"lower"``: ``computed >= published -
-    tol``; with ``tol = abs_tol + rel_tol |published|``.
+    tol``; with ``tol = abs_tol + rel_tol |published|``. ``"decade"``:
+    ``floor(log10 computed) == log10 published``, i.e. ``published <= computed
+    < 10 published`` (the tolerances are zero on such a row).
 
     Parameters
     ----------
@@ -334,7 +348,7 @@ def within_tolerance(computed: float, published: float, rel_tol: float, abs_tol:
         Relative tolerance (dimensionless).
     abs_tol : float
         Absolute tolerance (the row's printed unit).
-    bound : {"", "upper", "lower"}, optional
+    bound : {"", "upper", "lower", "decade"}, optional
         Kind of comparison.
 
     Returns
@@ -351,6 +365,9 @@ def within_tolerance(computed: float, published: float, rel_tol: float, abs_tol:
         raise ValueError(f"bound must be one of {BOUNDS}, got {bound!r}")
     if not math.isfinite(computed):
         return False
+    if bound == "decade":
+        # Compared in log10 so that the decade's edges are exact powers of ten on any path.
+        return computed > 0 and math.floor(math.log10(computed) + 1e-12) == round(math.log10(published))
     tol = abs_tol + rel_tol * abs(published)
     if bound == "upper":
         return computed <= published + tol

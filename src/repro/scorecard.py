@@ -27,7 +27,7 @@ import pandas as pd
 from repro.published import CATEGORIES, PAPERS, to_registry_unit, within_tolerance
 
 #: How the Markdown scorecard marks a stated limit in the published column.
-LIMIT_SIGN = {"": "", "upper": "≤ ", "lower": "≥ "}
+LIMIT_SIGN = {"": "", "upper": "≤ ", "lower": "≥ ", "decade": "decade of "}
 SCORECARD_COLUMNS = [
     "id",
     "source",
@@ -484,7 +484,9 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
         "`rel error` = (computed − published) / |published|. A row passes when "
         "|computed − published| ≤ abs_tol + rel_tol·|published| (tolerances in "
         "`data/published.csv`); a published value marked ≤ or ≥ is a limit the text states, "
-        "and the row passes on the allowed side of it (plus the tolerance). The status judges "
+        "and the row passes on the allowed side of it (plus the tolerance); a value marked "
+        "'decade of' is an order-of-magnitude claim, and the row passes when the computed value "
+        "lies in [value, 10·value). The status judges "
         "the numbers alone; the category is the verdict the documentation gives "
         "([docs/README.md](../docs/README.md) defines the categories), and its link opens the "
         "section that explains the row.",
