@@ -63,3 +63,17 @@ def default_build(tmp_path_factory):
     result = run_snakemake("--cores", "2", "--directory", str(workdir), cwd=workdir)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     return workdir
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark every test that reads the session build ``dag``, and every test outside the marked tiers ``fast``.
+
+    ``pytest -m fast`` is the tier for someone changing one function: no Snakemake, no notebook, no
+    iterative solve or seeded ensemble, nothing marked ``slow``.
+    """
+    heavy = ("dag", "notebook", "solver", "slow")
+    for item in items:
+        if "default_build" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.dag)
+        if not any(item.get_closest_marker(name) for name in heavy):
+            item.add_marker(pytest.mark.fast)

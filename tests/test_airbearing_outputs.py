@@ -69,6 +69,7 @@ def drawn(tmp_path_factory, config):
     return out
 
 
+@pytest.mark.slow
 def test_every_figure_is_drawn_as_pdf_and_png(drawn):
     for name in curves.FIGURES:
         for suffix in (".pdf", ".png"):
@@ -76,6 +77,7 @@ def test_every_figure_is_drawn_as_pdf_and_png(drawn):
             assert path.is_file() and path.stat().st_size > 1000, path
 
 
+@pytest.mark.slow
 def test_tables_have_their_rows(drawn):
     designs = pd.read_csv(drawn / "tab02.csv")
     assert list(designs["case"]) == ["flat floor", "HiSPEED (GEO)"]

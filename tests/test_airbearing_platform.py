@@ -99,6 +99,7 @@ def escape_run(config):
     return curves.escape_run(config["airbearing"], config["seed"])
 
 
+@pytest.mark.slow
 def test_closed_loop_escape_run_tracks_within_4cm(config, escape_run):
     # (its speed, under 30 s, is measured by benchmarks/airbearing_timings.py)
     cfg = config["airbearing"]
@@ -113,6 +114,7 @@ def test_closed_loop_escape_run_tracks_within_4cm(config, escape_run):
     assert escape_run["force_cmd"][0] > 0.3
 
 
+@pytest.mark.slow
 def test_tracking_summary_windows(config, escape_run):
     test = config["airbearing"]["escape_test"]
     summary = tracking_summary(escape_run, 0.04, test["transient_time"], test["rotation_time"])
@@ -124,6 +126,7 @@ def test_tracking_summary_windows(config, escape_run):
         tracking_summary(escape_run, 0.04, rotation_time=escape_run["t"][-1] + 1.0)
 
 
+@pytest.mark.slow
 def test_claims_table_rows(config, escape_run):
     cfg = config["airbearing"]
     no_delay = curves.escape_run(cfg, config["seed"], driver_delay=0.0)
@@ -138,6 +141,7 @@ def test_claims_table_rows(config, escape_run):
     assert not failing, failing
 
 
+@pytest.mark.slow
 def test_no_end_spike_because_the_masked_force_is_under_the_minimum_thrust(config, escape_run):
     # the documented reason (platform module docstring, notebook) that the 180-degree step gives
     # no spike: the allocation saturates, but what the torque masks is a force command under the

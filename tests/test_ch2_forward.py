@@ -79,6 +79,7 @@ def test_forward_model_thrust_arc_matches_satkit():
     assert np.linalg.norm(propagate_ensemble(STATE0[None], EPOCH, TIMES_16H, 0.0, 0.0, 4.0, 0.0)[0, -1] - ref[-1]) > 100.0
 
 
+@pytest.mark.slow
 def test_step_size_convergence(satkit_16h):
     """The default 150 s step is converged: halving it changes the 16 h position by < 10 cm.
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -27,3 +29,20 @@ def test_every_job_of_the_build_ran_the_checkouts_code(default_build):
     expected = f"repro: {REPO_ROOT / 'src' / 'repro'}"
     other = {str(p.relative_to(default_build)): p.read_text(encoding="utf-8").split("\n", 1)[0] for p in logs}
     assert {k: v for k, v in other.items() if v != expected} == {}
+
+
+@pytest.mark.dag
+def test_every_job_of_the_build_left_its_benchmark_and_its_start_up_time(default_build):
+    """benchmarks/build_summary.py finds every job's benchmark file and reads each log's start-up time."""
+    summary = subprocess.run(
+        [sys.executable, str(REPO_ROOT / "benchmarks" / "build_summary.py"), "--directory", str(default_build)],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert summary.returncode == 0, summary.stderr
+    assert "without a benchmark file" not in summary.stderr, summary.stderr
+    jobs = int(summary.stdout.split(" jobs,", 1)[0])
+    logs = sorted((default_build / "logs").rglob("*.log"))
+    assert jobs == len(logs), (jobs, len(logs))
+    assert "critical path:" in summary.stdout and "start-up (interpreter and imports" in summary.stdout
+    lines = {p: p.read_text(encoding="utf-8").splitlines() for p in logs}
+    assert {str(p): t[1] for p, t in lines.items() if not t[1].startswith("start-up: ")} == {}

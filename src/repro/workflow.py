@@ -10,10 +10,12 @@ import contextlib
 import importlib
 import logging
 import os
+import time
 import traceback
 from pathlib import Path
 
 from repro.figstyle import save_figure
+from repro.progress import job_label
 
 #: The folder of the package this process imported (first line of every job's log).
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -51,13 +53,37 @@ def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path,
     save_figure(fig, pdf, png)
 
 
+def process_age() -> float | None:
+    """Seconds since this process started (Linux ``/proc``), or None where that is not readable.
+
+    Returns
+    -------
+    float or None
+        Wall time since the process was created, at the kernel clock's
+        resolution (10 ms); None off Linux.
+    """
+    try:
+        with open("/proc/self/stat", encoding="ascii") as stat:
+            # field 22, after the parenthesised command name (which may hold spaces)
+            started = int(stat.read().rsplit(")", 1)[1].split()[19]) / os.sysconf("SC_CLK_TCK")
+        with open("/proc/uptime", encoding="ascii") as uptime:
+            return max(0.0, float(uptime.read().split()[0]) - started)
+    except (OSError, ValueError, IndexError):
+        return None
+
+
 @contextlib.contextmanager
 def logged(smk):
     """Send a Snakemake script's stdout, stderr and warnings to its ``log:`` file.
 
     The log's first line names the package folder the job imported, so a build
     shows whether its jobs ran the checkout's code (the Snakefile hands them
-    its ``src/`` through ``PYTHONPATH``) or an installed copy.
+    its ``src/`` through ``PYTHONPATH``) or an installed copy. The next line,
+    ``start-up: <s> s``, is the time from the process's start to this block
+    (the interpreter and the script's imports), and the last, ``work: <s> s``,
+    the time inside it; ``benchmarks/build_summary.py`` reads both. Progress
+    lines (:class:`repro.progress.Progress`) inside the block name the job and
+    reach the terminal as well as the log.
 
     An exception is written to the log too before it propagates: Snakemake
     prints it only after the redirection ends, to its own terminal.
@@ -77,11 +103,19 @@ def logged(smk):
     with open(log_path, "w", encoding="utf-8") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
         logging.captureWarnings(True)
         print(f"repro: {PACKAGE_DIR}")
+        age = process_age()
+        if age is not None:
+            print(f"start-up: {age:.2f} s")
+        started = time.perf_counter()
+        wildcards = ",".join(f"{k}={v}" for k, v in dict(getattr(smk, "wildcards", {}) or {}).items())
+        label = f"{getattr(smk, 'rule', '') or log_path.stem}{f'[{wildcards}]' if wildcards else ''}"
         try:
-            yield
+            with job_label(label):
+                yield
         except BaseException:
             traceback.print_exc()
             raise
+        print(f"work: {time.perf_counter() - started:.2f} s")
 
 
 #: Seconds one notebook cell may run before the rendering fails (the slowest cells solve a

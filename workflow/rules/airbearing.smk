@@ -16,6 +16,8 @@ rule airbearing_escape_run:
         "results/airbearing/escape_run.npz",
     log:
         "logs/airbearing/airbearing_escape_run.log",
+    benchmark:
+        "results/benchmarks/airbearing_escape_run.tsv",
     params:
         cfg=AB,
         seed=config["seed"],
@@ -30,6 +32,8 @@ rule airbearing_escape_run_no_delay:
         "results/airbearing/escape_run_no_delay.npz",
     log:
         "logs/airbearing/airbearing_escape_run_no_delay.log",
+    benchmark:
+        "results/benchmarks/airbearing_escape_run_no_delay.tsv",
     params:
         cfg=AB,
         seed=config["seed"],
@@ -49,6 +53,8 @@ for _name in [n for n in AB_FIGURES if n not in AB_RUN_FIGURES]:
             png=report(f"figures/airbearing/{_name}.png", caption=report_caption("airbearing", _name), category="Air-bearing paper"),
         log:
             f"logs/airbearing/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=AB,
@@ -71,6 +77,8 @@ for _name in AB_RUN_FIGURES:
             png=report(f"figures/airbearing/{_name}.png", caption=report_caption("airbearing", _name), category="Air-bearing paper"),
         log:
             f"logs/airbearing/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=AB,
@@ -89,6 +97,8 @@ for _name in [n for n in AB_TABLES if n != "airbearing_tab03_claims"]:
             md=f"tables/airbearing/{_name}.md",
         log:
             f"logs/airbearing/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             table=_name,
             cfg=AB,
@@ -107,6 +117,8 @@ rule airbearing_tab03_claims:
         md="tables/airbearing/airbearing_tab03_claims.md",
     log:
         "logs/airbearing/airbearing_tab03_claims.log",
+    benchmark:
+        "results/benchmarks/airbearing_tab03_claims.tsv",
     params:
         table="airbearing_tab03_claims",
         cfg=AB,
@@ -123,6 +135,8 @@ rule airbearing_computed_values:
         "results/computed/airbearing.csv",
     log:
         "logs/airbearing/airbearing_computed_values.log",
+    benchmark:
+        "results/benchmarks/airbearing_computed_values.tsv",
     params:
         cfg=AB,
     script:

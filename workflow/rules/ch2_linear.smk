@@ -38,6 +38,8 @@ for _what in ["verification", "timing", "fig19"]:
             f"results/ch2_linear/{_what}.npz",
         log:
             f"logs/ch2/ch2_linear_{_what}.log",
+        benchmark:
+            f"results/benchmarks/ch2_linear_{_what}.tsv",
         params:
             what=_what,
             cfg=CH2L,
@@ -53,6 +55,8 @@ rule ch2_table2_4_case:
         "results/ch2_linear/table2_4/{index}.npz",
     log:
         "logs/ch2/ch2_table2_4_case_{index}.log",
+    benchmark:
+        "results/benchmarks/ch2_table2_4_case/{index}.tsv",
     wildcard_constraints:
         index=r"\d+",
     params:
@@ -75,6 +79,8 @@ rule ch2_linear_fig20:
         "results/ch2_linear/fig20.npz",
     log:
         "logs/ch2/ch2_linear_fig20.log",
+    benchmark:
+        "results/benchmarks/ch2_linear_fig20.tsv",
     params:
         what="fig20",
         cfg=CH2L,
@@ -97,6 +103,8 @@ for _name, _data in CH2L_VERIFICATION.items():
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
         log:
             f"logs/ch2/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=CH2L,
@@ -119,6 +127,8 @@ for _name in CH2L_TABLES:
             md=f"tables/ch2/{_name}.md",
         log:
             f"logs/ch2/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             table=_name,
             cfg=CH2L,
@@ -141,6 +151,8 @@ for _name in CH2L_MAPS:
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
         log:
             f"logs/ch2/{_name}_heatmap.log",
+        benchmark:
+            f"results/benchmarks/{_name}_heatmap.tsv",
         params:
             name=_name,
             cfg=CH2L,
@@ -161,6 +173,8 @@ for _name, _table in CH2L_RATIOS.items():
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
         log:
             f"logs/ch2/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=CH2L,
@@ -177,6 +191,8 @@ rule ch2_linear_computed_values:
         "results/computed/ch2_linear.csv",
     log:
         "logs/ch2/ch2_linear_computed_values.log",
+    benchmark:
+        "results/benchmarks/ch2_linear_computed_values.tsv",
     params:
         config={"ch2_linear": CH2L},
     script:

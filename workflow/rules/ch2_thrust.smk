@@ -31,6 +31,8 @@ rule ch2_model_error:
         "results/ch2/model_error.npz",
     log:
         "logs/ch2/ch2_model_error.log",
+    benchmark:
+        "results/benchmarks/ch2_model_error.tsv",
     params:
         kind="model_error",
         cfg=CH2,
@@ -47,6 +49,8 @@ rule ch2_case:
         "results/ch2/{case}.npz",
     log:
         "logs/ch2/ch2_case_{case}.log",
+    benchmark:
+        "results/benchmarks/ch2_case/{case}.tsv",
     wildcard_constraints:
         case="main|heavy|one_acceleration",
     params:
@@ -66,6 +70,8 @@ rule ch2_sweep_point:
         "results/ch2/sweep/{sweep}/{index}.npz",
     log:
         "logs/ch2/sweep/{sweep}_{index}.log",
+    benchmark:
+        "results/benchmarks/ch2_sweep_point/{index}_{sweep}.tsv",
     wildcard_constraints:
         sweep="|".join(CH2_SWEEPS),
         index=r"\d+",
@@ -92,6 +98,8 @@ for _name in CH2_FIGURES:
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
         log:
             f"logs/ch2/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             kwargs=CH2_FIGURE_KWARGS.get(_name, {}),
@@ -111,6 +119,8 @@ for _name, _title in zip(CH2_TABLES, ["Table 2.1: modelling-error sources at 410
             md=f"tables/ch2/{_name}.md",
         log:
             f"logs/ch2/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             table=_name,
             title=_title,
@@ -129,6 +139,8 @@ rule ch2_computed_values:
         "results/computed/ch2_thrust.csv",
     log:
         "logs/ch2/ch2_computed_values.log",
+    benchmark:
+        "results/benchmarks/ch2_computed_values.tsv",
     params:
         cfg=CH2,
         sweeps=list(CH2_SWEEPS),

@@ -20,6 +20,8 @@ for _name in CH3_COMPUTED:
             f"results/ch3/{_name}.npz",
         log:
             f"logs/ch3/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=CH3,
@@ -40,6 +42,8 @@ for _name, _data in CH3_FIGURES.items():
             png=report(f"figures/ch3/{_name}.png", caption=report_caption("ch3", _name), category="Thesis Ch. 3"),
         log:
             f"logs/ch3/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=CH3,
@@ -53,6 +57,8 @@ rule ch3_computed_values:
         "results/computed/ch3_proxops.csv",
     log:
         "logs/ch3/ch3_computed_values.log",
+    benchmark:
+        "results/benchmarks/ch3_computed_values.tsv",
     params:
         cfg=CH3,
     script:

@@ -26,6 +26,8 @@ for _name in [n for n in CH4_FIGURES if n != "ch4_fig06_anchoring_force"]:
             png=report(f"figures/ch4/{_name}.png", caption=report_caption("ch4", _name), category="Thesis Ch. 4"),
         log:
             f"logs/ch4/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=CH4,
@@ -47,6 +49,8 @@ rule ch4_fig06_anchoring_force:
         ),
     log:
         "logs/ch4/ch4_fig06_anchoring_force.log",
+    benchmark:
+        "results/benchmarks/ch4_fig06_anchoring_force.tsv",
     params:
         name="ch4_fig06_anchoring_force",
         cfg=CH4,
@@ -70,6 +74,8 @@ for _name in CH4_TABLES:
             md=f"tables/ch4/{_name}.md",
         log:
             f"logs/ch4/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             table=_name,
             cfg=CH4,
@@ -85,6 +91,8 @@ rule ch4_computed_values:
         "results/computed/ch4_levitation.csv",
     log:
         "logs/ch4/ch4_computed_values.log",
+    benchmark:
+        "results/benchmarks/ch4_computed_values.tsv",
     params:
         cfg=CH4,
     script:

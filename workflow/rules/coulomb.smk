@@ -50,6 +50,8 @@ for _rule, _studies in COULOMB_SOLVES.items():
             csv=[f"results/coulomb/{study}_summary.csv" for study in _studies],
         log:
             f"logs/coulomb/coulomb_solve_{_rule}.log",
+        benchmark:
+            f"results/benchmarks/coulomb_solve_{_rule}.tsv",
         # long ones first (paper profile on 2 cores, 2026-12-17: along-track with the family 2.0-2.4 min,
         # non-natural 1.5-1.7, expansion 0.6-0.8, contraction 0.2-0.5), so that no long job starts last
         priority: {"non_natural": 3, "along_track": 2, "expansion": 1}.get(_rule, 0)
@@ -78,6 +80,8 @@ for _name, _study in COULOMB_FIGURES.items():
             png=report(f"figures/coulomb/{_name}.png", caption=report_caption("coulomb", _name), category="Coulomb formation"),
         log:
             f"logs/coulomb/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
             cfg=COULOMB,
@@ -98,6 +102,8 @@ for _name, _study in COULOMB_TABLES.items():
             md=f"tables/coulomb/{_name}.md",
         log:
             f"logs/coulomb/{_name}.log",
+        benchmark:
+            f"results/benchmarks/{_name}.tsv",
         params:
             table=_name,
         script:
@@ -112,6 +118,8 @@ rule coulomb_tab01_parameters:
         md="tables/coulomb/coulomb_tab01_parameters.md",
     log:
         "logs/coulomb/coulomb_tab01_parameters.log",
+    benchmark:
+        "results/benchmarks/coulomb_tab01_parameters.tsv",
     params:
         table="coulomb_tab01_parameters",
         studies=COULOMB_STUDIES,
@@ -129,6 +137,8 @@ rule coulomb_certificates:
         md="tables/coulomb/coulomb_certificates.md",
     log:
         "logs/coulomb/coulomb_certificates.log",
+    benchmark:
+        "results/benchmarks/coulomb_certificates.tsv",
     params:
         table="coulomb_certificates",
         studies=COULOMB_STUDIES,
@@ -145,6 +155,8 @@ rule coulomb_power_model:
         md="tables/coulomb/coulomb_power_model.md",
     log:
         "logs/coulomb/coulomb_power_model.log",
+    benchmark:
+        "results/benchmarks/coulomb_power_model.tsv",
     params:
         table="coulomb_power_model",
         studies=["expansion", "contraction", "along_track"],
@@ -164,6 +176,8 @@ rule coulomb_computed_values:
         "results/computed/coulomb.csv",
     log:
         "logs/coulomb/coulomb_computed_values.log",
+    benchmark:
+        "results/benchmarks/coulomb_computed_values.tsv",
     params:
         cfg=COULOMB,
     script:

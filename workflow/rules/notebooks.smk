@@ -27,6 +27,8 @@ for _name, _areas in NOTEBOOK_AREAS.items():
             report(f"reports/notebooks/{_name}.html", caption=f"../report/notebooks/{_name}.rst", category="Notebooks"),
         log:
             f"logs/notebooks/{_name}.log",
+        benchmark:
+            f"results/benchmarks/notebook_{_name}.tsv",
         params:
             src=str(Path(workflow.basedir) / "src"),
         script:

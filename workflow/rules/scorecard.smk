@@ -12,6 +12,8 @@ rule scorecard:
         md="tables/scorecard.md",
     log:
         "logs/scorecard.log",
+    benchmark:
+        "results/benchmarks/scorecard.tsv",
     script:
         "../scripts/scorecard.py"
 
@@ -26,5 +28,7 @@ rule scorecard_summary:
         report("reports/scorecard_summary.html", caption="../report/scorecard_summary.rst", category="Scorecard"),
     log:
         "logs/scorecard_summary.log",
+    benchmark:
+        "results/benchmarks/scorecard_summary.tsv",
     script:
         "../scripts/scorecard_summary.py"
