@@ -14,7 +14,7 @@ Usage::
 Measured here (2 shared cores, load ~0.7): 4.4x at 1000 members with drag and
 the default 150 s step (12.1 vs 52.9 ms per member). Profile: the
 spherical-harmonic recursion was ~85-88 % of the time in numpy (2.2x only, and
-~1x under load); it now runs in a numba kernel (repro.ch2_thrust.gravity,
+~1x under load); it now runs in a numba kernel (repro.ch2_thrust.enkf.gravity,
 members in cache-sized blocks, same recursion as the numpy reference the tests
 compare it with), ~2.3x faster than the numpy version at 1000 members.
 """
@@ -31,8 +31,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 from repro.ch2_thrust.environment import satkit  # noqa: E402
-from repro.ch2_thrust.forward import propagate_ensemble  # noqa: E402
-from repro.ch2_thrust.truth import keplerian_to_state  # noqa: E402
+from repro.ch2_thrust.enkf.forward import propagate_ensemble  # noqa: E402
+from repro.ch2_thrust.enkf.truth import keplerian_to_state  # noqa: E402
 
 
 def main(members: int = 1000, satkit_members: int = 20, drag: bool = True) -> float:

@@ -17,7 +17,9 @@ import time
 
 import numpy as np
 
-from repro.ch2_thrust import linear_curves, maps, pce
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import maps
+from repro.ch2_thrust.linear import pce
 from repro.config import load_config, run_sizes
 
 
@@ -58,8 +60,8 @@ def full_enkf_cell(members, firing=5 * 3600.0, interval=600.0):
     """Seconds for one Table 2.5 cell by the Part 1 ensemble: propagate + update (Cartesian positions)."""
     import datetime
 
-    from repro.ch2_thrust.enkf import enkf_update
-    from repro.ch2_thrust.forward import propagate_ensemble
+    from repro.ch2_thrust.enkf.update import enkf_update
+    from repro.ch2_thrust.enkf.forward import propagate_ensemble
 
     rng = np.random.default_rng(1)
     r = maps.EARTH_RADIUS + 410e3

@@ -22,8 +22,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
 MODULES = [
-    "repro.ch2_thrust.enkf_figures",
-    "repro.ch2_thrust.linear_figures",
+    "repro.ch2_thrust.enkf.figures",
+    "repro.ch2_thrust.linear.figures",
     "repro.ch3_proxops.figures",
     "repro.ch4_levitation.figures",
     "repro.airbearing.figures",

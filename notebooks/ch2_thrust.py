@@ -36,11 +36,12 @@ import datetime as dt
 
 import numpy as np
 
-from repro.ch2_thrust import environment, modelerror
-from repro.ch2_thrust.enkf import enkf_update, kalman_update
-from repro.ch2_thrust.forward import propagate_ensemble
-from repro.ch2_thrust.inference import observe, posterior, scenario_from_config
-from repro.ch2_thrust.truth import Forces, satkit_trajectory
+from repro.ch2_thrust import environment
+from repro.ch2_thrust.enkf import modelerror
+from repro.ch2_thrust.enkf.update import enkf_update, kalman_update
+from repro.ch2_thrust.enkf.forward import propagate_ensemble
+from repro.ch2_thrust.enkf.inference import observe, posterior, scenario_from_config
+from repro.ch2_thrust.enkf.truth import Forces, satkit_trajectory
 from repro.config import load_config
 
 sk = environment.satkit()
@@ -117,7 +118,7 @@ print(f"posterior    {post[:, 6].mean() * 1e6:.1f} ± {post[:, 6].std() * 1e6:.1
 # parameters (initial in-plane state, a switched propulsive acceleration a₁ and
 # a permanent drag-like a₂): Δy = H Δφ + ν (Eq. 2.10). The posterior
 # covariance of a Gaussian prior then follows in closed form (Eqs. 2.95–2.96).
-# This part uses `repro.ch2_thrust.linear_model`, `sensitivities`, `pce`,
+# This part uses `repro.ch2_thrust.linear.model`, `sensitivities`, `pce`,
 # `maps` and `timing`, SI throughout; "ng" in the thesis is nano standard
 # gravity (9.80665e-9 m/s²).
 
@@ -126,7 +127,11 @@ import time
 
 import pandas as pd
 
-from repro.ch2_thrust import enkf_runs, linear_curves, linear_model, maps, pce
+from repro.ch2_thrust.enkf import runs as enkf_runs
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import model as linear_model
+from repro.ch2_thrust.linear import maps
+from repro.ch2_thrust.linear import pce
 
 CFG = load_config()["ch2_linear"]
 NANO_G = 9.80665e-9
@@ -234,8 +239,8 @@ print(f"EnKF {case['acceleration_sd_m_s2'] * 1e6:.3f} µm/s² in {time.perf_coun
 # another level; the one-orbit (1 h) column is where it departs.
 
 # %%
-from repro.ch2_thrust import linear_figures
-from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+from repro.ch2_thrust.linear import figures as linear_figures
+from repro.ch2_thrust.linear.computed import MAP_TABLES, map_id
 from repro.published import load_registry
 from repro.scorecard import scale_fit
 
@@ -258,7 +263,7 @@ linear_figures.ch2_tab05_ratio_410km(table_2_5, fit);
 # `threshold_crossing` interpolates the first crossing as a power law.
 
 # %%
-from repro.ch2_thrust.inference import threshold_crossing
+from repro.ch2_thrust.enkf.inference import threshold_crossing
 
 firing = 3600.0 * np.array([1.0, 2.0, 4.0, 8.0, 12.0, 16.0])
 for noise_3sigma in (1.0, 100.0):

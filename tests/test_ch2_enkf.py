@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from repro.ch2_thrust.enkf import enkf_update, kalman_update
+from repro.ch2_thrust.enkf.update import enkf_update, kalman_update
 
 pytestmark = pytest.mark.solver
 

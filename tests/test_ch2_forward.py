@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from repro.ch2_thrust import environment
-from repro.ch2_thrust.forward import gp_realisations, gp_step_averages, propagate_ensemble, step_grid
-from repro.ch2_thrust.gravity import gravity_acceleration, jgm3
-from repro.ch2_thrust.truth import Forces, keplerian_to_state, satkit_trajectory
+from repro.ch2_thrust.enkf.forward import gp_realisations, gp_step_averages, propagate_ensemble, step_grid
+from repro.ch2_thrust.enkf.gravity import gravity_acceleration, jgm3
+from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, satkit_trajectory
 
 EPOCH = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
 DEG = np.deg2rad
@@ -158,7 +158,7 @@ def test_epoch_must_be_a_datetime():
 
 def test_sample_and_hold_noise_is_independent_of_the_step():
     """With a hold cell, steps inside one cell share its sample whatever the step size."""
-    from repro.ch2_thrust.forward import GaussianProcessNoise
+    from repro.ch2_thrust.enkf.forward import GaussianProcessNoise
 
     noise = GaussianProcessNoise((1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0), hold=150.0)
     fine = noise.draw(np.arange(0.0, 601.0, 75.0), 2)
@@ -170,7 +170,7 @@ def test_sample_and_hold_noise_is_independent_of_the_step():
 
 
 def test_process_noise_bad_input():
-    from repro.ch2_thrust.forward import GaussianProcessNoise
+    from repro.ch2_thrust.enkf.forward import GaussianProcessNoise
 
     with pytest.raises(ValueError, match="scale"):
         GaussianProcessNoise((-1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0))
@@ -179,7 +179,7 @@ def test_process_noise_bad_input():
 
 
 def test_compiled_gravity_matches_the_numpy_reference():
-    from repro.ch2_thrust import gravity
+    from repro.ch2_thrust.enkf import gravity
 
     if not hasattr(gravity, "_numpy_gravity_t"):
         pytest.fail("numba kernel not active (numba is a dependency)")

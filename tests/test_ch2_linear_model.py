@@ -7,9 +7,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from repro.ch2_thrust import linear_model as lm
-from repro.ch2_thrust import maps
-from repro.ch2_thrust import sensitivities as sens
+from repro.ch2_thrust.linear import model as lm
+from repro.ch2_thrust.linear import maps
+from repro.ch2_thrust.linear import sensitivities as sens
 
 R0 = 6378136.3 + 400e3
 MU = sens.MU_EARTH
@@ -163,7 +163,7 @@ def test_sequential_posterior_equals_batch_with_model_error():
 
 def test_white_noise_intensity_is_the_kernel_integral():
     lag = np.linspace(-500, 500, 200001)
-    from repro.ch2_thrust.pce import squared_exponential
+    from repro.ch2_thrust.linear.pce import squared_exponential
 
     integral = np.trapezoid(squared_exponential(lag, 6e-6, 25.0), lag)
     assert lm.white_noise_intensity(6e-6, 25.0) == pytest.approx(integral, rel=1e-9)

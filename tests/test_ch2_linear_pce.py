@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from repro.ch2_thrust import linear_model as lm
-from repro.ch2_thrust import pce
+from repro.ch2_thrust.linear import model as lm
+from repro.ch2_thrust.linear import pce
 
 R0 = 6378136.3 + 400e3
 GP_R, GP_S = (7.56e-6, 26.7), (5.26e-6, 20.4)  # gravity_truncation_gp(400 km)

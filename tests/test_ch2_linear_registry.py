@@ -15,7 +15,7 @@ from __future__ import annotations
 import pytest
 from registry_cases import area_rows, assert_row_reproduced, check_coverage, registry_cases
 
-from repro.ch2_thrust.linear_computed import computed_values
+from repro.ch2_thrust.linear.computed import computed_values
 from repro.config import load_config
 from repro.scorecard import read_computed_values
 
@@ -96,8 +96,9 @@ def test_one_model_error_factor_explains_both_maps(config, registry):
     also brings Table 2.6 to the printed level, so the difference is the GP's intensity, not its altitude trend."""
     import numpy as np
 
-    from repro.ch2_thrust import linear_curves, maps
-    from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+    from repro.ch2_thrust.linear import curves as linear_curves
+    from repro.ch2_thrust.linear import maps
+    from repro.ch2_thrust.linear.computed import MAP_TABLES, map_id
 
     cfg = config["ch2_linear"]
     m = cfg["maps"]

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.ch2_thrust import linear_curves, timing
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import timing
 from repro.config import load_config
 
 pytestmark = pytest.mark.solver

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.ch2_thrust import enkf_runs, linear_curves
-from repro.ch2_thrust.maps import EARTH_RADIUS
-from repro.ch2_thrust.truth import MU_JGM3
+from repro.ch2_thrust.enkf import runs as enkf_runs
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear.maps import EARTH_RADIUS
+from repro.ch2_thrust.enkf.truth import MU_JGM3
 
 pytestmark = pytest.mark.solver
 
@@ -64,7 +65,7 @@ def test_table_2_4_rejects_enkf_points_of_other_cases(config):
 
 def test_table_2_4_registry_values_are_si(config):
     """The % column enters the registry as a fraction (SI); the registry unit "%" scales it."""
-    from repro.ch2_thrust.linear_computed import table_2_4_values
+    from repro.ch2_thrust.linear.computed import table_2_4_values
     from repro.published import to_registry_unit
 
     linear = config["ch2_linear"]

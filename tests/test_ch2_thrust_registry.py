@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from registry_cases import assert_row_reproduced, check_coverage, registry_cases
 
-from repro.ch2_thrust.enkf_computed import PREFIX
-from repro.ch2_thrust.enkf_files import SWEEPS
+from repro.ch2_thrust.enkf.computed import PREFIX
+from repro.ch2_thrust.enkf.files import SWEEPS
 from repro.scorecard import read_computed_values
 
 pytestmark = [pytest.mark.dag, pytest.mark.solver]

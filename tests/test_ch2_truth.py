@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from repro.ch2_thrust import modelerror
-from repro.ch2_thrust.enkf_runs import analytic_fit, radial_model
-from repro.ch2_thrust.inference import observe, power_law_exponent, scenario_from_config, threshold_crossing
-from repro.ch2_thrust.truth import MU_JGM3, Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
+from repro.ch2_thrust.enkf import modelerror
+from repro.ch2_thrust.enkf.runs import analytic_fit, radial_model
+from repro.ch2_thrust.enkf.inference import observe, power_law_exponent, scenario_from_config, threshold_crossing
+from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
 
 EPOCH = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
 
@@ -94,7 +94,7 @@ def test_geodetic_radius_carries_the_flattening():
     """a_WGS84 + h equals |r| over the equator and exceeds it by a - b (21.4 km) over the pole."""
     import datetime as dt
 
-    from repro.ch2_thrust.truth import geodetic_radius
+    from repro.ch2_thrust.enkf.truth import geodetic_radius
 
     epoch = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
     r = 6.8e6
@@ -143,7 +143,7 @@ def test_threshold_crossing_rejects_crossings_outside_the_sweep(x, y, threshold,
 
 
 def test_a_sweep_that_misses_the_threshold_leaves_its_row_uncomputed():
-    from repro.ch2_thrust.enkf_computed import PREFIX, threshold_durations
+    from repro.ch2_thrust.enkf.computed import PREFIX, threshold_durations
 
     def sweep(sds):
         return [{"value_si": 3600.0 * 2**i, "acceleration_sd_m_s2": sd} for i, sd in enumerate(sds)]
@@ -156,7 +156,7 @@ def test_a_sweep_that_misses_the_threshold_leaves_its_row_uncomputed():
 
 
 def test_model_error_reduction_is_the_smallest_shared_ratio():
-    from repro.ch2_thrust.enkf_computed import model_error_reduction
+    from repro.ch2_thrust.enkf.computed import model_error_reduction
 
     def sweep(values, sds):
         return [{"value_si": v, "acceleration_sd_m_s2": sd} for v, sd in zip(values, sds)]

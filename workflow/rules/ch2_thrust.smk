@@ -4,11 +4,11 @@
 # read those. Each sweep point is a wildcard job, so `--cores N` (or a cluster executor, see
 # profiles/slurm/) spreads a sweep over N workers.
 
-from repro.ch2_thrust.enkf_files import FIGURE_INPUTS as CH2_FIGURES
-from repro.ch2_thrust.enkf_files import SWEEPS as CH2_SWEEPS
-from repro.ch2_thrust.enkf_files import figure_input_files as ch2_figure_inputs
-from repro.ch2_thrust.enkf_files import sweep_result_files as ch2_sweep_files
-from repro.ch2_thrust.enkf_tables import TABLES as CH2_TABLES
+from repro.ch2_thrust.enkf.files import FIGURE_INPUTS as CH2_FIGURES
+from repro.ch2_thrust.enkf.files import SWEEPS as CH2_SWEEPS
+from repro.ch2_thrust.enkf.files import figure_input_files as ch2_figure_inputs
+from repro.ch2_thrust.enkf.files import sweep_result_files as ch2_sweep_files
+from repro.ch2_thrust.enkf.tables import TABLES as CH2_TABLES
 
 CH2 = config["ch2_thrust"]
 CH2_SIZES = run_sizes(config, "ch2_thrust")

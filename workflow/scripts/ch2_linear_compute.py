@@ -3,7 +3,9 @@ Fig. 2-19 and 2-20 comparisons, or the timing optimisation (§2.9)."""
 
 import numpy as np
 
-from repro.ch2_thrust import linear_computed, linear_curves, linear_store
+from repro.ch2_thrust.linear import computed as linear_computed
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import store as linear_store
 from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake

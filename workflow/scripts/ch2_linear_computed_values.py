@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from repro.ch2_thrust.linear_computed import computed_values
-from repro.ch2_thrust.linear_store import read_timing, read_verification
+from repro.ch2_thrust.linear.computed import computed_values
+from repro.ch2_thrust.linear.store import read_timing, read_verification
 from repro.scorecard import write_computed_values
 from repro.workflow import logged
 

@@ -3,8 +3,9 @@
 import numpy as np
 import pandas as pd
 
-from repro.ch2_thrust import linear_curves, linear_figures
-from repro.ch2_thrust.linear_store import read_timing, read_verification
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import figures as linear_figures
+from repro.ch2_thrust.linear.store import read_timing, read_verification
 from repro.figstyle import save_figure
 from repro.scorecard import scale_fit
 from repro.workflow import logged

@@ -2,10 +2,10 @@
 
 import numpy as np
 import pandas as pd
-from repro.ch2_thrust.linear_store import read_timing
+from repro.ch2_thrust.linear.store import read_timing
 
-from repro.ch2_thrust import linear_curves
-from repro.ch2_thrust.linear_computed import MAP_TABLES, map_id
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear.computed import MAP_TABLES, map_id
 from repro.io import write_table
 from repro.published import load_registry
 from repro.workflow import logged

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from repro.ch2_thrust import enkf_runs
+from repro.ch2_thrust.enkf import runs as enkf_runs
 from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake

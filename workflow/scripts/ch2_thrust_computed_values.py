@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from repro.ch2_thrust.enkf_computed import computed_values
+from repro.ch2_thrust.enkf.computed import computed_values
 from repro.scorecard import write_computed_values
 from repro.workflow import logged
 

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from repro.ch2_thrust import enkf_figures
-from repro.ch2_thrust.enkf_files import FIGURE_INPUTS
+from repro.ch2_thrust.enkf import figures as enkf_figures
+from repro.ch2_thrust.enkf.files import FIGURE_INPUTS
 from repro.figstyle import save_figure
 from repro.workflow import logged
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from repro.ch2_thrust import enkf_tables
+from repro.ch2_thrust.enkf import tables as enkf_tables
 from repro.io import write_table
 from repro.workflow import logged
 

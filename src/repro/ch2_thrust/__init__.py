@@ -6,11 +6,21 @@ ensemble Kalman update (§2.2), models (§2.3-2.5), results (§2.6), linear
 measurement model (§2.7), uncertainty maps (§2.8) and measurement timing
 (§2.9).
 
-Part 1 (§2.1-2.7.1, the ensemble Kalman update): :mod:`.truth` (satkit 'observed' data, offline
-environment set in :mod:`.environment`), :mod:`.gravity` and :mod:`.forward`
-(vectorised ensemble forward model, Eq. 2.5), :mod:`.modelerror` (§2.4),
-:mod:`.enkf` (Algorithm 1), :mod:`.inference` (§2.5-2.6), workflow glue in
-``enkf_runs``/``enkf_computed``/``enkf_figures``/``enkf_tables``.
+Two halves, one folder each; :mod:`.environment` (satkit's offline data) serves both.
+
+- :mod:`.enkf` -- Part 1 (§2.1-2.7.1), the ensemble Kalman update:
+  :mod:`.enkf.truth` (satkit 'observed' data), :mod:`.enkf.gravity` and
+  :mod:`.enkf.forward` (vectorised ensemble forward model, Eq. 2.5),
+  :mod:`.enkf.modelerror` (§2.4), :mod:`.enkf.update` (Algorithm 1),
+  :mod:`.enkf.inference` (§2.5-2.6); the rules' glue in :mod:`.enkf.runs`,
+  :mod:`.enkf.files`, :mod:`.enkf.computed`, :mod:`.enkf.figures`,
+  :mod:`.enkf.tables`.
+- :mod:`.linear` -- Part 2 (§2.7-2.9), the linear measurement model:
+  :mod:`.linear.sensitivities` and :mod:`.linear.model` (Eqs. 2.19-2.40),
+  :mod:`.linear.pce` (the gravity-truncation process), :mod:`.linear.maps`
+  (Tables 2.5-2.6), :mod:`.linear.timing` (§2.9); the rules' glue in
+  :mod:`.linear.curves`, :mod:`.linear.store`, :mod:`.linear.computed`,
+  :mod:`.linear.figures`.
 """
 
 from repro._lazy import lazy_exports
@@ -18,10 +28,10 @@ from repro._lazy import lazy_exports
 # each name imports its module on first use: one module of the area (a figure module, say) does not
 # pull in the others' dependencies
 __getattr__, __dir__ = lazy_exports(__name__, {
-    "enkf": ["enkf_update"],
-    "forward": ["propagate_ensemble"],
-    "linear_model": ["posterior_covariance", "sensitivity_matrix"],
-    "maps": ["predict_acceleration_sd"],
+    "enkf.update": ["enkf_update"],
+    "enkf.forward": ["propagate_ensemble"],
+    "linear.model": ["posterior_covariance", "sensitivity_matrix"],
+    "linear.maps": ["predict_acceleration_sd"],
 })
 
 __all__ = [

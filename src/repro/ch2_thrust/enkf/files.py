@@ -1,6 +1,6 @@
 """Which result files the Ch. 2 part-1 rules write and each figure reads (§2.6, Figs. 2-1 to 2-15).
 
-Kept apart from the computations (:mod:`repro.ch2_thrust.enkf_runs`) so that
+Kept apart from the computations (:mod:`repro.ch2_thrust.enkf.runs`) so that
 the rule files and the figure jobs learn the layout without importing the
 ensemble machinery (numba, satkit).
 """

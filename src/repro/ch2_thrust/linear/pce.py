@@ -28,7 +28,7 @@ from numpy.polynomial import hermite_e
 from scipy import linalg
 
 from repro import _checks
-from repro.ch2_thrust.sensitivities import MU_EARTH
+from repro.ch2_thrust.linear.sensitivities import MU_EARTH
 
 
 def squared_exponential(lag, sd, length):
@@ -331,7 +331,7 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
         If ``rng`` is not a ``numpy.random.Generator``.
     ValueError
         If ``times`` is invalid (see
-        :func:`repro.ch2_thrust.linear_model.check_times`) or not multiples of
+        :func:`repro.ch2_thrust.linear.model.check_times`) or not multiples of
         ``step``.
 
     Notes
@@ -340,7 +340,7 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
     same integrator and subtracted, so its discretisation error cancels.
     ``Δs = r0 Δθ`` (Eq. 2.24).
     """
-    from repro.ch2_thrust.linear_model import check_times
+    from repro.ch2_thrust.linear.model import check_times
 
     t = check_times(times)
     if not isinstance(rng, np.random.Generator):

@@ -17,8 +17,8 @@ import numpy as np
 from scipy import optimize
 
 from repro import _checks
-from repro.ch2_thrust.linear_model import check_times, posterior_covariance, sensitivity_matrix
-from repro.ch2_thrust.sensitivities import MU_EARTH, circular_speed, mean_motion
+from repro.ch2_thrust.linear.model import check_times, posterior_covariance, sensitivity_matrix
+from repro.ch2_thrust.linear.sensitivities import MU_EARTH, circular_speed, mean_motion
 
 
 def _sensitivity_rates(times, radius, switch_time, mu):

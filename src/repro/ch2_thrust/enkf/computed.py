@@ -12,9 +12,10 @@ import warnings
 
 import numpy as np
 
-from repro.ch2_thrust import enkf_files, enkf_runs
-from repro.ch2_thrust.inference import threshold_crossing
-from repro.ch2_thrust.modelerror import order_of_magnitude
+from repro.ch2_thrust.enkf import files as enkf_files
+from repro.ch2_thrust.enkf import runs as enkf_runs
+from repro.ch2_thrust.enkf.inference import threshold_crossing
+from repro.ch2_thrust.enkf.modelerror import order_of_magnitude
 
 PREFIX = "thesis.ch2.enkf."
 #: Standard gravity (m/s^2), the thesis's "g" in µg and ng.
@@ -145,7 +146,7 @@ def model_error_reduction(sweeps: dict) -> float:
     Parameters
     ----------
     sweeps : dict
-        Sweep name to its list of :func:`repro.ch2_thrust.enkf_runs.sweep_point`
+        Sweep name to its list of :func:`repro.ch2_thrust.enkf.runs.sweep_point`
         results; uses ``duration``, ``interval``, ``ideal_duration`` and
         ``ideal_interval``.
 

@@ -1,7 +1,7 @@
 """Chapter 2 part-1 figures (Figs. 2-1 to 2-15): plotting only.
 
 Each ``ch2_figNN_*`` function takes the loaded result files (dicts of SI
-arrays; see :mod:`repro.ch2_thrust.enkf_runs`) and returns a figure. Display
+arrays; see :mod:`repro.ch2_thrust.enkf.runs`) and returns a figure. Display
 units (µN, µg/km, ng, km, h, min) are chosen here only.
 """
 
@@ -185,7 +185,7 @@ def ch2_fig13_sd_without_model_error(durations, intervals, minimum=None, thresho
 
 def ch2_fig14_analytic_fit(d):
     """Fig. 2-14: radial position of the 5 h maneuver and the Eq. 2.32 fit with its 95 % band."""
-    from repro.ch2_thrust.enkf_runs import radial_model
+    from repro.ch2_thrust.enkf.runs import radial_model
 
     fig, ax = new_figure()
     t = d["time_s"]

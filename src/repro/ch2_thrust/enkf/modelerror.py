@@ -17,9 +17,9 @@ from scipy import optimize, stats
 
 from repro._checks import finite_scalar, positive_scalar
 from repro.ch2_thrust.environment import satkit as _satkit
-from repro.ch2_thrust.forward import gcrf_to_itrf_matrices
-from repro.ch2_thrust.gravity import gravity_acceleration
-from repro.ch2_thrust.truth import MU_JGM3, Forces, satkit_trajectory
+from repro.ch2_thrust.enkf.forward import gcrf_to_itrf_matrices
+from repro.ch2_thrust.enkf.gravity import gravity_acceleration
+from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, satkit_trajectory
 
 #: Earth's equatorial radius of JGM-3 (m).
 EARTH_RADIUS = 6378136.3

@@ -16,14 +16,14 @@ from functools import lru_cache
 import numpy as np
 
 from repro import _checks
-from repro.ch2_thrust.linear_model import (
+from repro.ch2_thrust.linear.model import (
     posterior_covariance,
     posterior_covariance_sequential,
     prior_covariance,
     sensitivity_matrix,
     white_noise_intensity,
 )
-from repro.ch2_thrust.sensitivities import MU_EARTH
+from repro.ch2_thrust.linear.sensitivities import MU_EARTH
 
 #: Earth's equatorial radius (m), JGM-3.
 EARTH_RADIUS = 6378136.3
@@ -103,9 +103,9 @@ def predict_thrust_uncertainty(
         Modeling-error GP ``(sd, length)`` per axis (m/s², s).
     model_error : bool, optional
         Include ``R_modeling error`` (the white-noise limit of the GP,
-        :func:`repro.ch2_thrust.linear_model.process_noise_covariance`,
+        :func:`repro.ch2_thrust.linear.model.process_noise_covariance`,
         evaluated in O(m) by
-        :func:`repro.ch2_thrust.linear_model.posterior_covariance_sequential`).
+        :func:`repro.ch2_thrust.linear.model.posterior_covariance_sequential`).
     mu : float, optional
         Gravitational parameter (m³/s²).
 
@@ -134,7 +134,7 @@ def predict_thrust_uncertainty(
 def truncation_gp(altitude):
     """Modeling-error GP fitted at ``altitude`` (m): ``{"radial": (sd, L), "along": …, "cross": …}`` (m/s², s).
 
-    :func:`repro.ch2_thrust.pce.gravity_truncation_gp` (satkit 70×70 − 30×30
+    :func:`repro.ch2_thrust.linear.pce.gravity_truncation_gp` (satkit 70×70 − 30×30
     along a circular orbit), cached per altitude.
 
     Returns
@@ -142,7 +142,7 @@ def truncation_gp(altitude):
     dict
         Axis (``radial``, ``along``, ``cross``) to (sd (m/s²), length (s)).
     """
-    from repro.ch2_thrust.pce import gravity_truncation_gp
+    from repro.ch2_thrust.linear.pce import gravity_truncation_gp
 
     return gravity_truncation_gp(float(altitude))
 

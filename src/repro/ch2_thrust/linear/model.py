@@ -13,7 +13,7 @@ computes it directly for white acceleration noise driving the
 Clohessy-Wiltshire dynamics (the white-noise limit of the Gaussian process,
 valid when its length ``L`` is much shorter than the orbital period); the
 thesis's own sampling route (Karhunen-Loève + polynomial chaos) is
-:mod:`repro.ch2_thrust.pce`.
+:mod:`repro.ch2_thrust.linear.pce`.
 
 SI throughout (s, m, m/s, m/s², m³/s²).
 """
@@ -24,7 +24,7 @@ import numpy as np
 from scipy import linalg
 
 from repro import _checks
-from repro.ch2_thrust.sensitivities import (
+from repro.ch2_thrust.linear.sensitivities import (
     MU_EARTH,
     initial_state_sensitivities,
     mean_motion,

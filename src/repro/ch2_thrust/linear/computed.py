@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.ch2_thrust import linear_curves
-from repro.ch2_thrust.linear_curves import HOUR, MINUTE
-from repro.ch2_thrust.sensitivities import mean_motion
+from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear.curves import HOUR, MINUTE
+from repro.ch2_thrust.linear.sensitivities import mean_motion
 from repro.config import run_sizes
 
 #: Table 2.5 / 2.6 id prefix per map altitude (m).
@@ -69,7 +69,7 @@ def table_2_4_values(cfg, enkf_points=None):
     """Table 2.4 (SI) keyed by ``thesis.table2_4.case{k}.{analytical,numerical,difference}``.
 
     ``enkf_points`` are the per-case EnKF results
-    (:func:`repro.ch2_thrust.enkf_runs.table2_4_point`, in case order);
+    (:func:`repro.ch2_thrust.enkf.runs.table2_4_point`, in case order);
     without them only the analytical column is returned. The difference is
     the fraction ``|analytical - numerical| / numerical`` (dimensionless;
     the registry prints it in %).
@@ -157,7 +157,7 @@ def verification_data(cfg, count, seed):
     Returns
     -------
     dict
-        Case name to its :func:`repro.ch2_thrust.linear_curves.verification_samples`
+        Case name to its :func:`repro.ch2_thrust.linear.curves.verification_samples`
         dict.
     """
     return {case: linear_curves.verification_samples(cfg, count, np.random.default_rng([seed, k]), case)

@@ -14,11 +14,11 @@ import numpy as np
 from scipy import optimize, stats
 
 from repro import _checks
-from repro.ch2_thrust import modelerror
-from repro.ch2_thrust.forward import gp_realisations
-from repro.ch2_thrust.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
-from repro.ch2_thrust.enkf_files import sweep_values
-from repro.ch2_thrust.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state
+from repro.ch2_thrust.enkf import modelerror
+from repro.ch2_thrust.enkf.forward import gp_realisations
+from repro.ch2_thrust.enkf.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
+from repro.ch2_thrust.enkf.files import sweep_values
+from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state
 
 #: Case numbers of the seed streams.
 CASES = {"model_error": 1, "main": 2, "heavy": 3, "one_acceleration": 4, "acceleration": 10, "duration": 11, "interval": 12, "ideal_duration": 13, "ideal_interval": 14,
@@ -183,7 +183,7 @@ def fit_radius(kind: str, measured, scenario: Scenario) -> np.ndarray:
     """The "radial position" Eq. 2.32 is fitted to (m), from measured GCRF positions.
 
     ``"geocentric"``: ``|r|``; ``"geodetic"``: equatorial radius + geodetic
-    altitude (:func:`repro.ch2_thrust.truth.geodetic_radius`), the reading
+    altitude (:func:`repro.ch2_thrust.enkf.truth.geodetic_radius`), the reading
     that reproduces the published Fig. 2-14 interval (docs/deviations/ch2.md#curve-fit).
 
     Parameters
@@ -355,7 +355,7 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
         ``members``, and the posterior ``acceleration_mean_m_s2`` /
         ``acceleration_sd_m_s2`` of F/m, with ``acceleration_true_m_s2``.
     """
-    from repro.ch2_thrust.maps import EARTH_RADIUS, truncation_gp
+    from repro.ch2_thrust.linear.maps import EARTH_RADIUS, truncation_gp
 
     t4 = linear_cfg["table2_4"]
     cases = t4["cases"]
@@ -388,7 +388,7 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
 
 
 def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
-    """The EnKF prior (:func:`repro.ch2_thrust.inference.prior_ensemble` settings) that carries the
+    """The EnKF prior (:func:`repro.ch2_thrust.enkf.inference.prior_ensemble` settings) that carries the
     analytical model's prior information (§2.7.4).
 
     Position and velocity sd per axis as in ``map_prior`` (m, m/s); the

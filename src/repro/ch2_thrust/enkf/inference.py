@@ -2,9 +2,9 @@
 
 psi = [r(0), v(0), F, kappa] (Eq. 2.7). The 'observed' data come from the
 satkit high-fidelity model (or, for Fig. 2-13, from the low-fidelity model
-itself); the forward model is :func:`repro.ch2_thrust.forward.propagate_ensemble`
+itself); the forward model is :func:`repro.ch2_thrust.enkf.forward.propagate_ensemble`
 with optional GP process noise; the update is
-:func:`repro.ch2_thrust.enkf.enkf_update`.
+:func:`repro.ch2_thrust.enkf.update.enkf_update`.
 """
 
 from __future__ import annotations
@@ -14,9 +14,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from repro.ch2_thrust.enkf import enkf_update
-from repro.ch2_thrust.forward import GaussianProcessNoise, propagate_ensemble
-from repro.ch2_thrust.truth import Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
+from repro.ch2_thrust.enkf.update import enkf_update
+from repro.ch2_thrust.enkf.forward import GaussianProcessNoise, propagate_ensemble
+from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
 
 
 @dataclass(frozen=True)
@@ -202,7 +202,7 @@ def posterior(
     rng : numpy.random.Generator
     process_noise : dict, optional
         ``{"scale": (3,) m/s^2, "length": (3,) s, "hold": s or None}`` of the
-        GP (see :class:`repro.ch2_thrust.forward.GaussianProcessNoise`); None = none.
+        GP (see :class:`repro.ch2_thrust.enkf.forward.GaussianProcessNoise`); None = none.
     with_drag : bool
         Infer kappa (False: the forward model has no drag, §2.7.1).
     degree : int

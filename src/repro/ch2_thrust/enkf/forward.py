@@ -26,7 +26,7 @@ from scipy.integrate._ivp import dop853_coefficients as _dop853
 
 from repro.blas import single_threaded_blas
 from repro.ch2_thrust.environment import satkit as _satkit
-from repro.ch2_thrust.gravity import gravity_acceleration_t
+from repro.ch2_thrust.enkf.gravity import gravity_acceleration_t
 
 #: Earth rotation rate (rad/s), IERS/WGS-84 value (satkit.consts.omega_earth).
 OMEGA_EARTH = 7.292115e-5

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.ch2_thrust.timing import TimingResult
+from repro.ch2_thrust.linear.timing import TimingResult
 
 
 def write_verification(path, data):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.ch2_thrust.modelerror import KM_PER_HR2
+from repro.ch2_thrust.enkf.modelerror import KM_PER_HR2
 
 #: Table 2.1 as printed: source -> (key of the computed accelerations, printed log10 order in km/hr^2).
 TABLE_2_1_PRINTED = {
@@ -25,7 +25,7 @@ def ch2_tab01_model_error_sources(me: dict) -> pd.DataFrame:
     Parameters
     ----------
     me : dict
-        :func:`repro.ch2_thrust.enkf_runs.model_error` output.
+        :func:`repro.ch2_thrust.enkf.runs.model_error` output.
 
     Returns
     -------
@@ -52,7 +52,7 @@ def ch2_tab03_gp_parameters(me: dict) -> pd.DataFrame:
     Parameters
     ----------
     me : dict
-        :func:`repro.ch2_thrust.enkf_runs.model_error` output.
+        :func:`repro.ch2_thrust.enkf.runs.model_error` output.
 
     Returns
     -------

@@ -2,7 +2,7 @@
 
 Each takes the ``ch2_linear`` configuration section (and run sizes / a
 ``numpy.random.Generator`` where it draws) and returns arrays or a
-DataFrame, SI; plotting is :mod:`repro.ch2_thrust.linear_figures`.
+DataFrame, SI; plotting is :mod:`repro.ch2_thrust.linear.figures`.
 """
 
 from __future__ import annotations
@@ -12,9 +12,11 @@ import pandas as pd
 from scipy.integrate import solve_ivp
 
 from repro import _checks
-from repro.ch2_thrust import maps, pce, timing
-from repro.ch2_thrust.linear_model import prior_covariance, sensitivity_matrix
-from repro.ch2_thrust.sensitivities import MU_EARTH, circular_speed, one_acceleration_sensitivities, two_acceleration_sensitivities
+from repro.ch2_thrust.linear import maps
+from repro.ch2_thrust.linear import pce
+from repro.ch2_thrust.linear import timing
+from repro.ch2_thrust.linear.model import prior_covariance, sensitivity_matrix
+from repro.ch2_thrust.linear.sensitivities import MU_EARTH, circular_speed, one_acceleration_sensitivities, two_acceleration_sensitivities
 
 HOUR = 3600.0
 MINUTE = 60.0
@@ -227,7 +229,7 @@ def table_2_4(cfg, sizes=None, rng=None, enkf_points=None):
     rng : numpy.random.Generator, optional
         PCE input samples.
     enkf_points : list of dict, optional
-        The EnKF result of each case (:func:`repro.ch2_thrust.enkf_runs.table2_4_point`);
+        The EnKF result of each case (:func:`repro.ch2_thrust.enkf.runs.table2_4_point`);
         with them the numerical and % difference columns.
 
     Returns
@@ -289,7 +291,7 @@ def pce_prediction(cfg, sizes, altitude, firing_time, interval, sensor_noise_sd,
     float
         Posterior sd of ``a_1`` (m/s²).
     """
-    from repro.ch2_thrust.linear_model import posterior_covariance
+    from repro.ch2_thrust.linear.model import posterior_covariance
 
     gp = model_error_gp(altitude)
     times = maps.measurement_times(firing_time, interval)
@@ -438,7 +440,7 @@ def planar_measurements(radius, times, switch_time, a1, a2, r0, s0, vr0, vs0, mu
 def fig19_enkf_vs_analytical(cfg, members, rng):
     """Fig. 2-19: posterior sd of a₁ vs maneuver duration, analytical (Eq. 2.96) and EnKF, no modeling error.
 
-    The EnKF (``repro.ch2_thrust.enkf.enkf_update``, Part 1) updates an
+    The EnKF (``repro.ch2_thrust.enkf.update.enkf_update``, Part 1) updates an
     ensemble drawn from the §2.7.4 prior; its forward model is the planar
     two-body orbit with the along-track accelerations a₁ (first half) and a₂
     (always) -- the dynamics the linear model linearises, with no modeling
@@ -449,7 +451,7 @@ def fig19_enkf_vs_analytical(cfg, members, rng):
     dict
         ``duration_s``, ``analytical_m_s2``, ``enkf_m_s2`` arrays.
     """
-    from repro.ch2_thrust.enkf import enkf_update
+    from repro.ch2_thrust.enkf.update import enkf_update
 
     f = cfg["fig19"]
     p = cfg["prior"]
@@ -463,7 +465,7 @@ def fig19_enkf_vs_analytical(cfg, members, rng):
         times = np.linspace(0.0, duration, f["measurements"])
         ts = 0.5 * duration
         h = sensitivity_matrix(times, radius, ts, cfg["mu"])
-        from repro.ch2_thrust.linear_model import posterior_covariance
+        from repro.ch2_thrust.linear.model import posterior_covariance
 
         analytical.append(np.sqrt(posterior_covariance(h, prior, np.eye(h.shape[0]) * sigma**2)[4, 4]))
         psi = truth + rng.standard_normal((members, 6)) * sd
@@ -484,7 +486,7 @@ def enkf_equivalent_prior(thrust_cfg, radius):
     ``a₁`` sd = the thrust prior sd over the mass at the sweep acceleration,
     ``a₂`` sd = the drag acceleration ``κ v² / 2m`` (Eq. 2.6) of the κ prior
     sd at the circular speed of ``radius`` (m). Returns keyword arguments of
-    :func:`repro.ch2_thrust.maps.predict_thrust_uncertainty`.
+    :func:`repro.ch2_thrust.linear.maps.predict_thrust_uncertainty`.
 
     Returns
     -------
@@ -541,7 +543,7 @@ def fig20_enkf_vs_semi_analytical(thrust_cfg, linear_cfg, sizes, sweep_points, m
         ``duration_s``, ``enkf_m_s2``, ``pce_m_s2`` (sweep durations),
         ``curve_duration_s``, ``curve_m_s2``, ``period_s`` (SI).
     """
-    from repro.ch2_thrust.linear_model import posterior_covariance
+    from repro.ch2_thrust.linear.model import posterior_covariance
 
     radius = float(thrust_cfg["orbit"]["semi_major_axis"])
     count = int(thrust_cfg["sweep_measurements"])
