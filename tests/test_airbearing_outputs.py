@@ -1,9 +1,9 @@
-"""Air-bearing artefacts: every figure and table is planned by the DAG and can be drawn.
+"""Air-bearing artefacts: every figure and table is planned by the DAG and drawn by the session build.
 
-The whole default DAG is built once by tests/test_workflow.py; here the
-area's rules are planned (dry run) and each figure/table is produced in
-process into a temporary directory, so a broken plotting or table function
-fails here, named, without a second full build. A missing file is a failure.
+The area's rules are planned (dry run), and the session's one build of the
+default DAG (``default_build``) must hold each figure and table with its
+rows; a broken plotting or table function fails that build's rule, named in
+its log. A missing file is a failure.
 """
 
 from __future__ import annotations
@@ -15,9 +15,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from repro.airbearing import curves, figures, tables
-from repro.figstyle import save_figure
-from repro.io import write_table
+from repro.airbearing import curves
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
@@ -50,40 +48,25 @@ def test_every_caption_exists():
 
 
 @pytest.fixture(scope="module")
-def drawn(tmp_path_factory, config):
-    cfg, seed = config["airbearing"], config["seed"]
-    out = tmp_path_factory.mktemp("airbearing")
-    run = curves.escape_run(cfg, seed)
-    for name in curves.FIGURES:
-        compute = getattr(curves, name.split("_", 1)[1])
-        if name in curves.RUN_FIGURES:
-            data = compute(cfg, run)
-        elif name in curves.SEEDED_FIGURES:
-            data = compute(cfg, seed)
-        else:
-            data = compute(cfg, 100)
-        save_figure(getattr(figures, name)(data), out / f"{name}.pdf")
-    write_table(tables.control_parameters_table(cfg), out / "tab01.csv", out / "tab01.md")
-    write_table(tables.spiral_designs_table(cfg, 100), out / "tab02.csv", out / "tab02.md")
-    write_table(tables.claims_table(cfg, run, curves.occlusion_runs(cfg, seed)), out / "tab03.csv", out / "tab03.md")
-    return out
+def drawn(default_build):
+    """The session build's air-bearing figures and tables, in one folder view."""
+    return default_build
 
 
-@pytest.mark.slow
 def test_every_figure_is_drawn_as_pdf_and_png(drawn):
     for name in curves.FIGURES:
         for suffix in (".pdf", ".png"):
-            path = drawn / f"{name}{suffix}"
+            path = drawn / "figures" / "airbearing" / f"{name}{suffix}"
             assert path.is_file() and path.stat().st_size > 1000, path
 
 
-@pytest.mark.slow
 def test_tables_have_their_rows(drawn):
-    designs = pd.read_csv(drawn / "tab02.csv")
+    tables = drawn / "tables" / "airbearing"
+    designs = pd.read_csv(tables / "airbearing_tab02_spiral_designs.csv")
     assert list(designs["case"]) == ["flat floor", "HiSPEED (GEO)"]
     assert designs.loc[0, "t_esc_eq2_s"] == pytest.approx(120.0, rel=1e-6)
     assert designs.loc[0, "r_esc_eq4_m"] == pytest.approx(1.5, rel=1e-6)
-    claims = pd.read_csv(drawn / "tab03.csv")
+    claims = pd.read_csv(tables / "airbearing_tab03_claims.csv")
     assert len(claims) >= 10 and set(claims.columns) == {"claim", "paper", "computed", "holds"}
-    params = pd.read_csv(drawn / "tab01.csv").set_index("quantity")["value"]
+    params = pd.read_csv(tables / "airbearing_tab01_control_parameters.csv").set_index("quantity")["value"]
     assert params["position_dead_zone_m"] == pytest.approx(0.025)

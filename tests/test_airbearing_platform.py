@@ -95,11 +95,11 @@ def test_lost_packets_are_propagated_at_constant_velocity(config):
 
 
 @pytest.fixture(scope="module")
-def escape_run(config):
-    return curves.escape_run(config["airbearing"], config["seed"])
+def escape_run(default_build):
+    """The session build's closed-loop escape run (rule airbearing_escape_run)."""
+    return curves.load_run(default_build / "results" / "airbearing" / "escape_run.npz")
 
 
-@pytest.mark.slow
 def test_closed_loop_escape_run_tracks_within_4cm(config, escape_run):
     # (its speed, under 30 s, is measured by benchmarks/airbearing_timings.py)
     cfg = config["airbearing"]
@@ -114,7 +114,6 @@ def test_closed_loop_escape_run_tracks_within_4cm(config, escape_run):
     assert escape_run["force_cmd"][0] > 0.3
 
 
-@pytest.mark.slow
 def test_tracking_summary_windows(config, escape_run):
     test = config["airbearing"]["escape_test"]
     summary = tracking_summary(escape_run, 0.04, test["transient_time"], test["rotation_time"])
@@ -126,10 +125,9 @@ def test_tracking_summary_windows(config, escape_run):
         tracking_summary(escape_run, 0.04, rotation_time=escape_run["t"][-1] + 1.0)
 
 
-@pytest.mark.slow
-def test_claims_table_rows(config, escape_run):
+def test_claims_table_rows(config, escape_run, default_build):
     cfg = config["airbearing"]
-    no_delay = curves.escape_run(cfg, config["seed"], driver_delay=0.0)
+    no_delay = curves.load_run(default_build / "results" / "airbearing" / "escape_run_no_delay.npz")
     rows = curves.escape_claims(cfg, escape_run, curves.occlusion_runs(cfg, config["seed"]), no_delay)
     claims = {row["claim"]: row for row in rows}
     assert any(c.startswith("rms position error with the delay removed") for c in claims)
@@ -141,7 +139,6 @@ def test_claims_table_rows(config, escape_run):
     assert not failing, failing
 
 
-@pytest.mark.slow
 def test_no_end_spike_because_the_masked_force_is_under_the_minimum_thrust(config, escape_run):
     # the documented reason (platform module docstring, notebook) that the 180-degree step gives
     # no spike: the allocation saturates, but what the torque masks is a force command under the
