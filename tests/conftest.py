@@ -11,8 +11,13 @@ from pathlib import Path
 
 import pytest
 
-from repro.config import load_config
-from repro.published import load_registry
+# numpy's and scipy's OpenBLAS on one thread, as in every job of the build (Snakemake sets each job's
+# threads). Set before either library loads; two threads on a shared 2-core machine also made small
+# products ten to forty times slower (threads spinning while they wait for a core).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from repro.config import load_config  # noqa: E402  (after the thread count)
+from repro.published import load_registry  # noqa: E402
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
