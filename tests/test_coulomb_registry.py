@@ -33,6 +33,7 @@ NOT_COMPUTABLE = {
     "coulomb.tab4.min_acceleration.final_time": "the fixed final time is taken from this very row (an input)",
     "coulomb.tab2.min_time_calibrated.final_time": "the calibrated Coulomb limit is fitted to this very row",
     "coulomb.tab3.min_time.rms_cp_power": "the power constant C_p is fitted to this very row",
+    "coulomb.s5_a.contraction_max_thrust": "the contraction's Coulomb limit is this very row's number",
 }
 
 

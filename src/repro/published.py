@@ -116,6 +116,7 @@ UNIT_SCALE = {
     "us": 1e-6,
     "min": 60.0,
     "h": 3600.0,
+    "day": 86400.0,  # the Coulomb paper's "days" (§V)
     "m/s": 1.0,
     "mm/s": 1e-3,
     "m/s^2": 1.0,
@@ -124,6 +125,7 @@ UNIT_SCALE = {
     "um/s^2": 1e-6,
     "ng0": 9.80665e-9,  # nano standard gravity: the thesis's "ng" (Ch. 2, 100 ng prior, 1.63 ng)
     "µg0": 9.80665e-6,  # micro standard gravity: the thesis's "µg" (Ch. 2, 2.55 µg)
+    "g/km^3": 1e-12,  # kg/m^3, the thesis's unit of the mean atmospheric density (Fig. 2-7)
     "µg/km": 1e-12,  # kg/m, the thesis's unit of the combined drag coefficient kappa (Fig. 2-7)
     # mass and mass flow
     "kg": 1.0,

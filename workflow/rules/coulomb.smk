@@ -172,6 +172,10 @@ rule coulomb_computed_values:
         expansion="results/coulomb/expansion_summary.csv",
         contraction="results/coulomb/contraction_summary.csv",
         along_track="results/coulomb/along_track_summary.csv",
+        # the §V.C claims about Fig. 7, and the §V claims measured on node values (repro.coulomb.claims)
+        family="results/coulomb/family_summary.csv",
+        expansion_npz="results/coulomb/expansion.npz",
+        along_track_npz="results/coulomb/along_track.npz",
     output:
         "results/computed/coulomb.csv",
     log:

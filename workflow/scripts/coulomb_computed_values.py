@@ -2,6 +2,7 @@
 
 import pandas as pd
 
+from repro.coulomb import store
 from repro.coulomb.computed import computed_values
 from repro.scorecard import write_computed_values
 from repro.workflow import logged
@@ -10,5 +11,7 @@ snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     metrics = {study: pd.read_csv(path).set_index("problem").to_dict(orient="index")
-               for study, path in snakemake.input.items()}
-    write_computed_values(computed_values({"coulomb": snakemake.params.cfg}, metrics), snakemake.output[0])
+               for study, path in snakemake.input.items() if path.endswith("_summary.csv")}
+    arrays = {study.removesuffix("_npz"): store.read_study(path)
+              for study, path in snakemake.input.items() if path.endswith(".npz")}
+    write_computed_values(computed_values({"coulomb": snakemake.params.cfg}, metrics, arrays), snakemake.output[0])

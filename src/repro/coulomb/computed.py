@@ -8,6 +8,7 @@ rows come from the solved studies (the compute rules' summary CSVs, or
 from __future__ import annotations
 
 from repro.coulomb import studies
+from repro.coulomb.claims import claim_values
 from repro.coulomb.equilibria import equilibrium_charge, equilibrium_force
 
 #: registry key -> (study, problem) for the Tables 2-4 rows.
@@ -74,13 +75,15 @@ CERTIFICATE_COLUMNS = {
 #: Rows whose "computed" value would be an input or a calibration target, so computing them
 #: would only hand the published number back: the fixed final times of the minimum-acceleration
 #: problems (taken from the tables), the expansion's calibrated Coulomb limit (fitted to the
-#: printed 0.7437 orbits) and the power constant C_p (fitted to Table 3's min-time CP power).
+#: printed 0.7437 orbits), the power constant C_p (fitted to Table 3's min-time CP power) and the
+#: contraction's Coulomb limit (the §V.A sentence's own 30.9027 µN maximum thrust).
 INPUT_ROWS = {
     "coulomb.tab2.min_acceleration.final_time",
     "coulomb.tab3.min_acceleration.final_time",
     "coulomb.tab4.min_acceleration.final_time",
     "coulomb.tab2.min_time_calibrated.final_time",
     "coulomb.tab3.min_time.rms_cp_power",
+    "coulomb.s5_a.contraction_max_thrust",
 }
 
 
@@ -187,25 +190,29 @@ def solve_all(cfg: dict, sizes: dict) -> dict[str, dict[str, dict]]:
     }
 
 
-def computed_values(config: dict, metrics: dict | None = None) -> dict[str, float]:
-    """SI values keyed by registry id: equilibria always, Tables 2-4 and the §V maxima when ``metrics`` is given.
+def computed_values(config: dict, metrics: dict | None = None, arrays: dict | None = None) -> dict[str, float]:
+    """SI values keyed by registry id: equilibria always; Tables 2-4, the §V maxima and claims when ``metrics`` is given.
 
     Parameters
     ----------
     config : dict
         The configuration (uses its ``coulomb`` section).
     metrics : dict, optional
-        :func:`solve_all` output.
+        :func:`solve_all` output (or the summary CSVs; a ``family`` study adds the Fig. 7 claims).
+    arrays : dict, optional
+        study -> problem -> node arrays (:func:`repro.coulomb.store.read_study`), for the
+        claims measured on node values (:mod:`repro.coulomb.claims`).
 
     Returns
     -------
     dict[str, float]
-        Registry id to value in SI (C, N, s, m/s², W; certificates
-        dimensionless).
+        Registry id to value in SI (C, N, s, m/s², W, rad; certificates,
+        ratios and fractions dimensionless).
     """
     cfg = config["coulomb"]
     out = equilibrium_values(cfg)
     if metrics is not None:
         out.update(table_values(metrics))
         out.update(text_values(cfg, metrics))
+        out.update(claim_values(cfg, metrics, arrays))
     return out
