@@ -12,6 +12,7 @@ import warnings
 
 import numpy as np
 
+from repro.ch2_thrust.enkf import claims as enkf_claims
 from repro.ch2_thrust.enkf import files as enkf_files
 from repro.ch2_thrust.enkf import runs as enkf_runs
 from repro.ch2_thrust.enkf.inference import threshold_crossing
@@ -92,8 +93,9 @@ def computed_values(config: dict, results: dict | None = None) -> dict[str, floa
     -------
     dict[str, float]
         Registry id to value in SI (thrust in N, acceleration and its sd in
-        m/s², drag coefficient in kg/m, durations in s, counts, orders of
-        magnitude and exponents dimensionless).
+        m/s², drag coefficient in kg/m, density in kg/m³, durations and periods
+        in s; counts, orders of magnitude, exponents, fractions and ratios
+        dimensionless).
     """
     cfg = config["ch2_thrust"]
     out = {
@@ -123,6 +125,7 @@ def computed_values(config: dict, results: dict | None = None) -> dict[str, floa
     out[PREFIX + "fig2_15.thrust_mean"] = float(post.mean())
     q_low, q_high = np.quantile(post, [0.025, 0.975])
     out[PREFIX + "fig2_15.thrust_ci_width"] = float(q_high - q_low)
+    out.update(enkf_claims.claim_values(cfg, results))
     if "sweeps" in results:
         for suffix, (sweep, minimum_key) in EXPONENTS.items():
             points = results["sweeps"][sweep]
