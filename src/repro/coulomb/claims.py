@@ -200,6 +200,39 @@ def expansion_array_values(cfg: dict, arrays: dict) -> dict[str, float]:
     }
 
 
+def bang_bang_fraction(metrics: dict, arrays: dict) -> dict[str, float]:
+    """§V.A about Fig. 3(a): "min-time and min-power criteria display bang-bang characteristics".
+
+    The smaller, over Table 2's min time and min power (the calibrated-limit
+    solves), of the quadrature-weighted fraction of the maneuver with the
+    Coulomb force on a bound: within :data:`ON_BOUND` of its limit, or below
+    ``1 - ON_BOUND`` of it (the attraction-only force's lower bound is 0).
+
+    Parameters
+    ----------
+    metrics : dict
+        study -> problem -> metrics (``coulomb_limit_N``).
+    arrays : dict
+        study -> problem -> node arrays (``coulomb_force_N``, ``quadrature_weight_1``).
+
+    Returns
+    -------
+    dict[str, float]
+        ``coulomb.s5_a.expansion_bang_bang_fraction`` (dimensionless), when both solves are present.
+    """
+    problems = ORDERINGS["expansion"][0], ORDERINGS["expansion"][2]
+    m, a = metrics.get("expansion", {}), arrays.get("expansion", {})
+    if not all(p in m and p in a for p in problems):
+        return {}
+    fractions = []
+    for p in problems:
+        force, weight = a[p]["coulomb_force_N"], a[p]["quadrature_weight_1"]
+        limit = float(m[p]["coulomb_limit_N"])
+        on = (force >= ON_BOUND * limit) | (force <= (1.0 - ON_BOUND) * limit)
+        fractions.append(np.sum(weight * on) / np.sum(weight))
+    return {"coulomb.s5_a.expansion_bang_bang_fraction": float(min(fractions))}
+
+
 def family_values(metrics: dict) -> dict[str, float]:
     """§V.C about Fig. 7 (the natural family's RMS controls), as ratios and a force.
 
@@ -272,5 +305,6 @@ def claim_values(cfg: dict, metrics: dict, arrays: dict | None = None) -> dict[s
     out.update(contraction_extra_thrust(cfg, metrics))
     out.update(along_track_values(metrics, arrays))
     out.update(expansion_array_values(cfg, arrays))
+    out.update(bang_bang_fraction(metrics, arrays))
     out.update(family_values(metrics))
     return out
