@@ -131,6 +131,27 @@ def contraction_extra_thrust(cfg: dict, metrics: dict) -> dict[str, float]:
     return {"coulomb.s5_a.contraction_extra_thrust": largest - hold}
 
 
+def sign_switches(force, limit: float) -> int:
+    """How often a Coulomb force changes sign (the charge product's sign, Eq. 15), ignoring |F| < 1 % of ``limit``.
+
+    Parameters
+    ----------
+    force : array_like
+        Coulomb force at the nodes (N).
+    limit : float
+        The solve's Coulomb limit (N), > 0; forces below 1 % of it are a
+        numerical zero and carry no sign.
+
+    Returns
+    -------
+    int
+        The number of sign changes.
+    """
+    f = np.asarray(force, float)
+    signs = np.sign(f[np.abs(f) > (1.0 - ON_BOUND) * limit])
+    return int(np.sum(signs[1:] != signs[:-1]))
+
+
 def along_track_values(metrics: dict, arrays: dict) -> dict[str, float]:
     """§V.B about Table 4: CP over EP power, the min fuel on its Coulomb bound, the min acceleration's end.
 
@@ -139,6 +160,10 @@ def along_track_values(metrics: dict, arrays: dict) -> dict[str, float]:
     - ``min_fuel_on_coulomb_bound``: the quadrature-weighted fraction of the
       min-fuel maneuver with |F_c| ≥ :data:`ON_BOUND` of its limit ("uses
       maximum Coulomb thrusting");
+    - ``charge_sign_switches``: the fewest sign changes of the Coulomb force
+      over min time, min acceleration and min fuel ("the charge sign
+      switching during the reconfiguration"; our min power's Coulomb force is
+      a numerical zero, see its Table 4 rows);
     - ``min_acceleration_final_coulomb_force``: |F_c(t_f)| of the min
       acceleration (N; "dropped down to the equilibrium value [0 µN] at the
       final time").
@@ -164,6 +189,10 @@ def along_track_values(metrics: dict, arrays: dict) -> dict[str, float]:
         force, weight = np.abs(a["fuel"]["coulomb_force_N"]), a["fuel"]["quadrature_weight_1"]
         on = force >= ON_BOUND * float(m["fuel"]["coulomb_limit_N"])
         out["coulomb.s5_b.min_fuel_on_coulomb_bound"] = float(np.sum(weight * on) / np.sum(weight))
+    signed = [p for p in TABLE_4 if p != "power"]
+    if all(p in a and p in m for p in signed):
+        out["coulomb.s5_b.charge_sign_switches"] = float(min(
+            sign_switches(a[p]["coulomb_force_N"], float(m[p]["coulomb_limit_N"])) for p in signed))
     if "acceleration" in a:
         out["coulomb.s5_b.min_acceleration_final_coulomb_force"] = float(abs(a["acceleration"]["coulomb_force_N"][-1]))
     return out
