@@ -177,8 +177,8 @@ def timing_values(cfg, result=None):
     Returns
     -------
     dict[str, float]
-        ``uniform_sd`` and ``optimised_sd`` (m/s²) and ``reduction``
-        (dimensionless fraction), keyed by registry id.
+        ``uniform_sd`` and ``optimised_sd`` (m/s²), ``reduction`` and
+        ``clustering`` (dimensionless fractions), keyed by registry id.
     """
     if result is None:
         result = [r for r in linear_curves.timing_optimisation(cfg, 1, None) if r.start == "uniform"][0]
@@ -186,7 +186,35 @@ def timing_values(cfg, result=None):
         "thesis.s2_9.uniform_sd": result.uniform_sd,
         "thesis.s2_9.optimised_sd": result.sd,
         "thesis.s2_9.reduction": 1.0 - result.sd / result.uniform_sd,
+        "thesis.s2_9.clustering": gain_clustering(cfg, result),
     }
+
+
+def gain_clustering(cfg, result):
+    """Fig. 2-21: fraction of the optimised measurement times where the along-track ``a_1`` gain trend is high.
+
+    §2.9: "The measurement locations have quite clearly clustered around the
+    times where the Kalman gain for the along-track position errors is high."
+    The trend is :func:`repro.ch2_thrust.linear_curves.fig21_kalman_gain`'s
+    (the plan's gain on a fine grid); "high" is above its median over the
+    maneuver, so an evenly spread plan scores about 1/2.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI).
+    result : TimingResult
+        The optimised plan.
+
+    Returns
+    -------
+    float
+        The fraction (dimensionless).
+    """
+    gain = linear_curves.fig21_kalman_gain(cfg, result)
+    trend = np.abs(gain["trend_along"])
+    at_times = np.interp(gain["times"], gain["trend_times"], trend)
+    return float(np.mean(at_times >= np.median(trend)))
 
 
 def computed_values(config, verification=None, timing=None, table2_4_enkf=None):
