@@ -1,4 +1,4 @@
-"""The measures behind the claim rows (repro.coulomb.claims, repro.ch2_thrust.enkf_claims) on synthetic inputs."""
+"""The measures behind the claim rows (repro.coulomb.claims, repro.ch2_thrust.enkf.claims) on synthetic inputs."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from repro.ch2_thrust.enkf_claims import envelope_period, short_duration_plateau
+from repro.ch2_thrust.enkf.claims import envelope_period, short_duration_plateau
 from repro.coulomb import claims
 
 

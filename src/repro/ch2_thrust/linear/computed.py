@@ -195,7 +195,7 @@ def gain_clustering(cfg, result):
 
     §2.9: "The measurement locations have quite clearly clustered around the
     times where the Kalman gain for the along-track position errors is high."
-    The trend is :func:`repro.ch2_thrust.linear_curves.fig21_kalman_gain`'s
+    The trend is :func:`repro.ch2_thrust.linear.curves.fig21_kalman_gain`'s
     (the plan's gain on a fine grid); "high" is above its median over the
     maneuver, so an evenly spread plan scores about 1/2.
 
