@@ -6,6 +6,7 @@ import math
 
 import pandas as pd
 import pytest
+from markdown_it import MarkdownIt
 
 from repro.published import REGISTRY_COLUMNS
 from repro.scorecard import (
@@ -103,14 +104,19 @@ def test_markdown_opens_with_the_two_summaries_and_links_each_row_to_its_section
     assert "| area | reproduced | errata | missing-input | inconsistent | hardware | unreproduced | rows |" in summary
     assert "| thesis Ch. 4 | 1 | 1 | 0 | 2 |" in summary and "| **all** | 1 | 1 | 2 | 4 |" in summary
     assert "| thesis Ch. 4 | 1 | 1 | 0 | 0 | 0 | 0 | 2 |" in summary
-    assert "[reproduced](../docs/deviations/ch4.md#s)" in text and "[errata](../docs/errata.md#e)" in text
+    # each row's category links its docs section through a numbered reference, defined once at the end
+    html = MarkdownIt("commonmark").enable("table").render(text)
+    assert '<a href="../docs/deviations/ch4.md#s">reproduced</a>' in html
+    assert '<a href="../docs/errata.md#e">errata</a>' in html
 
 
 def test_a_note_and_section_repeated_on_consecutive_rows_are_printed_once(registry):
     same = registry.assign(note="one shared note", see="docs/deviations/ch4.md#s")
     text = scorecard_markdown(build_scorecard(same, {}))
     assert text.count("one shared note") == 3  # once per table: Chapter 2, Chapter 4, the Coulomb paper
-    assert text.count("as above") == 1 and text.count("](../docs/deviations/ch4.md#s)") == 3
+    assert text.count("as above") == 1 and text.count("]: ../docs/deviations/ch4.md#s") == 1
+    html = MarkdownIt("commonmark").enable("table").render(text)
+    assert html.count('<a href="../docs/deviations/ch4.md#s">') == 3
 
 
 def test_verdict_mismatches_flags_both_directions(registry):
@@ -169,3 +175,28 @@ def test_summary_page_renders_the_markdown_summaries_and_tables(registry):
     assert "<th>reproduced</th>" in page and "<th>unreproduced</th>" in page  # area × category
     assert "<td>thesis Ch. 4</td>" in page and page.count("<table>") >= 4
     assert "](" not in page and "# Reproduction scorecard" not in page  # links kept as text, one title
+
+
+def test_a_printed_tables_cells_are_one_grid_with_their_shared_tolerance_and_note(registry):
+    """Twelve or more consecutive cells (ids ``<prefix>.<row>.<column>``, one note, section and tolerance) are a
+    grid: one caption, then "published / computed status" per cell; the other rows keep their own line."""
+    cells = registry.iloc[:1].copy()
+    template = cells.iloc[0]
+    rows = [
+        template.copy().set_axis(template.index).to_dict() | {
+            "id": f"thesis.table2_9.firing{f}h.interval{i}min", "location": "Table 9.9",
+            "quantity": f"sd of a1, firing {f} h, interval {i} min", "value": float(10 * f + i), "unit": "1",
+            "rel_tol": 0.1, "abs_tol": 0.0, "bound": "", "expected": "reproduced", "see": "docs/deviations/ch2.md#g",
+            "note": "one grid note",
+        }
+        for f in (1, 2, 3) for i in (1, 2, 3, 4)
+    ]
+    grid = pd.concat([registry, pd.DataFrame(rows)], ignore_index=True)
+    computed = {r["id"]: r["value"] * (1.05 if r["id"].endswith("interval1min") else 1.5) for r in rows}
+    text = scorecard_markdown(build_scorecard(grid, computed))
+    assert "Table 9.9: sd of a1 (1), ids `thesis.table2_9.<row>.<column>`, 12 cells, tolerance ±10%" in text
+    assert text.count("one grid note") == 1
+    assert "| | interval1min | interval2min | interval3min | interval4min |" in text
+    assert "| firing2h | 21 / 22.05 pass | 22 / 33 fail | 23 / 34.5 fail | 24 / 36 fail |" in text
+    # the registry's own rows are still one line each, with their tolerance
+    assert "| `thesis.ch4.pass` |" in text and "| ±3% |" in text

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import html
 import math
+import os
 import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -35,6 +36,8 @@ SCORECARD_COLUMNS = [
     "quantity",
     "published",
     "bound",
+    "rel_tol",
+    "abs_tol",
     "computed",
     "unit",
     "rel_error",
@@ -123,8 +126,8 @@ def build_scorecard(registry: pd.DataFrame, computed_si: Mapping[str, float]) ->
     Returns
     -------
     pandas.DataFrame
-        Columns :data:`SCORECARD_COLUMNS`. ``published`` and ``computed`` are
-        in the row's printed unit; ``rel_error`` is
+        Columns :data:`SCORECARD_COLUMNS`. ``published``, ``computed`` and
+        ``abs_tol`` are in the row's printed unit, ``rel_tol`` is a fraction; ``rel_error`` is
         ``(computed - published) / |published|``; ``status`` is ``pass`` when
         ``|computed - published| <= abs_tol + rel_tol |published|`` (or, for a
         stated limit, the computed value is on the allowed side of it:
@@ -157,6 +160,8 @@ def build_scorecard(registry: pd.DataFrame, computed_si: Mapping[str, float]) ->
                 "quantity": row.quantity,
                 "published": published,
                 "bound": row.bound,
+                "rel_tol": float(row.rel_tol),
+                "abs_tol": float(row.abs_tol),
                 "computed": computed,
                 "unit": row.unit,
                 "rel_error": rel_error,
@@ -334,6 +339,17 @@ def _docs_link(see: str, text: str) -> str:
     return f"[{text}](../{see})"
 
 
+def _docs_reference(see: str, text: str, references: dict[str, int]) -> str:
+    """A reference-style link ``[text][n]`` to ``see``; ``references`` collects one definition per pointer.
+
+    The per-row tables name a few dozen docs sections hundreds of times; a
+    numbered reference keeps each row short, and :func:`scorecard_markdown`
+    writes the definitions (``[n]: ../docs/…``) once, at the end.
+    """
+    number = references.setdefault(see, len(references) + 1)
+    return f"[{text}][{number}]"
+
+
 def chapter_of(source: str, location: str) -> str:
     """Heading under which a row is grouped: the thesis chapter, else the paper.
 
@@ -418,6 +434,7 @@ def scorecard_summary_html(scorecard: pd.DataFrame, details: str | None = None) 
     if details is not None and not isinstance(details, str):
         raise TypeError(f"details must be the scorecard's Markdown text, got {type(details).__name__}")
     rows = []
+    references: dict[str, int] = {}
     for source in scorecard["source"].drop_duplicates():
         paper = scorecard[scorecard["source"] == source]
         counts = paper["status"].value_counts()
@@ -451,6 +468,101 @@ def scorecard_summary_html(scorecard: pd.DataFrame, details: str | None = None) 
     )
 
 
+#: A run of at least this many consecutive rows of one printed table, one note and one section, with ids
+#: ``<source>.<table>.<row>.<column>`` (the Table 2.5 and 2.6 map cells), is shown as a grid.
+GRID_MIN_CELLS = 12
+
+_GRID_KEYS = ("location", "unit", "bound", "rel_tol", "abs_tol", "expected", "see", "note")
+
+
+def _grid_run_end(rows: list, start: int) -> int:
+    """End (exclusive) of the run of grid cells that starts at ``rows[start]`` (``start + 1`` if none)."""
+    first = rows[start]
+    parts = first.id.split(".")
+    if len(parts) != 4:
+        return start + 1
+    end = start + 1
+    while end < len(rows):
+        other = rows[end]
+        other_parts = other.id.split(".")
+        if len(other_parts) != 4 or other_parts[:2] != parts[:2] or any(
+            getattr(other, key) != getattr(first, key) for key in _GRID_KEYS
+        ):
+            break
+        end += 1
+    return end
+
+
+def _tolerance(row) -> str:
+    """The row's band as printed on the page: ``±5%``, ``±0.02`` (printed unit) or both; a stated limit's
+    allowance beyond it (``+3``, ``−3``); blank for an exact limit."""
+    if row.bound == "decade":
+        return "its decade"
+    sign = {"": "±", "upper": "+", "lower": "−"}[row.bound]
+    parts = []
+    if row.rel_tol:
+        parts.append(f"{sign}{100 * row.rel_tol:.3g}%")
+    if row.abs_tol:
+        parts.append(f"{sign}{row.abs_tol:.3g}")
+    return " ".join(parts)
+
+
+def _row_table_lines(rows: list, references: dict[str, int]) -> list[str]:
+    """One row per registry row: id, location, quantity, published, computed, unit, tolerance, error, status,
+    category, note."""
+    lines = [
+        "| id | location | quantity | published | computed | unit | tolerance | rel error | status | category | note |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    previous = None
+    for row in rows:
+        rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
+        note = str(row.note).replace("|", "\\|").replace("\n", " ")
+        # consecutive rows with one note and one section link and explain once
+        repeated = (note, row.see) == previous
+        previous = (note, row.see)
+        category = row.expected if repeated else _docs_reference(row.see, row.expected, references)
+        lines.append(
+            f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
+            f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | **{row.status}** | "
+            f"{category} | {'as above' if repeated else note} |"
+        )
+    return lines + [""]
+
+
+def _grid_lines(rows: list, references: dict[str, int]) -> list[str]:
+    """A printed table's cells as a grid: ids ``<prefix>.<row>.<column>``, each cell "published / computed status".
+
+    The cells share location, unit, tolerance, category, section and note, which
+    the grid's caption states once; what differs per cell is in the id.
+    """
+    first = rows[0]
+    prefix = ".".join(first.id.split(".")[:2])
+    row_keys = list(dict.fromkeys(r.id.split(".")[2] for r in rows))
+    column_keys = list(dict.fromkeys(r.id.split(".")[3] for r in rows))
+    cells = {tuple(r.id.split(".")[2:]): r for r in rows}
+    common = os.path.commonprefix([str(r.quantity) for r in rows])
+    quantity = common[: common.rfind(", ")] if ", " in common else common
+    tolerance = _tolerance(first)
+    note = str(first.note).replace("|", "\\|").replace("\n", " ")
+    lines = [
+        f"{first.location}: {quantity or 'cells'} ({first.unit}), ids `{prefix}.<row>.<column>`, "
+        f"{len(rows)} cells, tolerance {tolerance or 'none (a stated limit)'}, {_docs_reference(first.see, first.expected, references)}. "
+        f"Each cell: published / computed, status. {note}",
+        "",
+        "| | " + " | ".join(column_keys) + " |",
+        "|---|" + "---|" * len(column_keys),
+    ]
+    for key in row_keys:
+        line = []
+        for column in column_keys:
+            r = cells.get((key, column))
+            line.append("" if r is None else
+                        f"{LIMIT_SIGN[r.bound]}{_format_number(r.published)} / {_format_number(r.computed)} {r.status}")
+        lines.append(f"| {key} | " + " | ".join(line) + " |")
+    return lines + [""]
+
+
 def _format_number(value: float) -> str:
     if isinstance(value, float) and math.isnan(value):
         return ""
@@ -463,10 +575,15 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     The page opens with the overall summary line and two summaries, area ×
     status and area × category (:data:`repro.published.CATEGORIES`), then
     the shape of the uncertainty tables (:func:`table_shape`, never a pass),
-    then one table per paper and thesis chapter. Each row's category links to the
-    docs/ section of its ``see`` pointer; consecutive rows of one table with
-    the same note and section (the map cells) show the note and the link
-    once, and the rows below say "as above".
+    then one table per paper and thesis chapter, with each row's tolerance.
+    Each row's category links to the docs/ section of its ``see`` pointer
+    (numbered references, defined once at the end); consecutive rows with the
+    same note and section show the note and the link once, and the rows below
+    say "as above". A run of at least :data:`GRID_MIN_CELLS` cells of one
+    printed table (ids ``<prefix>.<row>.<column>``, one location, unit,
+    tolerance, category, section and note: the Table 2.5 and 2.6 maps) is one
+    grid of "published / computed status" cells under a caption that states
+    what they share.
 
     Parameters
     ----------
@@ -482,14 +599,16 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     lines += [
         "Published values are as printed; computed values are converted to the printed unit. "
         "`rel error` = (computed − published) / |published|. A row passes when "
-        "|computed − published| ≤ abs_tol + rel_tol·|published| (tolerances in "
-        "`data/published.csv`); a published value marked ≤ or ≥ is a limit the text states, "
+        "|computed − published| ≤ abs_tol + rel_tol·|published| (the `tolerance` column: "
+        "±rel_tol in %, ±abs_tol in the printed unit, from `data/published.csv`); a published value marked ≤ or ≥ is a limit the text states, "
         "and the row passes on the allowed side of it (plus the tolerance); a value marked "
         "'decade of' is an order-of-magnitude claim, and the row passes when the computed value "
         "lies in [value, 10·value). The status judges "
         "the numbers alone; the category is the verdict the documentation gives "
         "([docs/README.md](../docs/README.md) defines the categories), and its link opens the "
-        "section that explains the row.",
+        "section that explains the row. The cells of a printed table that share one tolerance, "
+        "category and note (the Table 2.5 and 2.6 maps) are a grid, each cell published / computed "
+        "and its status; the ids are the grid's prefix, row and column.",
         "",
         "## Summary",
         "",
@@ -503,6 +622,7 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
         "",
         *_shape_lines(scorecard),
     ]
+    references: dict[str, int] = {}
     for source in scorecard["source"].drop_duplicates():
         paper = scorecard[scorecard["source"] == source]
         lines += [f"## {PAPERS.get(source, source)}", "", f"`{source}` — {summary_line(paper)}", ""]
@@ -511,22 +631,19 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
             part = chapters[chapters["_chapter"] == chapter]
             if chapter != "All sections":
                 lines += [f"### {chapter}", "", summary_line(part), ""]
-            lines += [
-                "| id | location | quantity | published | computed | unit | rel error | status | category | note |",
-                "|---|---|---|---|---|---|---|---|---|---|",
-            ]
-            previous = None
-            for row in part.itertuples(index=False):
-                rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
-                note = str(row.note).replace("|", "\\|").replace("\n", " ")
-                # a run of rows with one note and one section (the map cells) links and explains once
-                repeated = (note, row.see) == previous
-                previous = (note, row.see)
-                category = row.expected if repeated else _docs_link(row.see, row.expected)
-                lines.append(
-                    f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
-                    f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | "
-                    f"{category} | {'as above' if repeated else note} |"
-                )
-            lines.append("")
+            rows = list(part.itertuples(index=False))
+            start = 0
+            while start < len(rows):
+                end = _grid_run_end(rows, start)
+                if end - start >= GRID_MIN_CELLS:
+                    lines += _grid_lines(rows[start:end], references)
+                    start = end
+                    continue
+                # a run of ordinary rows, up to the next grid
+                stop = start + 1
+                while stop < len(rows) and _grid_run_end(rows, stop) - stop < GRID_MIN_CELLS:
+                    stop += 1
+                lines += _row_table_lines(rows[start:stop], references)
+                start = stop
+    lines += [f"[{number}]: ../{see}" for see, number in references.items()]
     return "\n".join(lines)
