@@ -188,6 +188,11 @@ ch3_proxops:
     landing_time_factor: 1.5  # descent profile time / larger of Eqs. 3.76, 3.79 (dimensionless, >= 1)
   plume_map:                  # Figs. 3-9, 3-14
     half_width: 25.0          # m, half side of the square map
+  claims:                     # sweeps on which the registry checks §3.4's general claims (dimensionless)
+    join_degrees: [1.5, 2.0, 3.0, 5.0]   # n of Eq. 3.32 (> 1): Eqs. 3.46, 3.48
+    # Omega_d^2 r / (F_max/m) (the load, < 1 by Eq. 3.49); for the radius change r is the larger radius
+    load_fractions: [0.01, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99]
+    radius_change_fractions: [-0.5, -0.2, -0.05, 0.05, 0.2, 0.5, 1.0]  # delta r / y0 (Eqs. 3.73-3.80)
   lqr:                        # beyond the thesis: LQR on Eq. 3.16 flying Eqs. 3.11-3.13
     state_weights: [1.0, 1.0, 1.0e+4, 1.0e+4, 1.0, 1.0e+2]   # 1/m^2, 1/m^2, s^2/m^2, s^2/m^2, 1/rad^2, s^2/rad^2
     input_weights: [1.0e+10, 1.0e+8]  # 1/N^2, 1/(N m)^2

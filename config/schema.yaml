@@ -358,7 +358,7 @@ properties:
     description: Thesis Ch. 3, proximity operations of an underactuated spacecraft (SI units).
     type: object
     additionalProperties: false
-    required: [spacecraft, baseline_orbit, plume_half_angle, point_to_point, cylinder, docking, plume_map, lqr]
+    required: [spacecraft, baseline_orbit, plume_half_angle, point_to_point, cylinder, docking, plume_map, claims, lqr]
     properties:
       spacecraft:
         type: object
@@ -418,6 +418,15 @@ properties:
         required: [half_width]
         properties:
           half_width: {$ref: "#/$defs/positive", description: Half side of the square map (m).}
+      claims:
+        description: Sweeps on which the registry checks the maneuver library's general claims (§3.4).
+        type: object
+        additionalProperties: false
+        required: [join_degrees, load_fractions, radius_change_fractions]
+        properties:
+          join_degrees: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 1}, description: "Degrees n of the joining profile (dimensionless, > 1)."}
+          load_fractions: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, description: "Omega_d^2 r / (F_max/m), the centripetal load (dimensionless, in (0, 1))."}
+          radius_change_fractions: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: -1, not: {const: 0}}, description: "Radius changes over the initial radius, delta r / y0 (dimensionless, > -1, non-zero)."}
       lqr:
         type: object
         additionalProperties: false

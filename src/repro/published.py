@@ -136,6 +136,7 @@ UNIT_SCALE = {
     "1/g": 1e3,  # count per gram (e.g. orbits per gram of propellant)
     # angle and rate
     "rad": 1.0,
+    "deg": math.pi / 180.0,  # a heading or phase printed in degrees (Ch. 3 §3.6)
     "mrad/s": 1e-3,
     "rad/s": 1.0,
 }

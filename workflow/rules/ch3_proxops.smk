@@ -6,6 +6,8 @@ from repro.ch3_proxops.curves import COMPUTED as CH3_COMPUTED
 from repro.ch3_proxops.curves import FIGURES as CH3_FIGURES
 
 CH3 = config["ch3_proxops"]
+# the claims sweeps feed only the registry numbers: a figure or result rule does not rerun when they change
+CH3_MODEL = {key: value for key, value in CH3.items() if key != "claims"}
 CH3_SIZES = run_sizes(config, "ch3_proxops")
 ALL_OUTPUTS += [f for name in CH3_FIGURES for f in figure_outputs("ch3", name)]
 COMPUTED_VALUES.append("results/computed/ch3_proxops.csv")
@@ -24,7 +26,7 @@ for _name in CH3_COMPUTED:
             f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
-            cfg=CH3,
+            cfg=CH3_MODEL,
             sizes=CH3_SIZES,
         script:
             "../scripts/ch3_compute.py"
@@ -46,7 +48,7 @@ for _name, _data in CH3_FIGURES.items():
             f"results/benchmarks/{_name}.tsv",
         params:
             name=_name,
-            cfg=CH3,
+            cfg=CH3_MODEL,
             sizes=CH3_SIZES,
         script:
             "../scripts/ch3_figure.py"

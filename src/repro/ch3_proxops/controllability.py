@@ -152,7 +152,30 @@ def controllability_rank(a, b) -> int:
     ValueError
         If ``a`` is not square or ``b`` does not have n rows.
     """
-    mc = controllability_matrix(a, b)
+    return column_rank(controllability_matrix(a, b))
+
+
+def column_rank(columns) -> int:
+    """Rank of a matrix whose columns differ widely in size: each column is normalised before the SVD.
+
+    Parameters
+    ----------
+    columns : array_like, shape (n, k)
+        The columns (SI; e.g. a controllability matrix or its first columns, Eq. 3.17).
+
+    Returns
+    -------
+    int
+        The rank (0 when every column is zero).
+
+    Raises
+    ------
+    ValueError
+        If ``columns`` is not two-dimensional.
+    """
+    mc = np.asarray(columns, dtype=float)
+    if mc.ndim != 2:
+        raise ValueError(f"columns must be a 2-D array, got shape {mc.shape}")
     norms = np.linalg.norm(mc, axis=0)
     keep = norms > 0
     if not keep.any():

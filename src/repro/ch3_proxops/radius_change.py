@@ -90,18 +90,50 @@ class ChangeRadius(Maneuver):
         self.omega_start = self.omega_end = self.omega_d
 
     def _profile(self, t):
-        a2, tp, w = self.a2, self.duration, self.omega_d
-        y = self.y0 + a2 / 120.0 * t**3 * (6.0 * t**2 - 15.0 * tp * t + 10.0 * tp**2)  # Eq. 3.62
-        ydot = 0.25 * a2 * t**2 * (t - tp) ** 2  # Eq. 3.60
-        yddot = a2 * t * (t - tp) * (t - 0.5 * tp)  # Eq. 3.58
-        yjerk = a2 * (3.0 * t**2 - 3.0 * tp * t + 0.5 * tp**2)
-        ax = -2.0 * w * ydot  # Eq. 3.65
-        dax = -2.0 * w * yddot  # Eq. 3.68
-        ay = -(w**2) * y + yddot  # Eq. 3.67
-        day = -(w**2) * ydot + yjerk
-        z = _zeros(t)
-        return dict(radius=y, radius_rate=ydot, angle=w * t, height=z, height_rate=z,
-                    omega=w + z, ax=ax, ay=ay, az=z, dax=dax, day=day)
+        return radius_change_profile(t, self.y0, self.dr, self.omega_d, self.duration)
+
+
+def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
+    """The radius-change profile for any profile time, not only the guaranteed ones (Eqs. 3.58-3.68).
+
+    :class:`ChangeRadius` flies it with t_p,2 >= max(Eq. 3.76, Eq. 3.79); this
+    function also evaluates a shorter t_p,2 (one of the two settings alone), to
+    check what each setting guarantees by itself.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Times (s), within [0, ``duration``].
+    radius : float
+        Initial radius y₀ (m).
+    delta_radius : float
+        Radius change Δr (m).
+    omega : float
+        Orbit frequency Ω_d (rad/s).
+    duration : float
+        Profile time t_p,2 (s), > 0; a₂ = 120 Δr / t_p,2⁵ (Eq. 3.63).
+
+    Returns
+    -------
+    dict
+        ``radius`` y (m), ``radius_rate`` ẏ (m/s), ``angle`` (rad), ``height``,
+        ``height_rate`` (zero), ``omega`` (rad/s), the thesis components ``ax``,
+        ``ay``, ``az`` (m/s²) and ``dax``, ``day`` (m/s³), and ``yddot``, the
+        cubic term of a_y (m/s²), each shaped like ``t``.
+    """
+    tp, w = duration, omega
+    a2 = 120.0 * delta_radius / tp**5  # Eq. 3.63
+    y = radius + a2 / 120.0 * t**3 * (6.0 * t**2 - 15.0 * tp * t + 10.0 * tp**2)  # Eq. 3.62
+    ydot = 0.25 * a2 * t**2 * (t - tp) ** 2  # Eq. 3.60
+    yddot = a2 * t * (t - tp) * (t - 0.5 * tp)  # Eq. 3.58
+    yjerk = a2 * (3.0 * t**2 - 3.0 * tp * t + 0.5 * tp**2)
+    ax = -2.0 * w * ydot  # Eq. 3.65
+    dax = -2.0 * w * yddot  # Eq. 3.68
+    ay = -(w**2) * y + yddot  # Eq. 3.67
+    day = -(w**2) * ydot + yjerk
+    z = _zeros(t)
+    return dict(radius=y, radius_rate=ydot, angle=w * t, height=z, height_rate=z,
+                omega=w + z, ax=ax, ay=ay, az=z, dax=dax, day=day, yddot=yddot)
 
 
 def change_radius(radius, delta_radius, omega, accel_max, *, duration=None, start_angle=None, start_height=0.0):

@@ -1,0 +1,221 @@
+"""Measured forms of what §3.6 says of its example segments (Figs. 3-6 to 3-14), for the registry.
+
+Each function samples a stitched segment (the one the figures draw, built
+from the configuration by :mod:`repro.ch3_proxops.examples`) and returns the
+quantity a registry row bounds: a largest heading, a plume margin, a drift
+distance, a deviation from a straight line. SI in, SI out.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from repro._checks import positive_scalar
+from repro.ch3_proxops.dynamics import inertial_acceleration, inertial_position, inertial_velocity, rotating_position
+from repro.ch3_proxops.plume import plume_clearance_angle
+
+#: Time samples over a whole example segment.
+SEGMENT_SAMPLES = 6001
+
+
+def _sample(segment, n: int = SEGMENT_SAMPLES, start: float = 0.0):
+    return segment.sample(np.linspace(start, segment.duration, n))
+
+
+def boundary_heading_and_rate(segment) -> tuple[float, float]:
+    """Largest |heading| and |heading rate| on either side of every boundary between two maneuvers.
+
+    Each maneuver is sampled at its own end and the next one at its own start,
+    so the value on each side of the joint is read, not an average of the two.
+
+    Parameters
+    ----------
+    segment : Segment
+        A stitched segment of at least two maneuvers.
+
+    Returns
+    -------
+    tuple of float
+        (largest |heading| (rad), largest |heading rate| (rad/s)).
+
+    Raises
+    ------
+    ValueError
+        If the segment holds a single maneuver (no boundary).
+    """
+    parts = segment.maneuvers
+    if len(parts) < 2:
+        raise ValueError("segment must hold at least two maneuvers to have a boundary")
+    sides = [m.sample([m.duration]) for m in parts[:-1]] + [m.sample([0.0]) for m in parts[1:]]
+    return (max(float(abs(s.heading[0])) for s in sides), max(float(abs(s.heading_rate[0])) for s in sides))
+
+
+def max_abs_heading(segment) -> float:
+    """Largest |in-plane heading| from nadir over the segment (rad) (Fig. 3-8: within ±90°).
+
+    Parameters
+    ----------
+    segment : Maneuver or Segment
+        What to sample.
+
+    Returns
+    -------
+    float
+        max |φ| (rad).
+    """
+    return float(np.abs(_sample(segment).heading).max())
+
+
+def max_radial_acceleration(segment) -> float:
+    """Largest outward radial acceleration a_y over the segment (m/s²) (§3.5: never positive).
+
+    Parameters
+    ----------
+    segment : Maneuver or Segment
+        What to sample.
+
+    Returns
+    -------
+    float
+        max a_y (m/s²).
+    """
+    return float(_sample(segment).accel_radial.max())
+
+
+def peak_normalized_acceleration(segment, accel_max: float, names=None) -> float:
+    """Largest |a| / (F_max/m) over the segment, or over its maneuvers called ``names``.
+
+    Parameters
+    ----------
+    segment : Segment
+        What to sample.
+    accel_max : float
+        F_max/m (m/s²), > 0.
+    names : collection of str, optional
+        Maneuver names (``Maneuver.name``) to keep; all by default.
+
+    Returns
+    -------
+    float
+        The peak ratio (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If ``accel_max`` is not > 0, or no maneuver is called one of ``names``.
+    """
+    amax = positive_scalar("accel_max", accel_max)
+    parts = [m for m in segment.maneuvers if names is None or m.name in names]
+    if not parts:
+        raise ValueError(f"names {sorted(names)} match no maneuver of the segment")
+    return max(float(_sample(m).accel_magnitude.max()) for m in parts) / amax
+
+
+def plume_margin(segment, sphere_radius: float, plume_half_angle: float) -> float:
+    """Smallest angle (rad) between the plume cone's edge and the sphere around the target.
+
+    Positive: the cone of half-angle ψ never meets the sphere of
+    ``sphere_radius`` centred on the target; negative: it does at some time.
+    The geometry is that of :func:`repro.ch3_proxops.plume.plume_clearance_angle`
+    (the Fig. 3-9 and 3-14 maps sample the same cone on a grid).
+
+    Parameters
+    ----------
+    segment : Maneuver or Segment
+        What to sample.
+    sphere_radius : float
+        Radius of the protected sphere (m), > 0.
+    plume_half_angle : float
+        ψ (rad).
+
+    Returns
+    -------
+    float
+        min(clearance angle) - ψ (rad).
+    """
+    s = _sample(segment)
+    clearance = plume_clearance_angle(inertial_position(s)[:, :2], inertial_acceleration(s)[:, :2], sphere_radius)
+    return float(np.min(clearance) - plume_half_angle)
+
+
+def drift_clearance_ratio(segment, cylinder_radius: float) -> float:
+    """Closest approach to the cylinder axis of a thrust-free drift from any sampled state, over the radius.
+
+    If the propulsion fails at time t the spacecraft flies the straight line
+    p(t) + v(t) s, s >= 0; its distance from the axis (the orbit normal through
+    the target) is smallest at s* = max(0, -p·v / |v|²) in the orbit plane.
+    A ratio above 1 means no drift line enters the cylinder (§3.6.2: an
+    entirely passively-safe trajectory), whatever the cylinder's length.
+
+    Parameters
+    ----------
+    segment : Maneuver or Segment
+        What to sample.
+    cylinder_radius : float
+        Radius of the target cylinder (m), > 0.
+
+    Returns
+    -------
+    float
+        min over samples of the drift line's closest in-plane distance to the axis, over
+        ``cylinder_radius`` (dimensionless).
+    """
+    radius = positive_scalar("cylinder_radius", cylinder_radius)
+    s = _sample(segment)
+    p, v = inertial_position(s)[:, :2], inertial_velocity(s)[:, :2]
+    v2 = np.sum(v * v, axis=1)
+    along = np.where(v2 > 0, np.maximum(0.0, -np.sum(p * v, axis=1) / np.where(v2 > 0, v2, 1.0)), 0.0)
+    return float(np.min(np.linalg.norm(p + v * along[:, None], axis=1)) / radius)
+
+
+def line_deviation(segment, index: int, frame_rate: float) -> float:
+    """Largest distance of maneuver ``index``'s path from its chord, in a frame rotating at ``frame_rate``.
+
+    Parameters
+    ----------
+    segment : Segment
+        The stitched segment.
+    index : int
+        Which maneuver (e.g. -1, the docking descent).
+    frame_rate : float
+        Rotation rate of the frame (rad/s), the target's spin.
+
+    Returns
+    -------
+    float
+        max |(p - p₀) × c| / |c|² with c the chord p_end - p₀ (dimensionless: over the chord length).
+    """
+    k = range(len(segment.maneuvers))[index]
+    t0 = segment.start_times[k]
+    t1 = t0 + segment.maneuvers[k].duration
+    s = segment.sample(np.linspace(t0, t1, SEGMENT_SAMPLES))
+    p = rotating_position(s, frame_rate)[:, :2]
+    d, c = p - p[0], p[-1] - p[0]
+    return float(np.max(np.abs(d[:, 0] * c[1] - d[:, 1] * c[0])) / np.dot(c, c))
+
+
+def hover_state(segment, index: int, frame_rate: float) -> dict[str, float]:
+    """The state relative to the target at the start of maneuver ``index`` and at the segment's end.
+
+    Parameters
+    ----------
+    segment : Segment
+        The stitched segment, its angle measured from the spacecraft's start.
+    index : int
+        Which maneuver (e.g. -1, the docking descent).
+    frame_rate : float
+        The target's spin (rad/s).
+
+    Returns
+    -------
+    dict
+        ``phase_gained``: angle gained on the target when maneuver ``index`` starts (rad);
+        ``relative_rate``: Ω - spin then (rad/s); ``end_radius`` (m) and ``end_radial_rate``
+        (m/s) at the segment's end.
+    """
+    k = range(len(segment.maneuvers))[index]
+    t = segment.start_times[k]
+    s = segment.sample([t, segment.duration])
+    return {"phase_gained": float(s.angle[0] - (segment.start_angle or 0.0) - frame_rate * t),
+            "relative_rate": float(s.omega[0] - frame_rate),
+            "end_radius": float(s.radius[1]), "end_radial_rate": float(s.radius_rate[1])}
