@@ -111,3 +111,18 @@ def test_line_deviation_of_a_curved_path_is_not_small():
     assert ex.line_deviation(seg, -1, spin) < 1e-9
     # the coast moves along an arc in the target frame
     assert ex.line_deviation(seg, 1, spin) > 1e-3
+
+
+def test_eq_3_93_time_is_longer_than_eq_3_97_and_meets_its_bound():
+    from repro.ch3_proxops.frequency_change import change_frequency, frequency_change_profile_time
+
+    for w0, wd in ((5e-4, 7e-4), (7e-4, 5e-4), (1e-3, 1.001e-3)):
+        t93 = lib.conservative_frequency_change_time(w0, wd)
+        assert t93 > frequency_change_profile_time(w0, wd)
+        # flown for t93, the left side of Eq. 3.91 stays below r_d min(Ω₀, Ω_d)³ (Eq. 3.93, met with equality)
+        m = change_frequency(10.0, w0, wd, AMAX, duration=t93)
+        assert abs(m.a3) * t93**3 / (6 * math.sqrt(3)) == pytest.approx(10.0 * min(w0, wd) ** 3, rel=1e-12)
+    assert lib.conservative_frequency_change_time(1e-3, 1.000001e-3) / frequency_change_profile_time(
+        1e-3, 1.000001e-3) == pytest.approx(1.0, abs=1e-5)
+    with pytest.raises(ValueError, match="omega_start"):
+        lib.conservative_frequency_change_time(0.0, 1e-3)

@@ -15,8 +15,8 @@ import numpy as np
 from repro.ch3_proxops import baseline, controllability, examples
 from repro.ch3_proxops import example_claims as ex
 from repro.ch3_proxops import library_claims as lib
-from repro.ch3_proxops.frequency_change import change_frequency
-from repro.ch3_proxops.joining import join_orbit
+from repro.ch3_proxops.frequency_change import change_frequency, frequency_change_profile_time
+from repro.ch3_proxops.joining import join_orbit, leave_orbit
 from repro.ch3_proxops.plane_translation import change_height
 from repro.ch3_proxops.radius_change import change_radius, radius_change_profile_times
 
@@ -57,6 +57,9 @@ def _maneuver_library(cfg: dict) -> dict[str, float]:
     fewest, most = lib.join_critical_point_counts(sweep["join_degrees"], sweep["load_fractions"])
     joins = lib.join_sweep(r, a, sweep["join_degrees"], sweep["load_fractions"])
     join = join_orbit(p2p["start_radius"], p2p["omega"], a, p2p["join_degree"])
+    # Eq. 3.37: the join starts (and the leave ends) at rest without turning, in both frames (Ω = 0 there)
+    leave = leave_orbit(p2p["end_radius"], p2p["omega"], a, p2p["join_degree"])
+    at_rest = [join.sample([0.0]), leave.sample([leave.duration])]
 
     # §3.4.2 radius change, on the point-to-point example's and on the sweep
     move = change_radius(p2p["start_radius"], p2p["end_radius"] - p2p["start_radius"], p2p["omega"], a)
@@ -84,6 +87,7 @@ def _maneuver_library(cfg: dict) -> dict[str, float]:
         "eq3_46.join_critical_points_fewest": float(fewest),
         "eq3_46.join_critical_points_most": float(most),
         "eq3_48.join_interior_peak_ratio": lib.join_interior_peak_ratio(joins),
+        "eq3_37.join_start_rotation_rate": max(float(abs(x.heading_rate[0] + x.omega[0])) for x in at_rest),
         "eq3_51.join_end_frequency_ratio": lib.join_end_frequency_ratio(join),
         "eq3_54.join_total_angle_ratio": lib.join_total_angle_ratio(join),
         "eq3_68.radius_change_end_heading_rate": float(np.max(np.abs(ends.heading_rate))),
@@ -91,10 +95,13 @@ def _maneuver_library(cfg: dict) -> dict[str, float]:
         "eq3_72.radius_change_peak_cubic_ratio": peak_cubic,
         "eq3_73.radius_change_bound_ratio": settings["eq3_73"],
         "eq3_76.accel_setting_peak_ratio": settings["eq3_76"],
+        "eq3_76.accel_setting_max_radial_ratio": settings["eq3_76_radial"],
         "eq3_79.radial_setting_max_radial_ratio": settings["eq3_79"],
         "eq3_80.near_limit_time_ratio": min(near_limit),
         "eq3_80.crossover_load": crossover,
         "eq3_92.frequency_change_peak_cubic_ratio": freq["eq3_92"],
+        "eq3_93.conservative_time_ratio": lib.conservative_frequency_change_time(up.omega_start, up.omega_end)
+        / frequency_change_profile_time(up.omega_start, up.omega_end),
         "eq3_94.frequency_change_critical_points": freq["eq3_94"],
         "fig3_4.same_sign_samples_outside_predicted_half": freq["fig3_4"],
         "eq3_95.frequency_change_mid_frequency_ratio": freq["eq3_95"],

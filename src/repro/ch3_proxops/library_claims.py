@@ -233,9 +233,11 @@ def radius_change_setting_checks(cases, accel_max: float) -> dict[str, float]:
     dict
         ``eq3_73``: largest sampled |a| over the Eq. 3.73 bound, flying max(Eq. 3.76, Eq. 3.79);
         ``eq3_76``: largest |a|/(F_max/m) flying Eq. 3.76's time alone;
+        ``eq3_76_radial``: largest a_y/(F_max/m) flying Eq. 3.76's time alone (positive: the
+        plume turns inwards, the reason for Eq. 3.79);
         ``eq3_79``: largest a_y/(F_max/m) flying Eq. 3.79's time alone (dimensionless).
     """
-    out = {"eq3_73": -np.inf, "eq3_76": -np.inf, "eq3_79": -np.inf}
+    out = {"eq3_73": -np.inf, "eq3_76": -np.inf, "eq3_76_radial": -np.inf, "eq3_79": -np.inf}
     for y0, dr, w in cases:
         t76, t79 = radius_change_profile_times(y0, dr, w, accel_max)
         move = ChangeRadius(y0, dr, w, accel_max)
@@ -245,6 +247,7 @@ def radius_change_setting_checks(cases, accel_max: float) -> dict[str, float]:
         out["eq3_73"] = max(out["eq3_73"], float(s.accel_magnitude.max() / bound))
         p = radius_change_profile(_grid(t76), y0, dr, w, t76)
         out["eq3_76"] = max(out["eq3_76"], float(np.hypot(p["ax"], p["ay"]).max() / accel_max))
+        out["eq3_76_radial"] = max(out["eq3_76_radial"], float(p["ay"].max() / accel_max))
         p = radius_change_profile(_grid(t79), y0, dr, w, t79)
         out["eq3_79"] = max(out["eq3_79"], float(p["ay"].max() / accel_max))
     return out
@@ -293,6 +296,32 @@ def radius_change_crossover_load(radius: float, accel_max: float, radius_change_
 
 
 # --- §3.4.3 changing the frequency ----------------------------------------------------------------
+
+def conservative_frequency_change_time(omega_start: float, omega_end: float) -> float:
+    """Shortest profile time (s) that Eq. 3.93's bound allows, the one the text calls conservative.
+
+    With a₃ = 30 r_d (Ω_d - Ω₀)/t_p,3⁵ (Eq. 3.86), (1/6√3) |a₃| t_p,3³ <= r_d min(Ω₀, Ω_d)³
+    gives t_p,3 >= √(5 |Ω_d - Ω₀| / (√3 min(Ω₀, Ω_d)³)), whatever r_d.
+
+    Parameters
+    ----------
+    omega_start, omega_end : float
+        Ω₀, Ω_d (rad/s), > 0.
+
+    Returns
+    -------
+    float
+        The time (s).
+
+    Raises
+    ------
+    ValueError
+        If a frequency is not > 0.
+    """
+    w0 = positive_scalar("omega_start", omega_start)
+    wd = positive_scalar("omega_end", omega_end)
+    return math.sqrt(5.0 * abs(wd - w0) / (math.sqrt(3.0) * min(w0, wd) ** 3))
+
 
 def _eq3_91_sides(m: ChangeFrequency, t: np.ndarray):
     lhs = m.a3 * t * (t - m.duration) * (2.0 * t - m.duration)  # Eq. 3.91, left
