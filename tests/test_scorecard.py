@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import pandas as pd
 import pytest
@@ -141,6 +142,20 @@ def test_table_shape_fits_one_factor_in_log_space():
     assert row["within"] == 3  # the off-pattern cell is 15 % away after scaling
     assert "Table 2.6 (700 km)" not in shape.index  # no cells, no row
     assert "## Shape of the uncertainty tables (not counted as a pass)" in scorecard_markdown(card)
+
+
+def test_an_absolute_value_in_a_quantity_stays_in_its_cell():
+    rows = pd.DataFrame(
+        [["thesis.ch3.abs", THESIS, "§3.4.3, Eq. 3.98", "peak |a| over r_d Ω²", 1.0, "1", 1e-6, 0.0, "", "reproduced", SEE,
+          "the peak of |a| sampled"]],
+        columns=REGISTRY_COLUMNS,
+    )
+    line = next(x for x in scorecard_markdown(build_scorecard(rows, {"thesis.ch3.abs": 1.0})).splitlines()
+                if x.startswith("| `thesis.ch3.abs`"))
+    header = "| id | location | quantity | published | computed | unit | rel error | status | category | note |"
+    unescaped = lambda text: len(re.findall(r"(?<!\\)\|", text))  # noqa: E731
+    assert unescaped(line) == unescaped(header)
+    assert "peak \\|a\\| over" in line
 
 
 def test_the_scorecard_of_the_whole_registry_stays_under_150_kB():

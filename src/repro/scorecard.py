@@ -457,6 +457,11 @@ def _format_number(value: float) -> str:
     return f"{value:.4g}"
 
 
+def _cell(text) -> str:
+    """A Markdown table cell: a literal ``|`` (an absolute value, |a|) escaped, newlines joined."""
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
 def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     """Render the scorecard as Markdown.
 
@@ -518,13 +523,14 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
             previous = None
             for row in part.itertuples(index=False):
                 rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
-                note = str(row.note).replace("|", "\\|").replace("\n", " ")
+                note = _cell(row.note)
                 # a run of rows with one note and one section (the map cells) links and explains once
                 repeated = (note, row.see) == previous
                 previous = (note, row.see)
                 category = row.expected if repeated else _docs_link(row.see, row.expected)
                 lines.append(
-                    f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
+                    f"| `{row.id}` | {_cell(row.location)} | {_cell(row.quantity)} | "
+                    f"{LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
                     f"{_format_number(row.computed)} | {row.unit} | {rel} | **{row.status}** | "
                     f"{category} | {'as above' if repeated else note} |"
                 )
