@@ -57,7 +57,7 @@ def join_critical_point_counts(degrees, load_fractions, n_grid: int = 200001) ->
 
     With a₁ = F_max/m and t_p,1 of Eq. 3.51, A of Eq. 3.45 is 2 (n+1)/n q², q = Ω_d² r_d/(F_max/m)
     the centripetal load (Eq. 3.49: q <= 1); the solutions are counted as sign changes of the
-    difference on a uniform grid of u.
+    difference on a grid of u geometric toward both ends.
 
     Parameters
     ----------
