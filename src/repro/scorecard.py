@@ -517,13 +517,14 @@ def _row_table_lines(rows: list, references: dict[str, int]) -> list[str]:
     previous = None
     for row in rows:
         rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
-        note = str(row.note).replace("|", "\\|").replace("\n", " ")
+        note = _cell(row.note)
         # consecutive rows with one note and one section link and explain once
         repeated = (note, row.see) == previous
         previous = (note, row.see)
         category = row.expected if repeated else _docs_reference(row.see, row.expected, references)
         lines.append(
-            f"| `{row.id}` | {row.location} | {row.quantity} | {LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
+            f"| `{row.id}` | {_cell(row.location)} | {_cell(row.quantity)} | "
+            f"{LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
             f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | **{row.status}** | "
             f"{category} | {'as above' if repeated else note} |"
         )
@@ -544,9 +545,9 @@ def _grid_lines(rows: list, references: dict[str, int]) -> list[str]:
     common = os.path.commonprefix([str(r.quantity) for r in rows])
     quantity = common[: common.rfind(", ")] if ", " in common else common
     tolerance = _tolerance(first)
-    note = str(first.note).replace("|", "\\|").replace("\n", " ")
+    note = _cell(first.note)
     lines = [
-        f"{first.location}: {quantity or 'cells'} ({first.unit}), ids `{prefix}.<row>.<column>`, "
+        f"{_cell(first.location)}: {_cell(quantity) or 'cells'} ({first.unit}), ids `{prefix}.<row>.<column>`, "
         f"{len(rows)} cells, tolerance {tolerance or 'none (a stated limit)'}, {_docs_reference(first.see, first.expected, references)}. "
         f"Each cell: published / computed, status. {note}",
         "",
@@ -567,6 +568,11 @@ def _format_number(value: float) -> str:
     if isinstance(value, float) and math.isnan(value):
         return ""
     return f"{value:.4g}"
+
+
+def _cell(text) -> str:
+    """A Markdown table cell: a literal ``|`` (an absolute value, |a|) escaped, newlines joined."""
+    return str(text).replace("|", "\\|").replace("\n", " ")
 
 
 def scorecard_markdown(scorecard: pd.DataFrame) -> str:
