@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import enkf_comparison
 from repro.ch2_thrust.linear import maps
 from repro.ch2_thrust.linear import pce
 from repro.config import load_config, run_sizes
@@ -40,7 +40,7 @@ def main() -> None:
     predictor_plain = (time.perf_counter() - start) / repeats
     cfg["fig19"] = dict(cfg["fig19"], durations=[36000.0])
     start = time.perf_counter()
-    data = linear_curves.fig19_enkf_vs_analytical(cfg, members, np.random.default_rng(0))
+    data = enkf_comparison.fig19_enkf_vs_analytical(cfg, members, np.random.default_rng(0))
     ensemble = time.perf_counter() - start
     start = time.perf_counter()
     maps.uncertainty_map(410e3, np.arange(1, 11) * 3600.0, np.array([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 20, 30]) * 60.0,

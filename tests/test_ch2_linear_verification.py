@@ -44,7 +44,7 @@ def test_fig2_19_analytical_agrees_with_the_enkf_except_near_the_orbital_period(
     """Fig. 2-19 (no modeling error): EnKF (Part 1's enkf_update, planar forward model) vs Eq. 2.96."""
     cfg = dict(CFG)
     cfg["fig19"] = dict(CFG["fig19"], durations=[1800.0, 7200.0, 36000.0, 72000.0])
-    data = __import__("repro.ch2_thrust.linear.curves", fromlist=["x"]).fig19_enkf_vs_analytical(
+    data = __import__("repro.ch2_thrust.linear.enkf_comparison", fromlist=["x"]).fig19_enkf_vs_analytical(
         cfg, 600, np.random.default_rng(19)
     )
     ratio = data["enkf_m_s2"] / data["analytical_m_s2"]

@@ -7,6 +7,7 @@ import pytest
 
 from repro.ch2_thrust.enkf import runs as enkf_runs
 from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import enkf_comparison
 from repro.ch2_thrust.linear.maps import EARTH_RADIUS
 from repro.ch2_thrust.enkf.truth import MU_JGM3
 
@@ -29,7 +30,7 @@ def test_matched_prior_gives_the_enkf_the_analytical_prior(config):
 def test_enkf_equivalent_prior_inverts_the_enkf_prior(config):
     thrust = config["ch2_thrust"]
     radius = thrust["orbit"]["semi_major_axis"]
-    kwargs = linear_curves.enkf_equivalent_prior(thrust, radius)
+    kwargs = enkf_comparison.enkf_equivalent_prior(thrust, radius)
     a1_sd, a2_sd = kwargs["prior_acceleration_sd"]
     assert a1_sd == pytest.approx(thrust["prior"]["thrust_sd_fraction"] * thrust["sweep_acceleration"])
     back = enkf_runs.matched_prior(thrust, {"position_sd": 1.0, "velocity_sd": 1.0, "acceleration_sd": a2_sd}, radius)
@@ -80,4 +81,4 @@ def test_priors_reject_a_bad_radius(config):
     with pytest.raises(ValueError, match="radius"):
         enkf_runs.matched_prior(config["ch2_thrust"], config["ch2_linear"]["map_prior"], 0.0)
     with pytest.raises(ValueError, match="radius"):
-        linear_curves.enkf_equivalent_prior(config["ch2_thrust"], -1.0)
+        enkf_comparison.enkf_equivalent_prior(config["ch2_thrust"], -1.0)

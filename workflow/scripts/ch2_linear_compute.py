@@ -5,6 +5,7 @@ import numpy as np
 
 from repro.ch2_thrust.linear import computed as linear_computed
 from repro.ch2_thrust.linear import curves as linear_curves
+from repro.ch2_thrust.linear import enkf_comparison
 from repro.ch2_thrust.linear import store as linear_store
 from repro.workflow import logged
 
@@ -18,13 +19,13 @@ with logged(snakemake):
         linear_store.write_verification(out, data)
     elif snakemake.params.what == "fig20":
         sweep = [dict(np.load(path)) for path in snakemake.input.sweep]
-        data = linear_curves.fig20_enkf_vs_semi_analytical(
+        data = enkf_comparison.fig20_enkf_vs_semi_analytical(
             snakemake.params.thrust_cfg, cfg, sizes, sweep, dict(np.load(snakemake.input.model_error)),
             np.random.default_rng([seed, 20]),
         )
         np.savez(out, **data)
     elif snakemake.params.what == "fig19":
-        data = linear_curves.fig19_enkf_vs_analytical(cfg, sizes["enkf_members"], np.random.default_rng([seed, 19]))
+        data = enkf_comparison.fig19_enkf_vs_analytical(cfg, sizes["enkf_members"], np.random.default_rng([seed, 19]))
         np.savez(out, **data)
     else:
         results = linear_curves.timing_optimisation(cfg, sizes["timing_starts"], np.random.default_rng([seed, 29]))

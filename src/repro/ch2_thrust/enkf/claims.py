@@ -13,7 +13,7 @@ import numpy as np
 from scipy import stats
 
 from repro.ch2_thrust.linear import maps
-from repro.ch2_thrust.linear.curves import enkf_equivalent_prior
+from repro.ch2_thrust.linear.enkf_comparison import enkf_equivalent_prior
 
 PREFIX = "thesis.ch2.enkf."
 #: Fig. 2-1: the RMS window (s) that turns the along-track error into the envelope whose
@@ -79,7 +79,7 @@ def short_duration_plateau(cfg: dict, durations=PLATEAU) -> float:
     for the Fig. 2-13 duration sweep's design (``sweep_measurements`` positions
     over the duration, powered first half, 1σ = ``measurement_sigma``, the
     circular radius of Table 2.2's semi-major axis) with the EnKF's prior
-    (:func:`repro.ch2_thrust.linear.curves.enkf_equivalent_prior`). A
+    (:func:`repro.ch2_thrust.linear.enkf_comparison.enkf_equivalent_prior`). A
     constant sd gives 1.
 
     Parameters
