@@ -109,6 +109,9 @@ ch4_levitation:
     source_potential: 1.0e+4   # V, Table 4.1 thruster potential
     example_potential: 1.0e+6  # V, "1 MV ... radius of 120 m"
     moon_gravity: 1.62        # m/s^2
+    porous_density: 1000.0    # kg/m^3, "closer to 1 g/cm^3, such as the asteroid 2011 MD" (Fig. 4-3)
+    thruster_current: 1.5e-4  # A, "the output current of an electrospray thruster is approximately 150 µA"
+    photoelectron_current: 1.0e-7  # A, "∼100 nA of photoelectron current" for a 10 cm vehicle
     radius_range: [0.1, 1000.0]        # m, Fig. 4-3 abscissa
     potential_range: [1.0e+3, 1.0e+7]    # V
 
@@ -122,6 +125,7 @@ ch4_levitation:
     height: 0.01              # m; the height that reproduces Table 4.2 (the 30 mN example's)
     bulk_density: 2710.0      # kg/m^3, S-type asteroids (ref. [136])
     radius_range: [0.5, 5000.0]        # m, Fig. 4-6 gravity line
+    gravity_radius: 100.0     # m, "asteroids with radius greater than 100 m ... sufficient gravitational force"
 
   levitation:                 # §4.5, Figs. 4-7 to 4-9, Table 4.3
     height: 0.02              # m, Fig. 4-7 vehicle height
@@ -135,6 +139,10 @@ ch4_levitation:
     bodies:                   # Table 4.3 columns, surface gravity in m/s^2
       psyche: 0.06
       moon: 1.62
+    # m/s^2; §4.5 on Fig. 4-7: "Phobos with gravitational accelerations on the order of 1 mm/s^2",
+    # "Psyche ... on the order of 1 cm/s^2", "the moon ... on the order of 1 m/s^2"
+    order_gravities: {phobos: 1.0e-3, psyche: 1.0e-2, moon: 1.0}
+    conclusion_potential: 2.5e+4  # V, §4.8 "on the order of 25 kV" at 0.06 m/s^2 (Psyche)
 
   experiment:                 # §4.6-4.7, Table 4.4
     mass: 0.060               # kg

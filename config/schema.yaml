@@ -149,13 +149,16 @@ properties:
       natural_charging:
         type: object
         additionalProperties: false
-        required: [surface_field, bulk_density, source_potential, example_potential, moon_gravity, radius_range, potential_range]
+        required: [surface_field, bulk_density, source_potential, example_potential, moon_gravity, porous_density, thruster_current, photoelectron_current, radius_range, potential_range]
         properties:
           surface_field: {$ref: "#/$defs/positive", description: Natural surface electric field (V/m).}
           bulk_density: {$ref: "#/$defs/positive", description: Body bulk density (kg/m^3).}
           source_potential: {$ref: "#/$defs/positive", description: Thruster potential (V).}
           example_potential: {$ref: "#/$defs/positive", description: Potential of the Fig. 4-3 example (V).}
           moon_gravity: {$ref: "#/$defs/positive", description: Lunar surface gravity (m/s^2).}
+          porous_density: {$ref: "#/$defs/positive", description: Bulk density of a porous body, the §4.2 comparison (kg/m^3).}
+          thruster_current: {$ref: "#/$defs/positive", description: Electrospray thruster output current of §4.2 (A).}
+          photoelectron_current: {$ref: "#/$defs/positive", description: Photoelectron current of a 10 cm vehicle (A).}
           radius_range: {$ref: "#/$defs/range", description: Body radius range of Fig. 4-3 (m).}
           potential_range: {$ref: "#/$defs/range", description: Potential range of Fig. 4-3 (V).}
       surface_charging:
@@ -174,15 +177,16 @@ properties:
       anchoring:
         type: object
         additionalProperties: false
-        required: [height, bulk_density, radius_range]
+        required: [height, bulk_density, radius_range, gravity_radius]
         properties:
           height: {$ref: "#/$defs/positive", description: Vehicle height for Table 4.2 (m).}
           bulk_density: {$ref: "#/$defs/positive", description: Asteroid bulk density (kg/m^3).}
           radius_range: {$ref: "#/$defs/range", description: Radius range of the Fig. 4-6 lines (m).}
+          gravity_radius: {$ref: "#/$defs/positive", description: Radius above which Fig. 4-6's asteroids are said to hold by gravity (m).}
       levitation:
         type: object
         additionalProperties: false
-        required: [height, gravity_range, height_potentials, normalized_height, surface_current, vehicle_emitted_current, charging_potential, current_fraction, bodies]
+        required: [height, gravity_range, height_potentials, normalized_height, surface_current, vehicle_emitted_current, charging_potential, current_fraction, bodies, order_gravities, conclusion_potential]
         properties:
           height: {$ref: "#/$defs/positive", description: Vehicle height of Fig. 4-7 (m).}
           gravity_range: {$ref: "#/$defs/range", description: Surface gravity range of Figs. 4-7 to 4-9 (m/s^2).}
@@ -205,6 +209,12 @@ properties:
             type: object
             minProperties: 1
             additionalProperties: {$ref: "#/$defs/positive"}
+          order_gravities:
+            description: The orders of surface gravity §4.5 gives for Fig. 4-7's examples, body name to gravity (m/s^2).
+            type: object
+            required: [phobos, psyche, moon]
+            additionalProperties: {$ref: "#/$defs/positive"}
+          conclusion_potential: {$ref: "#/$defs/positive", description: Source potential of the §4.8 Psyche statement (V).}
       experiment:
         type: object
         additionalProperties: false

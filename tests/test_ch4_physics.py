@@ -214,5 +214,26 @@ def test_computed_values_read_the_files_they_are_given(tmp_path):
     key = "thesis.ch4.s4_7.attractive_overprediction"
     assert 1 + moved[key] == pytest.approx((1 + shipped[key]) / 2)
     assert moved["thesis.ch4.table4_2.rh120.potential"] != shipped["thesis.ch4.table4_2.rh120.potential"]
-    unchanged = set(shipped) - {key, *[k for k in shipped if k.startswith("thesis.ch4.table4_2.")]}
-    assert all(moved[k] == shipped[k] for k in unchanged)
+    force = "thesis.ch4.s4_7.attractive_overprediction_force"
+    assert moved[force] == pytest.approx(shipped[force] - 0.96e-3)
+    # halving every period quadruples R Ω²: fewer of the shipped bodies are anchored by 30 mN
+    fraction = "thesis.ch4.s4_4.electric_anchoring_fraction"
+    assert moved[fraction] < shipped[fraction]
+    changed = {key, force, fraction, *[k for k in shipped if k.startswith("thesis.ch4.table4_2.")]}
+    assert all(moved[k] == shipped[k] for k in set(shipped) - changed)
+
+
+def test_anchoring_fractions_count_the_bodies_and_check_their_arguments():
+    from repro.ch4_levitation.anchoring import electric_anchoring_fraction, gravity_bound_fraction
+
+    # a slow and a fast 200 m body: only the slow one holds by gravity; the 5 m body is below the cut
+    radius, period = [5.0, 200.0, 200.0], [600.0, 86400.0, 60.0]
+    assert gravity_bound_fraction(radius, period, 2710.0, 100.0) == 0.5
+    # m R Ω² for 1 kg: 5.5e-4 N, 1.1e-6 N and 2.2 N against 30 mN
+    assert electric_anchoring_fraction(1.0, radius, period, 0.03) == pytest.approx(2 / 3)
+    with pytest.raises(ValueError, match="min_radius"):
+        gravity_bound_fraction(radius, period, 2710.0, 1000.0)
+    with pytest.raises(ValueError, match="same length"):
+        electric_anchoring_fraction(1.0, radius, period[:2], 0.03)
+    with pytest.raises(ValueError, match="electric_force"):
+        electric_anchoring_fraction(1.0, radius, period, 0.0)

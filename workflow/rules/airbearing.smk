@@ -1,6 +1,7 @@
 # Air-bearing paper -- escape spirals, waypoint LP, simulated PD/PWM platform, Vicon (src/repro/airbearing).
 # Each rule is a few lines: a script under workflow/scripts calls the package. The closed-loop
-# escape run is computed once (results/airbearing/escape_run.npz); Figs. 5-6 and the claims table read it.
+# escape run is computed once (results/airbearing/escape_run.npz); Figs. 5-6, the claims table and the
+# registry numbers read it.
 
 from repro.airbearing.curves import FIGURES as AB_FIGURES, RUN_FIGURES as AB_RUN_FIGURES, TABLES as AB_TABLES
 
@@ -119,11 +120,13 @@ rule airbearing_tab03_claims:
 rule airbearing_computed_values:
     input:
         run="results/airbearing/escape_run.npz",
+        run_no_delay="results/airbearing/escape_run_no_delay.npz",
     output:
         "results/computed/airbearing.csv",
     log:
         "logs/airbearing/airbearing_computed_values.log",
     params:
         cfg=AB,
+        seed=config["seed"],
     script:
         "../scripts/airbearing_computed_values.py"

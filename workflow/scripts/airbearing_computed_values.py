@@ -8,4 +8,6 @@ snakemake = globals()["snakemake"]  # injected by Snakemake
 
 with logged(snakemake):
     run = curves.load_run(snakemake.input.run)
-    write_computed_values(computed_values({"airbearing": snakemake.params.cfg}, run), snakemake.output[0])
+    run_no_delay = curves.load_run(snakemake.input.run_no_delay)
+    values = computed_values({"airbearing": snakemake.params.cfg}, run, run_no_delay, snakemake.params.seed)
+    write_computed_values(values, snakemake.output[0])

@@ -17,6 +17,8 @@ Modules, in the paper's order:
 - :mod:`~repro.airbearing.platform` -- the simulated 3-DOF platform (PD, LP
   allocation, PWM; §II.B, §III.C, §IV, §V.B);
 - :mod:`~repro.airbearing.mocap` -- the Vicon model (§V.C);
+- :mod:`~repro.airbearing.claims` -- the findings of §III, §V and §VI measured
+  on the simulations (the claims table and the registry read the same values);
 - :mod:`~repro.airbearing.curves`, :mod:`~repro.airbearing.tables`,
   :mod:`~repro.airbearing.computed` -- figure data, tables, registry numbers;
 - :mod:`~repro.airbearing.figures` -- plotting only.

@@ -5,7 +5,8 @@ point count (the active profile's) and returns a dict that the plotting
 function of the same name in :mod:`repro.airbearing.figures` draws. The
 closed-loop escape run is expensive (a few seconds): :func:`escape_run` is
 called once by its own rule, which writes an ``.npz`` that Figs. 5 and 6 and
-the claims table read.
+the claims table read; the claims themselves are measured in
+:mod:`repro.airbearing.claims`.
 """
 
 from __future__ import annotations
@@ -394,87 +395,6 @@ def control_parameters(cfg):
         "position_dead_zone_m": timing.dead_zone(f_min, p.kp), "velocity_dead_zone_m_s": timing.dead_zone(f_min, p.kd),
         "max_torque_Nm": 4 * p.thruster_force * p.lever_arm, "max_axis_force_N": 2 * p.thruster_force,
     }
-
-
-def escape_claims(cfg, run, occlusion, run_no_delay=None):
-    """The qualitative findings of §V.B, §V.C and §VI.B, checked against the simulations.
-
-    ``run_no_delay`` is the same run with the Emerald delay removed (10 ms
-    minimum open time); without it that row is left out.
-
-    Returns a list of dicts ``claim, paper, computed, holds``.
-
-    Parameters
-    ----------
-    cfg : dict
-        ``airbearing`` configuration section (SI).
-    run : dict
-        The escape run (:func:`escape_run`).
-    occlusion : dict
-        :func:`occlusion_runs` output.
-    run_no_delay : dict, optional
-        As above.
-
-    Returns
-    -------
-    list of dict
-        ``claim`` (str), ``paper`` (str), ``computed`` (float, the unit named in
-        the claim) and ``holds`` (bool), one per finding.
-    """
-    band = cfg["scaling"]["tracking_band"]
-    test = cfg["escape_test"]
-    summary = tracking_summary(run, band, test["transient_time"])
-    ex, ey = run["x"] - run["x_ref"], run["y"] - run["y_ref"]
-    err = np.hypot(ex, ey)
-    t = run["t"]
-    rot = test["rotation_time"]
-    before = err[(t >= rot - 5.0) & (t < rot)]
-    after = err[(t >= rot) & (t <= rot + 5.0)]
-    saturated = run["scale"][(t >= rot) & (t <= rot + 5.0)] < 1.0
-    p = platform_parameters(cfg)
-    r0, accel, mu = hispeed_params(cfg)
-    spacing = spiral.revolution_spacing(r0, accel, mu)
-    per_mm = timing.scaled_error(cfg["scaling"]["vicon_accuracy"], cfg["scaling"]["max_distance"],
-                                 cfg["scaling"]["floor_size"])
-    early = t <= 5.0
-    vel_err = np.hypot(run["vx"] - run["vx_ref"], run["vy"] - run["vy_ref"])
-    obj, cam = occlusion["objects"], occlusion["cameras"]
-    filtered = np.concatenate([obj["filtered_peaks"], cam["filtered_peaks"]])
-    rows = [
-        ("position error within ±4 cm for most of the run (fraction of time, per axis)", "most of the run",
-         summary["fraction_within"], summary["fraction_within"] >= 0.5),
-        ("... after the initial transient", "most of the run", summary["fraction_within_after_transient"],
-         summary["fraction_within_after_transient"] >= 0.5),
-        ("largest feed-forward thrust (N)", "never exceeded 0.2 N", summary["max_ff_force"],
-         summary["max_ff_force"] <= 0.2),
-        ("initial transient from rest: largest velocity error in the first 5 s (m/s)", "higher velocity errors",
-         float(np.max(vel_err[early])), bool(np.max(vel_err[early]) > 2 * p.min_thrust / p.kd)),
-        ("initial transient: largest per-axis position error before transient_time (m)",
-         "a major exceedance of the 2.5 cm lines at the beginning", summary["max_error_transient"],
-         bool(summary["max_error_transient"] > p.min_thrust / p.kp)),
-        ("allocation saturated (force/torque scaled) in the 5 s after the 180° step (fraction of steps)",
-         "saturation", float(np.mean(saturated)), bool(np.any(saturated))),
-        ("largest position error 5 s after the 180° step / 5 s before (ratio)", "error spike at the end",
-         float(np.max(after) / np.max(before)), bool(np.max(after) > 1.5 * np.max(before))),
-        ("radial distance between GEO spiral revolutions (km)", "less than 10^3 km", spacing / 1e3, spacing < 1e6),
-        ("revolutions spanned by 1 mm of Vicon error at 10^7 km scale", "at least 10",
-         per_mm / spacing, per_mm / spacing >= 10),
-        ("largest raw spike, objects covered (m/s)", "3 mm -> 0.3 m/s", float(np.max(obj["raw_peaks"])),
-         bool(np.max(obj["raw_peaks"]) <= 0.3 + 0.05)),
-        ("largest raw spike, cameras covered (m/s)", "4 mm -> 0.4 m/s", float(np.max(cam["raw_peaks"])),
-         bool(np.max(cam["raw_peaks"]) <= 0.4 + 0.05)),
-        ("smallest filtered spike (m/s)", "from 0.5 cm/s", float(np.min(filtered)), bool(np.min(filtered) >= 0.003)),
-        ("largest filtered spike (m/s)", "to almost 4 cm/s", float(np.max(filtered)),
-         bool(0.02 <= np.max(filtered) <= 0.045)),
-        ("no filtered spike over the theoretical 0.4 m/s", "none observed", float(np.max(filtered)),
-         bool(np.max(filtered) < 0.4)),
-    ]
-    if run_no_delay is not None:
-        rms_no_delay = tracking_summary(run_no_delay, band)["rms_error"]
-        rows.append(("rms position error with the delay removed (10 ms open time) / with it (ratio)",
-                     "lower minimum impulse -> more precise movement (§VI.B)", rms_no_delay / summary["rms_error"],
-                     rms_no_delay < summary["rms_error"]))
-    return [{"claim": c, "paper": paper, "computed": float(v), "holds": bool(h)} for c, paper, v, h in rows]
 
 
 FIGURES = [

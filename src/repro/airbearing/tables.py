@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from repro.airbearing import curves, spiral, twobody
+from repro.airbearing import claims, curves, spiral, twobody
 
 
 def control_parameters_table(cfg) -> pd.DataFrame:
@@ -74,11 +74,11 @@ def claims_table(cfg, run, occlusion, run_no_delay=None) -> pd.DataFrame:
     cfg : dict
         ``airbearing`` configuration section (SI).
     run, occlusion, run_no_delay
-        As :func:`repro.airbearing.curves.escape_claims`.
+        As :func:`repro.airbearing.claims.escape_claims`.
 
     Returns
     -------
     pandas.DataFrame
         Columns ``claim``, ``paper``, ``computed``, ``holds``.
     """
-    return pd.DataFrame(curves.escape_claims(cfg, run, occlusion, run_no_delay))
+    return pd.DataFrame(claims.escape_claims(cfg, run, occlusion, run_no_delay))

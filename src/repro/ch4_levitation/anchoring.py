@@ -135,3 +135,80 @@ def anchoring_potential(
     delta = field_reduction_factor(h, rs)
     potential = h * np.sqrt(np.clip(required, 0.0, None) / (2.0 * EPSILON_0 * delta * geometry))
     return _checks.scalar_or_array(potential)
+
+
+def gravity_bound_fraction(radius, period, bulk_density, min_radius):
+    """Fraction of the bodies larger than ``min_radius`` whose surface gravity holds a vehicle.
+
+    A body holds a vehicle by gravity alone when its surface gravity
+    (Eq. 4.4) is at least the centripetal acceleration ``R Ω²`` of Eq. 4.16.
+
+    Parameters
+    ----------
+    radius, period : array_like
+        Body radii (m) and rotation periods (s), > 0, one per body.
+    bulk_density : float
+        Bulk density of every body (kg/m³), > 0.
+    min_radius : float
+        Only bodies with radius above this count (m), > 0.
+
+    Returns
+    -------
+    float
+        The fraction (dimensionless, 0 to 1).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range, the arrays differ in length, or no
+        body is larger than ``min_radius``.
+
+    Notes
+    -----
+    Thesis §4.4, Fig. 4-6: "asteroids with radius greater than 100 m almost
+    always seem to have sufficient gravitational force".
+    """
+    r = np.atleast_1d(_checks.positive("radius", radius))
+    p = np.atleast_1d(_checks.positive("period", period))
+    if r.shape != p.shape:
+        raise ValueError(f"radius and period must have the same length, got {r.shape} and {p.shape}")
+    large = r > _checks.positive_scalar("min_radius", min_radius)
+    if not np.any(large):
+        raise ValueError(f"no body is larger than min_radius = {min_radius!r} m")
+    held = surface_gravity(r[large], bulk_density) >= r[large] * (2.0 * np.pi / p[large]) ** 2
+    return float(np.mean(held))
+
+
+def electric_anchoring_fraction(mass, radius, period, electric_force):
+    """Fraction of the bodies on which an electric force alone anchors the vehicle (Eq. 4.16).
+
+    Parameters
+    ----------
+    mass : float
+        Vehicle mass (kg), > 0.
+    radius, period : array_like
+        Body radii (m) and rotation periods (s), > 0, one per body.
+    electric_force : float
+        Available attractive force (N), > 0.
+
+    Returns
+    -------
+    float
+        Fraction of the bodies with ``m R Ω² <= electric_force`` (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range or the arrays differ in length.
+
+    Notes
+    -----
+    Thesis §4.4, Fig. 4-6: "for the vast majority of asteroids, this 30 mN
+    electric force would be sufficient"; gravity, which only helps, is left out.
+    """
+    r = np.atleast_1d(_checks.positive("radius", radius))
+    p = np.atleast_1d(_checks.positive("period", period))
+    if r.shape != p.shape:
+        raise ValueError(f"radius and period must have the same length, got {r.shape} and {p.shape}")
+    force = np.atleast_1d(anchoring_force(mass, r, p))
+    return float(np.mean(force <= _checks.positive_scalar("electric_force", electric_force)))

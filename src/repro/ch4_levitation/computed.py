@@ -12,7 +12,7 @@ from scipy import constants
 
 from repro.ch4_levitation import anchoring, charging, experiment, levitation, tables
 from repro.ch4_levitation.lightcurves import load_asteroid_table
-from repro.ch4_levitation.measurements import measured_force
+from repro.ch4_levitation.measurements import load_quoted_measurements, measured_force
 from repro.published import data_dir
 
 #: Registry id suffix of each Table 4.2 asteroid.
@@ -105,6 +105,7 @@ def _levitation(cfg):
     # §4.5.2: the vehicle body sees the emitted current less what charges the surface
     net_current = lev["vehicle_emitted_current"] - lev["surface_current"]
     c_self = charging.sphere_capacitance(vehicle["natural_capacitance_radius"])
+    values["thesis.ch4.s4_5_2.vehicle_net_current"] = net_current
     values["thesis.ch4.s4_5_2.vehicle_charging_rate"] = net_current / c_self
     values["thesis.ch4.s4_5_2.vehicle_charging_time"] = levitation.vehicle_charging_time(
         c_self, lev["charging_potential"], net_current
@@ -153,6 +154,62 @@ def _experiment(cfg, measurements):
     }
 
 
+def _orders_and_bounds(cfg, values, asteroids, measurements):
+    """The order-of-magnitude and qualitative claims, measured; ``values`` holds the rows above."""
+    vehicle, natural, surface, lev = cfg["vehicle"], cfg["natural_charging"], cfg["surface_charging"], cfg["levitation"]
+    m, r = vehicle["mass"], vehicle["radius"]
+    c_nat = charging.sphere_capacitance(vehicle["natural_capacitance_radius"])
+    # Fig. 4-3 at the 1 MV example's radius: the Moon's density against a porous body's
+    radius = values["thesis.ch4.fig4_3.radius_at_1mv"]
+    dense, porous = (charging.natural_levitation_potential(charging.surface_gravity(radius, rho), m, c_nat,
+                                                           natural["surface_field"])
+                     for rho in (natural["bulk_density"], natural["porous_density"]))
+    # Fig. 4-4: the field falls with height and rises with potential, so its smallest value is at that corner
+    smallest_field = charging.surface_field(min(surface["figure_potentials"]), max(surface["height_range"]), r, r)
+    table = load_asteroid_table(asteroids if asteroids is not None else data_dir() / "asteroids.csv")
+    radii, periods = table["radius_m"].to_numpy(), table["period_s"].to_numpy()
+    c_disk = charging.disk_capacitance(r)
+    order = {body: levitation.levitation_potential(g, m, lev["height"], c_disk, r, r)
+             for body, g in lev["order_gravities"].items()}
+    low_v, high_v = min(lev["height_potentials"]), max(lev["height_potentials"])
+    ex = cfg["experiment"]
+    sweep = load_quoted_measurements(measurements).set_index("run").loc["sweep_2kV"]
+    sweep_model = anchoring.attractive_force(float(sweep["potential_V"]), max(ex["sweep"]["height_range"]),
+                                             ex["radius"], ex["radius"])
+    attractive, repulsive = values["thesis.ch4.s4_7.attractive_force"], values["thesis.ch4.s4_7.repulsive_force"]
+    return {
+        "thesis.ch4.s4_2.vehicle_capacitance": c_nat,
+        "thesis.ch4.s4_2.thruster_to_photoelectron_ratio": natural["thruster_current"] / natural["photoelectron_current"],
+        "thesis.ch4.s4_2.porous_body_potential_ratio": dense / porous,
+        "thesis.ch4.s4_3.smallest_field": smallest_field,
+        "thesis.ch4.s4_4.large_body_gravity_fraction": anchoring.gravity_bound_fraction(
+            radii, periods, cfg["anchoring"]["bulk_density"], cfg["anchoring"]["gravity_radius"]),
+        "thesis.ch4.s4_4.electric_anchoring_fraction": anchoring.electric_anchoring_fraction(
+            m, radii, periods, values["thesis.ch4.s4_4.force_example"]),
+        "thesis.ch4.s4_5.phobos_potential": order["phobos"],
+        "thesis.ch4.s4_5.psyche_potential": order["psyche"],
+        "thesis.ch4.s4_5.moon_potential": order["moon"],
+        "thesis.ch4.s4_5_1.psyche_height": levitation.normalized_max_levitation_height(
+            lev["bodies"]["psyche"], low_v, m),
+        "thesis.ch4.s4_5_1.moon_height": levitation.normalized_max_levitation_height(lev["bodies"]["moon"], high_v, m),
+        # the Fig. 4-9 bound is the Table 4.3 Moon charging time, one computation
+        "thesis.ch4.s4_5_2.moon_charging_time_bound": values["thesis.ch4.table4_3.moon.charging_time"],
+        "thesis.ch4.s4_6.displacement_to_pixel_ratio": values["thesis.ch4.s4_6.expected_displacement"]
+        / ex["pixel_resolution"],
+        "thesis.ch4.s4_7.attractive_overprediction_force": attractive - measured_force("attractive", measurements),
+        "thesis.ch4.s4_7.repulsive_overprediction_force": repulsive - measured_force("repulsive", measurements),
+        "thesis.ch4.s4_7.sweep_overprediction": sweep_model / measured_force("sweep_2kV", measurements),
+        "thesis.ch4.s4_7.force_asymmetry": attractive / repulsive,
+        "thesis.ch4.s4_7.leakage_ratio_same_order": values["thesis.ch4.s4_7.source_to_leakage_ratio"]
+        / values["thesis.ch4.s4_7.thruster_to_plasma_ratio"],
+        "thesis.ch4.s4_8.model_error": max(values["thesis.ch4.s4_7.attractive_overprediction"],
+                                           values["thesis.ch4.s4_7.repulsive_overprediction"]),
+        # Table 4.3's reading: the height over the characteristic dimension is h* / r_v of Eq. 4.27
+        "thesis.ch4.s4_8.psyche_height_25kv": levitation.normalized_max_levitation_height(
+            lev["bodies"]["psyche"], lev["conclusion_potential"], m),
+    }
+
+
 def computed_values(config: dict, asteroids=None, measurements=None) -> dict[str, float]:
     """All Chapter 4 registry values, computed (SI), keyed by registry id.
 
@@ -174,4 +231,5 @@ def computed_values(config: dict, asteroids=None, measurements=None) -> dict[str
     values.update(_surface_and_anchoring(cfg, asteroids))
     values.update(_levitation(cfg))
     values.update(_experiment(cfg, measurements))
+    values.update(_orders_and_bounds(cfg, values, asteroids, measurements))
     return {key: float(np.asarray(value)) for key, value in values.items()}
