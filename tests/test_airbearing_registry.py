@@ -74,7 +74,7 @@ def test_the_claims_table_and_the_registry_read_the_same_findings(dag_computed, 
             "airbearing.s6b.min_impulse_tracking_ratio",
     }
     for claim, row_id in shared.items():
-        assert table.loc[claim, "computed"] == pytest.approx(dag_computed[row_id], rel=1e-3), claim
+        assert table.loc[claim, "computed"] == pytest.approx(dag_computed[row_id], rel=1e-5), claim
 
 
 def test_corner_turn_speed_rejects_end_waypoints():
