@@ -60,6 +60,7 @@ def _run(cfg, run):
         "fraction_within_after_transient": summary["fraction_within_after_transient"],
         "max_ff_force": summary["max_ff_force"],
         "max_error_transient": summary["max_error_transient"],
+        "max_error": summary["max_error"],
         "rms_error": summary["rms_error"],
         "max_velocity_error_start": float(np.max(true_vel_err[t <= WINDOW])),
         "saturated_fraction_after_rotation": float(np.mean(saturated)),
@@ -97,7 +98,8 @@ def claim_measurements(cfg, run=None, occlusion=None, run_no_delay=None) -> dict
         ``max_raw_spike_cameras``, ``min_filtered_spike``,
         ``max_filtered_spike`` (m/s). With ``run``: ``fraction_within`` and
         ``fraction_within_after_transient`` (per axis within the ±4 cm band),
-        ``max_ff_force`` (N), ``max_error_transient`` (m, per axis),
+        ``max_ff_force`` (N), ``max_error_transient`` and ``max_error`` (m,
+        per axis, up to the transient time and over the whole run),
         ``rms_error`` (m), ``max_velocity_error_start`` (m/s, true velocity,
         first 5 s), ``saturated_fraction_after_rotation`` (5 s after the
         180° step), ``rotation_spike_ratio`` (largest error 5 s after the

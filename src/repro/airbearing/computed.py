@@ -31,6 +31,7 @@ ESCAPE_RUN_ROWS = (
     "airbearing.s5c.max_platform_speed",
     "airbearing.s5c.filtered_spikes_vs_run_velocity_error",
     "airbearing.s6b.min_impulse_tracking_ratio",
+    "airbearing.s6a.max_position_error",
 )
 
 #: Rows measured on the seeded occlusion tests of Figs. 7-9 (cheap; they need the seed).
@@ -181,8 +182,9 @@ def simulated_claim_values(cfg: dict, run: dict, run_no_delay: dict, occlusion: 
         velocity error within the velocity dead zone, the smallest radial
         offset from the reference up to the transient time (m), the largest
         speed of the run and of the Fig. 4 plan (m/s), the largest filtered
-        occlusion spike over the run's largest Vicon velocity error, and the
-        rms position error without the delay over the one with it.
+        occlusion spike over the run's largest Vicon velocity error, the
+        rms position error without the delay over the one with it, and the
+        run's largest per-axis position error (m).
     """
     found = claims.claim_measurements(cfg, run, occlusion, run_no_delay)
     return {
@@ -192,6 +194,7 @@ def simulated_claim_values(cfg: dict, run: dict, run_no_delay: dict, occlusion: 
         "airbearing.s5c.max_platform_speed": max(found["max_speed"], float(np.max(np.hypot(plan.vx, plan.vy)))),
         "airbearing.s5c.filtered_spikes_vs_run_velocity_error": found["filtered_spike_to_run_velocity_error"],
         "airbearing.s6b.min_impulse_tracking_ratio": found["rms_ratio_no_delay"],
+        "airbearing.s6a.max_position_error": found["max_error"],
     }
 
 
