@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from repro.airbearing import claims, curves, timing
+from repro.airbearing import curves, timing
+from repro.airbearing.claims import escape_claims
 from repro.airbearing.platform import (
     PlatformParameters,
     allocate_thrust,
@@ -127,7 +128,7 @@ def test_tracking_summary_windows(config, escape_run):
 def test_claims_table_rows(config, escape_run):
     cfg = config["airbearing"]
     no_delay = curves.escape_run(cfg, config["seed"], driver_delay=0.0)
-    rows = claims.escape_claims(cfg, escape_run, curves.occlusion_runs(cfg, config["seed"]), no_delay)
+    rows = escape_claims(cfg, escape_run, curves.occlusion_runs(cfg, config["seed"]), no_delay)
     claims = {row["claim"]: row for row in rows}
     assert any(c.startswith("rms position error with the delay removed") for c in claims)
     # every claim the model reproduces holds; the exceedances at the end (the spike after the
