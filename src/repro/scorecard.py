@@ -514,16 +514,20 @@ def _row_table_lines(rows: list, references: dict[str, int]) -> list[str]:
         "| id | location | quantity | published | computed | unit | tolerance | rel error | status | category | note |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    previous = None
+    previous, previous_problem = None, None
     for row in rows:
-        rel = "" if math.isnan(row.rel_error) else f"{row.rel_error:+.2%}"
+        rel = "" if math.isnan(row.rel_error) else f"{100 * row.rel_error:+.1f}%"
         note = _cell(row.note)
         # consecutive rows with one note and one section link and explain once
         repeated = (note, row.see) == previous
         previous = (note, row.see)
         category = row.expected if repeated else _docs_reference(row.see, row.expected, references)
+        # consecutive rows of one problem ("Table 3 (contraction 25 -> 15 m), min time: ...") name it once
+        problem, _, measured = str(row.quantity).rpartition(": ")
+        quantity = f"〃 {measured}" if problem and problem == previous_problem else str(row.quantity)
+        previous_problem = problem or None
         lines.append(
-            f"| `{row.id}` | {_cell(row.location)} | {_cell(row.quantity)} | "
+            f"| `{row.id}` | {_cell(row.location)} | {_cell(quantity)} | "
             f"{LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
             f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | **{row.status}** | "
             f"{category} | {'as above' if repeated else note} |"
