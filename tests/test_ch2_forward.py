@@ -181,10 +181,44 @@ def test_process_noise_bad_input():
 def test_compiled_gravity_matches_the_numpy_reference():
     from repro.ch2_thrust.enkf import gravity
 
-    if not hasattr(gravity, "_numpy_gravity_t"):
+    if gravity._numba is None:
         pytest.fail("numba kernel not active (numba is a dependency)")
     rng = np.random.default_rng(11)
     pts = rng.normal(size=(3, 77))
     pts *= 6.9e6 / np.linalg.norm(pts, axis=0)
     for degree in (1, 5, 30):
         np.testing.assert_allclose(gravity.gravity_acceleration_t(pts, degree), gravity._numpy_gravity_t(pts, degree), rtol=1e-13, atol=1e-15)
+
+
+def test_compiled_integrator_matches_the_numpy_reference(monkeypatch):
+    """The compiled DOP853 loop and the numpy one agree with thrust, drag, process noise and velocities.
+
+    More members than one compiled block, so a block boundary and a partial block are both covered.
+    The numpy reference sums the gravity rows in a BLAS product, in another order: round-off of
+    1e-16 relative, grown by the orbit over 2 h to about 1e-6 m, hence the 10 µm bound.
+    """
+    from repro.ch2_thrust.enkf import forward
+    from repro.ch2_thrust.enkf.gravity import CHUNK
+
+    if forward._dop853_block is None:
+        pytest.fail("numba integrator not active (numba is a dependency)")
+    members = CHUNK + 3
+    rng = np.random.default_rng(13)
+    states = STATE0 + rng.normal(size=(members, 6)) * [10, 10, 10, 0.01, 0.01, 0.01]
+    thrust = 1e-4 * (1 + 0.2 * rng.standard_normal(members))
+    kappa = 5e-13 + 2.5e-13 * rng.standard_normal(members)
+    times = np.arange(0.0, 7201.0, 600.0)
+
+    def run():
+        noise = forward.GaussianProcessNoise((1e-6, 2e-6, 1e-6), (30.0, 40.0, 50.0), np.random.default_rng(2))
+        return propagate_ensemble(states, EPOCH, times, thrust, kappa, 4.0, 3000.0, process_noise=noise, return_velocity=True)
+
+    pos, vel = run()
+    monkeypatch.setattr(forward, "_dop853_block", None)  # the numpy loop
+    ref_pos, ref_vel = run()
+    monkeypatch.undo()
+    np.testing.assert_allclose(pos, ref_pos, rtol=0, atol=1e-5)
+    np.testing.assert_allclose(vel, ref_vel, rtol=0, atol=1e-8)
+    # the forces act: without thrust, drag and noise the members end metres away
+    bare = propagate_ensemble(states, EPOCH, times, 0.0, 0.0, 4.0, 0.0)
+    assert np.min(np.linalg.norm(bare[:, -1] - pos[:, -1], axis=1)) > 1.0

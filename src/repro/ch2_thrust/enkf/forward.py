@@ -6,9 +6,13 @@ atmosphere co-rotating with the Earth, thrust F/m along h x r (Eq. 2.9)
 during the powered phase, and optional Gaussian-process process noise n(t)
 in the radial/along-track/cross-track axes (§2.4).
 
-The states of all members are one array (members x 6) integrated with a
-fixed-step DOP853 tableau (Hairer's 8th-order Dormand-Prince, the
-coefficients of scipy's DOP853). We integrate in GCRF, not in the rotating
+The members are integrated with a fixed-step DOP853 tableau (Hairer's
+8th-order Dormand-Prince, the coefficients of scipy's DOP853). The loop is
+one numba kernel (:func:`_dop853_block`): blocks of members go through
+every step with their stages and gravity rows in cache, the shared
+rotations read once per block and step. A numpy version of the same loop
+(:func:`_integrate_numpy`, members as array columns) stays as the reference
+the tests compare it with. We integrate in GCRF, not in the rotating
 frame Eq. 2.5 is written in: the two are the same dynamics, but treating
 ITRF as uniformly rotating leaves a 10-20 m error after 16 h from precession
 and nutation; the full IAU 2006/2000A GCRF->ITRF rotation (from satkit) is
@@ -26,7 +30,7 @@ from scipy.integrate._ivp import dop853_coefficients as _dop853
 
 from repro.blas import single_threaded_blas
 from repro.ch2_thrust.environment import satkit as _satkit
-from repro.ch2_thrust.enkf.gravity import gravity_acceleration_t
+from repro.ch2_thrust.enkf.gravity import CHUNK, _numba, _numpy_gravity_t, compiled_terms
 
 #: Earth rotation rate (rad/s), IERS/WGS-84 value (satkit.consts.omega_earth).
 OMEGA_EARTH = 7.292115e-5
@@ -342,15 +346,46 @@ def propagate_ensemble(
 
     thrust_acc = thrust / mass
     drag_k = 0.5 * kappa / mass
+    slot_of_time = {float(t): j for j, t in enumerate(times)}
+    out_of_step = np.array([slot_of_time.get(float(t), -1) for t in grid[1:]], dtype=np.int64)  # output slot each step ends on
+    positions = np.empty((members, times.size, 3))
+    velocities = np.empty((members, times.size, 3)) if return_velocity else None
+    if times[0] == 0.0:
+        positions[:, 0] = states[:, :3]
+        if return_velocity:
+            velocities[:, 0] = states[:, 3:]
+    powered = grid[:-1] < powered_until - 1e-9  # steps end on powered_until
+    if _dop853_block is None:  # pragma: no cover - numba is a dependency; the numpy reference stays usable
+        _integrate_numpy(states, steps, rot, omega, noise, powered, thrust_acc, drag_k, degree, out_of_step, positions, velocities)
+        return (positions, velocities) if return_velocity else positions
+    radius, nmax, rec_a, rec_b, wrow = compiled_terms(degree)
+    vel_out = velocities if return_velocity else np.empty((1, 1, 3))
+    noise_in = noise if noise is not None else np.zeros((3, 1, 1))
+    y0 = np.ascontiguousarray(states.T)
+    block = CHUNK * 4  # members per compiled call: the progress bar moves between calls
+    bar = _ProgressBar(members) if progress else None
+    for start in range(0, members, block):
+        stop = min(members, start + block)
+        _dop853_block(
+            y0, start, stop, steps, rot, omega, powered, noise_in, noise is not None, thrust_acc, drag_k, bool(np.any(drag_k)),
+            out_of_step, positions, vel_out, return_velocity, _A, _B, radius, nmax, rec_a, rec_b, wrow,
+        )
+        if bar is not None:
+            bar.update(stop)
+    return (positions, velocities) if return_velocity else positions
 
-    def accel(y, rmat, w, powered, step_noise):
+
+def _integrate_numpy(states, steps, rot, omega, noise, powered, thrust_acc, drag_k, degree, out_of_step, positions, velocities):
+    """The fixed-step DOP853 loop in numpy (reference of the compiled :func:`_dop853_block`; fills the outputs in place)."""
+
+    def accel(y, rmat, w, on, step_noise):
         r, v = y[:3], y[3:]
-        a = rmat.T @ gravity_acceleration_t(np.ascontiguousarray(rmat @ r), degree)
+        a = rmat.T @ _numpy_gravity_t(np.ascontiguousarray(rmat @ r), degree)
         h = np.cross(r, v, axis=0)
-        if powered or step_noise is not None:
+        if on or step_noise is not None:
             along = np.cross(h, r, axis=0)
             along /= np.linalg.norm(along, axis=0)
-        if powered:
+        if on:
             a += thrust_acc * along
         if np.any(drag_k):
             vrel = v - np.cross(w, r, axis=0)
@@ -362,58 +397,146 @@ def propagate_ensemble(
         return np.concatenate([v, a])
 
     y = np.ascontiguousarray(states.T)  # (6, members)
-    out_index = {float(t): i for i, t in enumerate(times)}
-    positions = np.empty((members, times.size, 3))
-    velocities = np.empty((members, times.size, 3)) if return_velocity else None
-    if 0.0 in out_index:
-        positions[:, out_index[0.0]] = y[:3].T
-        if return_velocity:
-            velocities[:, out_index[0.0]] = y[3:].T
-    k = np.empty((_N, 6, members))
+    k = np.empty((_N, 6, y.shape[1]))
     with single_threaded_blas():
-        _integrate(y, k, steps, grid, rot, omega, noise, accel, powered_until, out_index, positions, velocities, progress)
-    return (positions, velocities) if return_velocity else positions
+        for i, h in enumerate(steps):
+            step_noise = None if noise is None else noise[:, :, i]
+            for s in range(_N):
+                ys = y + h * np.tensordot(_A[s, :s], k[:s], axes=1) if s else y
+                k[s] = accel(ys, rot[i, s], omega[i, s][:, None], powered[i], step_noise)
+            y = y + h * np.tensordot(_B, k, axes=1)
+            j = out_of_step[i]
+            if j >= 0:
+                positions[:, j] = y[:3].T
+                if velocities is not None:
+                    velocities[:, j] = y[3:].T
 
 
-def _integrate(y, k, steps, grid, rot, omega, noise, accel, powered_until, out_index, positions, velocities, progress=False):
-    """The fixed-step DOP853 loop of :func:`propagate_ensemble` (fills the outputs in place)."""
-    bar = _ProgressBar(steps.size, y.shape[1]) if progress else None
-    for i, h in enumerate(steps):
-        if bar is not None:
-            bar.update(i + 1)
-        powered = grid[i] < powered_until - 1e-9  # steps end on powered_until
-        step_noise = None if noise is None else noise[:, :, i]
-        for s in range(_N):
-            ys = y + h * np.tensordot(_A[s, :s], k[:s], axes=1) if s else y
-            k[s] = accel(ys, rot[i, s], omega[i, s][:, None], powered, step_noise)
-        y = y + h * np.tensordot(_B, k, axes=1)
-        t = grid[i + 1]
-        j = out_index.get(float(t))
-        if j is not None:
-            positions[:, j] = y[:3].T
-            if velocities is not None:
-                velocities[:, j] = y[3:].T
+if _numba is None:  # pragma: no cover - numba is a dependency
+    _dop853_block = None
+else:
+    from repro.ch2_thrust.enkf.gravity import gravity_chunk
+
+    @_numba.njit(cache=True)
+    def _dop853_block(y0, start, stop, steps, rot, omega, powered, noise, has_noise, thrust_acc, drag_k, has_drag,
+                      out_of_step, positions, velocities, with_velocity, a_tab, b_tab, radius, nmax, rec_a, rec_b, wrow):  # pragma: no cover - compiled
+        """Members ``start:stop`` through every step: the loop of :func:`_integrate_numpy`, compiled.
+
+        Members go in blocks of :data:`CHUNK`; a block's states, stages and
+        gravity rows stay in cache for the whole propagation, and the shared
+        GCRF->ITRF rotations are read once per block and step. Every member's
+        arithmetic is the same whatever block it sits in (plain IEEE
+        operations, no fast-math), so propagating members together or one by
+        one gives the same numbers.
+        """
+        n_stages = b_tab.size
+        ch = CHUNK
+        y = np.empty((6, ch))
+        ys = np.empty((6, ch))
+        k = np.empty((n_stages, 6, ch))
+        vbuf = np.empty((3, nmax + 1, ch))
+        wbuf = np.empty((3, nmax + 1, ch))
+        px, py, pz = np.empty(ch), np.empty(ch), np.empty(ch)
+        gx, gy, gz = np.empty(ch), np.empty(ch), np.empty(ch)
+        x0, y0s, z0, rho2 = np.empty(ch), np.empty(ch), np.empty(ch), np.empty(ch)
+        for first in range(start, stop, ch):
+            size = min(ch, stop - first)
+            for c in range(6):
+                for j in range(size):
+                    y[c, j] = y0[c, first + j]
+            for i in range(steps.size):
+                h = steps[i]
+                on = powered[i]
+                for s in range(n_stages):
+                    for c in range(6):
+                        for j in range(size):
+                            ys[c, j] = y[c, j]
+                        if s:
+                            for j in range(size):
+                                acc = 0.0
+                                for q in range(s):
+                                    acc += a_tab[s, q] * k[q, c, j]
+                                ys[c, j] = y[c, j] + h * acc
+                    r00, r01, r02 = rot[i, s, 0, 0], rot[i, s, 0, 1], rot[i, s, 0, 2]
+                    r10, r11, r12 = rot[i, s, 1, 0], rot[i, s, 1, 1], rot[i, s, 1, 2]
+                    r20, r21, r22 = rot[i, s, 2, 0], rot[i, s, 2, 1], rot[i, s, 2, 2]
+                    for j in range(size):
+                        px[j] = r00 * ys[0, j] + r01 * ys[1, j] + r02 * ys[2, j]
+                        py[j] = r10 * ys[0, j] + r11 * ys[1, j] + r12 * ys[2, j]
+                        pz[j] = r20 * ys[0, j] + r21 * ys[1, j] + r22 * ys[2, j]
+                    gravity_chunk(px, py, pz, size, radius, nmax, rec_a, rec_b, wrow, vbuf, wbuf, x0, y0s, z0, rho2, gx, gy, gz)
+                    wx, wy, wz = omega[i, s, 0], omega[i, s, 1], omega[i, s, 2]
+                    for j in range(size):
+                        rx, ry, rz = ys[0, j], ys[1, j], ys[2, j]
+                        vx, vy, vz = ys[3, j], ys[4, j], ys[5, j]
+                        ax = r00 * gx[j] + r10 * gy[j] + r20 * gz[j]
+                        ay = r01 * gx[j] + r11 * gy[j] + r21 * gz[j]
+                        az = r02 * gx[j] + r12 * gy[j] + r22 * gz[j]
+                        if on or has_noise:
+                            hx = ry * vz - rz * vy
+                            hy = rz * vx - rx * vz
+                            hz = rx * vy - ry * vx
+                            ux = hy * rz - hz * ry  # along-track h x r (Eq. 2.9)
+                            uy = hz * rx - hx * rz
+                            uz = hx * ry - hy * rx
+                            un = np.sqrt(ux * ux + uy * uy + uz * uz)
+                            ux, uy, uz = ux / un, uy / un, uz / un
+                            if on:
+                                ax += thrust_acc[first + j] * ux
+                                ay += thrust_acc[first + j] * uy
+                                az += thrust_acc[first + j] * uz
+                        if has_drag:
+                            ex = vx - (wy * rz - wz * ry)  # velocity relative to the co-rotating air
+                            ey = vy - (wz * rx - wx * rz)
+                            ez = vz - (wx * ry - wy * rx)
+                            dk = drag_k[first + j] * np.sqrt(ex * ex + ey * ey + ez * ez)
+                            ax -= dk * ex
+                            ay -= dk * ey
+                            az -= dk * ez
+                        if has_noise:
+                            rn = np.sqrt(rx * rx + ry * ry + rz * rz)
+                            hn = np.sqrt(hx * hx + hy * hy + hz * hz)
+                            n0, n1, n2 = noise[0, first + j, i], noise[1, first + j, i], noise[2, first + j, i]
+                            ax += n0 * (rx / rn) + n1 * ux + n2 * (hx / hn)
+                            ay += n0 * (ry / rn) + n1 * uy + n2 * (hy / hn)
+                            az += n0 * (rz / rn) + n1 * uz + n2 * (hz / hn)
+                        k[s, 0, j] = vx
+                        k[s, 1, j] = vy
+                        k[s, 2, j] = vz
+                        k[s, 3, j] = ax
+                        k[s, 4, j] = ay
+                        k[s, 5, j] = az
+                for c in range(6):
+                    for j in range(size):
+                        acc = 0.0
+                        for s in range(n_stages):
+                            acc += b_tab[s] * k[s, c, j]
+                        y[c, j] = y[c, j] + h * acc
+                slot = out_of_step[i]
+                if slot >= 0:
+                    for j in range(size):
+                        for c in range(3):
+                            positions[first + j, slot, c] = y[c, j]
+                        if with_velocity:
+                            for c in range(3):
+                                velocities[first + j, slot, c] = y[3 + c, j]
 
 
 class _ProgressBar:
-    """Minimal text progress bar on stderr (no extra dependency)."""
+    """Minimal text progress bar on stderr (no extra dependency): members propagated so far."""
 
-    def __init__(self, total: int, members: int, width: int = 40):
+    def __init__(self, members: int, width: int = 40):
         import sys
         import time
 
-        self.total, self.width, self.stream, self.clock = total, width, sys.stderr, time.monotonic
-        self.start, self.shown, self.members = self.clock(), -1, members
+        self.total, self.width, self.stream, self.clock = members, width, sys.stderr, time.monotonic
+        self.start = self.clock()
 
     def update(self, done: int) -> None:
-        tenth = int(40 * done / self.total)
-        if tenth == self.shown:
-            return
-        self.shown = tenth
         filled = int(self.width * done / self.total)
         elapsed = self.clock() - self.start
         eta = elapsed * (self.total - done) / max(done, 1)
-        self.stream.write(f"\r{self.members} members [{'#' * filled}{'.' * (self.width - filled)}] {done}/{self.total} steps, {elapsed:.0f} s, eta {eta:.0f} s")
+        self.stream.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] {done}/{self.total} members, {elapsed:.0f} s, eta {eta:.0f} s")
         if done == self.total:
             self.stream.write("\n")
         self.stream.flush()
