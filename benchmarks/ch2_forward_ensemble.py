@@ -146,6 +146,9 @@ def main() -> int:
         print(f"{name}: {ms:.2f} ms/member ({args.members} members), speed-up {ratio:.1f}x (claim >= 8x); "
               f"gravity-only 30x30 miss vs satkit {miss:.4f} m at 16 h, {miss_max:.4f} m max (bound 1 m)")
         failed |= name == "this tree" and miss_max > 1.0
+    if args.against:
+        gain = statistics.median(r[args.against]["per_member_s"] / r["this tree"]["per_member_s"] for r in rounds)
+        print(f"this tree against {args.against}: {gain:.1f}x faster a member (median over the rounds)")
     return 1 if failed else 0
 
 
