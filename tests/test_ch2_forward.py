@@ -222,3 +222,14 @@ def test_compiled_integrator_matches_the_numpy_reference(monkeypatch):
     # the forces act: without thrust, drag and noise the members end metres away
     bare = propagate_ensemble(states, EPOCH, times, 0.0, 0.0, 4.0, 0.0)
     assert np.min(np.linalg.norm(bare[:, -1] - pos[:, -1], axis=1)) > 1.0
+
+
+def test_progress_reports_the_members_propagated_and_changes_nothing(capsys):
+    """progress=True prints the members done, a percentage and the time left; the states are the same."""
+    states = np.repeat(STATE0[None], 3, axis=0)
+    quiet = propagate_ensemble(states, EPOCH, TIMES_16H[:7], 1e-4, 0.0, 4.0, 1800.0)
+    shown = propagate_ensemble(states, EPOCH, TIMES_16H[:7], 1e-4, 0.0, 4.0, 1800.0, progress=True)
+    np.testing.assert_array_equal(quiet, shown)
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0].startswith("3 members over 1 h: ") and "0 % (0/3 members)" in lines[0]
+    assert lines[-1].startswith("3 members over 1 h: 100 % (3/3 members), ") and lines[-1].endswith(", done")

@@ -17,5 +17,5 @@ with logged(snakemake):
     elif p.kind == "case":
         data = enkf_runs.run_case(p.cfg, p.sizes, p.seed, p.case, model_error, progress=True)
     else:
-        data = enkf_runs.sweep_point(p.cfg, p.sizes, p.seed, p.sweep, int(p.index), model_error)
+        data = enkf_runs.sweep_point(p.cfg, p.sizes, p.seed, p.sweep, int(p.index), model_error, progress=True)
     np.savez(snakemake.output[0], **data)

@@ -29,8 +29,9 @@ import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dop853
 
 from repro.blas import single_threaded_blas
-from repro.ch2_thrust.environment import satkit as _satkit
 from repro.ch2_thrust.enkf.gravity import CHUNK, _numba, _numpy_gravity_t, compiled_terms
+from repro.ch2_thrust.environment import satkit as _satkit
+from repro.progress import Progress
 
 #: Earth rotation rate (rad/s), IERS/WGS-84 value (satkit.consts.omega_earth).
 OMEGA_EARTH = 7.292115e-5
@@ -300,7 +301,8 @@ def propagate_ensemble(
     return_velocity : bool
         Also return the velocities.
     progress : bool
-        Draw a text progress bar on stderr (long ensemble runs).
+        Report the members propagated so far, the percentage and the time left
+        (:class:`repro.progress.Progress`: the job's log and the terminal).
 
     Returns
     -------
@@ -362,8 +364,10 @@ def propagate_ensemble(
     vel_out = velocities if return_velocity else np.empty((1, 1, 3))
     noise_in = noise if noise is not None else np.zeros((3, 1, 1))
     y0 = np.ascontiguousarray(states.T)
-    block = CHUNK * 4  # members per compiled call: the progress bar moves between calls
-    bar = _ProgressBar(members) if progress else None
+    block = CHUNK * 4  # members per compiled call: progress is reported between calls
+    bar = Progress(f"{members} members over {grid[-1] / 3600:.3g} h", members, unit="members") if progress else None
+    if bar is not None:
+        bar.update(0)
     for start in range(0, members, block):
         stop = min(members, start + block)
         _dop853_block(
@@ -520,23 +524,3 @@ else:
                         if with_velocity:
                             for c in range(3):
                                 velocities[first + j, slot, c] = y[3 + c, j]
-
-
-class _ProgressBar:
-    """Minimal text progress bar on stderr (no extra dependency): members propagated so far."""
-
-    def __init__(self, members: int, width: int = 40):
-        import sys
-        import time
-
-        self.total, self.width, self.stream, self.clock = members, width, sys.stderr, time.monotonic
-        self.start = self.clock()
-
-    def update(self, done: int) -> None:
-        filled = int(self.width * done / self.total)
-        elapsed = self.clock() - self.start
-        eta = elapsed * (self.total - done) / max(done, 1)
-        self.stream.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] {done}/{self.total} members, {elapsed:.0f} s, eta {eta:.0f} s")
-        if done == self.total:
-            self.stream.write("\n")
-        self.stream.flush()

@@ -122,7 +122,7 @@ def run_case(cfg: dict, sizes: dict, seed: int, case: str, model_error_data: dic
     model_error_data : dict or None
         :func:`model_error` output (process noise); None for none.
     progress : bool
-        Show a progress bar.
+        Report the ensemble propagation's progress (:class:`repro.progress.Progress`).
 
     Returns
     -------
@@ -250,7 +250,8 @@ def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
     }
 
 
-def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model_error_data: dict | None) -> dict:
+def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model_error_data: dict | None,
+                progress: bool = False) -> dict:
     """One point of a Fig. 2-10 to 2-13 sweep: the posterior sd of the propulsive acceleration.
 
     - ``acceleration``: 16 h (8 h powered), 10-min measurements, thrust = m a.
@@ -273,6 +274,8 @@ def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model
         Point of the sweep.
     model_error_data : dict or None
         :func:`model_error` output (process noise); None for none.
+    progress : bool, optional
+        Report the ensemble propagation's progress (:class:`repro.progress.Progress`).
 
     Returns
     -------
@@ -301,7 +304,7 @@ def sweep_point(cfg: dict, sizes: dict, seed: int, sweep: str, index: int, model
         scenario = scenario_from_config(cfg, thrust=mass * accel, interval=value)
     if sweep.startswith("ideal"):
         noise, kappa_data = None, cfg["low_fidelity_drag_coefficient"]
-    out = _infer(cfg, scenario, sizes["sweep_members"], rng, noise, low_fidelity_kappa=kappa_data)
+    out = _infer(cfg, scenario, sizes["sweep_members"], rng, noise, low_fidelity_kappa=kappa_data, progress=progress)
     post_a = out["posterior"][:, 6] / mass
     return {
         "sweep": np.array(sweep), "value_si": np.float64(value), "acceleration_true_m_s2": np.float64(scenario.thrust / mass),
@@ -346,7 +349,7 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
     the analytical column is given (:func:`matched_prior`), and its process
     noise is the modeling-error GP fitted at that altitude, the same GP whose
     white-noise limit gives the analytical column's ``R_modeling error``.
-    ``progress`` shows the ensemble propagation's progress bar on stderr.
+    ``progress`` reports the ensemble propagation's progress (:class:`repro.progress.Progress`).
 
     Returns
     -------
