@@ -15,13 +15,13 @@ REPO = Path(__file__).resolve().parents[1]
 def test_every_figure_has_data_plot_caption_and_rule():
     rules = (REPO / "workflow/rules/ch3_proxops.smk").read_text()
     assert "CH3_FIGURES" in rules and "ALL_OUTPUTS" in rules
-    for name, source in curves.FIGURES.items():
+    for name, source in curves.FIGURE_RESULTS.items():
         assert callable(getattr(figures, name)), name
         assert (REPO / "workflow/report/ch3" / f"{name}.rst").is_file(), name
         if source is None:
             assert callable(getattr(curves, name.split("_", 1)[1])), name
         else:
-            assert source in curves.COMPUTED and callable(getattr(curves, source)), name
+            assert source in curves.RESULTS and callable(getattr(curves, source)), name
 
 
 def test_plume_compute_results_have_unit_suffixed_arrays():

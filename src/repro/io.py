@@ -3,8 +3,17 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import NamedTuple
 
 import pandas as pd
+
+
+class TableOutput(NamedTuple):
+    """A table an area's ``TABLES`` entry returns: the frame, its title line and the Markdown number format."""
+
+    frame: pd.DataFrame
+    title: str = ""
+    floatfmt: str = ".4g"
 
 
 def write_table(table: pd.DataFrame, csv_path: str | Path, md_path: str | Path, title: str = "", floatfmt: str = ".4g") -> None:

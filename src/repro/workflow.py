@@ -1,4 +1,4 @@
-"""Glue the Snakemake rules call: curve function -> plotting function -> files.
+"""Glue the Snakemake rules call: an area's outputs registry -> plotting or table function -> files.
 
 Kept out of the Snakefile so the rules stay a few lines and the glue is
 importable (and tested) like everything else.
@@ -14,43 +14,141 @@ import time
 import traceback
 from pathlib import Path
 
-from repro.figstyle import save_figure
 from repro.progress import job_label
 
 #: The folder of the package this process imported (first line of every job's log).
 PACKAGE_DIR = Path(__file__).resolve().parent
 
 
-def make_figure(area: str, name: str, cfg: dict, n_points: int, pdf: str | Path, png: str | Path, **extra) -> None:
-    """Compute ``repro.<area>.curves.<short>`` and plot ``repro.<area>.figures.<name>``.
+def area_outputs(area: str):
+    """An area's ``outputs`` module, ``repro.<area>.outputs``: what its figure, table and computed-values rules make.
+
+    Every area exposes the same three registries there:
+
+    - ``FIGURES``: figure name -> ``f(inputs, params) -> (args, kwargs)``, the
+      arguments of the plotting function ``repro.<area>.figures.<name>``;
+    - ``TABLES``: table name -> ``f(inputs, params) -> repro.io.TableOutput``;
+    - ``COMPUTED``: ``f(inputs, params) -> {registry id: SI value}``.
+
+    ``inputs`` maps a rule's input names to a path or a list of paths,
+    ``params`` its parameter names to values; the functions read the files
+    they are given and nothing else.
 
     Parameters
     ----------
     area : str
-        Subpackage, e.g. ``"ch4_levitation"``.
+        Dotted package below ``repro``, e.g. ``"ch4_levitation"`` or
+        ``"ch2_thrust.linear"``.
+
+    Returns
+    -------
+    module
+        The area's ``outputs`` module.
+    """
+    return importlib.import_module(f"repro.{area}.outputs")
+
+
+def draw_figure(area: str, name: str, inputs: dict, params: dict, pdf: str | Path, png: str | Path) -> None:
+    """Compute figure ``name`` of ``area`` from its inputs, plot it and write it as PDF and PNG.
+
+    Parameters
+    ----------
+    area : str
+        As in :func:`area_outputs`.
     name : str
-        Figure name, e.g. ``"ch4_fig06_anchoring_force"``; the curve function
-        is the part after the area prefix (``fig06_anchoring_force``).
-    cfg : dict
-        The area's configuration section.
-    n_points : int
-        Curve resolution (from the active profile).
+        Figure name, e.g. ``"ch4_fig06_anchoring_force"``: a key of the area's
+        ``FIGURES`` and the plotting function's name.
+    inputs, params : dict
+        The rule's named inputs (paths) and parameters.
     pdf, png : str or Path
         Output files.
-    **extra
-        Further arguments of the curve function (e.g. an asteroid table).
 
     Returns
     -------
     None
         Writes ``pdf`` and ``png``.
+
+    Raises
+    ------
+    KeyError
+        If the area has no figure ``name``.
     """
-    curves = importlib.import_module(f"repro.{area}.curves")
+    # imported here, not at the top: a job imports only what it uses (matplotlib, pandas), which is
+    # most of a small job's start-up
+    from repro.figstyle import save_figure
+
+    args, kwargs = area_outputs(area).FIGURES[name](inputs, params)
     figures = importlib.import_module(f"repro.{area}.figures")
-    short = name.split("_", 1)[1]
-    data = getattr(curves, short)(cfg, n_points, **extra)
-    fig = getattr(figures, name)(data)
-    save_figure(fig, pdf, png)
+    save_figure(getattr(figures, name)(*args, **kwargs), pdf, png)
+
+
+def write_area_table(area: str, name: str, inputs: dict, params: dict, csv: str | Path, md: str | Path) -> None:
+    """Compute table ``name`` of ``area`` and write it as CSV and Markdown (:func:`repro.io.write_table`).
+
+    Parameters
+    ----------
+    area : str
+        As in :func:`area_outputs`.
+    name : str
+        Table name, a key of the area's ``TABLES``.
+    inputs, params : dict
+        The rule's named inputs (paths) and parameters.
+    csv, md : str or Path
+        Output files.
+
+    Returns
+    -------
+    None
+        Writes ``csv`` and ``md``.
+
+    Raises
+    ------
+    KeyError
+        If the area has no table ``name``.
+    """
+    from repro.io import write_table
+
+    table = area_outputs(area).TABLES[name](inputs, params)
+    write_table(table.frame, csv, md, title=table.title, floatfmt=table.floatfmt)
+
+
+def write_area_computed(area: str, inputs: dict, params: dict, path: str | Path) -> None:
+    """Compute every registry number of ``area`` (its ``COMPUTED``) and write them for the scorecard.
+
+    Parameters
+    ----------
+    area : str
+        As in :func:`area_outputs`.
+    inputs, params : dict
+        The rule's named inputs (paths) and parameters.
+    path : str or Path
+        Output CSV (``id,value_si``, :func:`repro.scorecard.write_computed_values`).
+
+    Returns
+    -------
+    None
+        Writes ``path``.
+    """
+    from repro.scorecard import write_computed_values
+
+    write_computed_values(area_outputs(area).COMPUTED(inputs, params), path)
+
+
+def rule_arguments(smk) -> tuple[dict, dict]:
+    """A Snakemake job's named inputs and parameters as plain dicts (what :func:`area_outputs`' functions take).
+
+    Parameters
+    ----------
+    smk : snakemake.script.Snakemake
+        The script's ``snakemake`` object.
+
+    Returns
+    -------
+    tuple of dict
+        ``(inputs, params)``: input name -> path (or list of paths), parameter
+        name -> value.
+    """
+    return dict(smk.input.items()), dict(smk.params.items())
 
 
 def process_age() -> float | None:

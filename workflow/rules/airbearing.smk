@@ -57,12 +57,13 @@ for _name in [n for n in AB_FIGURES if n not in AB_RUN_FIGURES]:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="airbearing",
             name=_name,
             cfg=AB,
             n=AB_SIZES["curve_points"] if _name != "airbearing_figx1_twobody_check" else AB_SIZES["twobody_points"],
             seed=config["seed"],
         script:
-            "../scripts/airbearing_figure.py"
+            "../scripts/figure.py"
 
 
 # Figures of the simulated escape run.
@@ -81,11 +82,12 @@ for _name in AB_RUN_FIGURES:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="airbearing",
             name=_name,
             cfg=AB,
             seed=config["seed"],
         script:
-            "../scripts/airbearing_figure.py"
+            "../scripts/figure.py"
 
 
 for _name in [n for n in AB_TABLES if n != "airbearing_tab03_claims"]:
@@ -101,12 +103,13 @@ for _name in [n for n in AB_TABLES if n != "airbearing_tab03_claims"]:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
-            table=_name,
+            area="airbearing",
+            name=_name,
             cfg=AB,
             n=AB_SIZES["twobody_points"],
             seed=config["seed"],
         script:
-            "../scripts/airbearing_table.py"
+            "../scripts/table.py"
 
 
 rule airbearing_tab03_claims:
@@ -121,12 +124,13 @@ rule airbearing_tab03_claims:
     benchmark:
         "results/benchmarks/airbearing_tab03_claims.tsv",
     params:
-        table="airbearing_tab03_claims",
+        area="airbearing",
+        name="airbearing_tab03_claims",
         cfg=AB,
         n=AB_SIZES["twobody_points"],
         seed=config["seed"],
     script:
-        "../scripts/airbearing_table.py"
+        "../scripts/table.py"
 
 
 rule airbearing_computed_values:
@@ -140,7 +144,8 @@ rule airbearing_computed_values:
     benchmark:
         "results/benchmarks/airbearing_computed_values.tsv",
     params:
+        area="airbearing",
         cfg=AB,
         seed=config["seed"],
     script:
-        "../scripts/airbearing_computed_values.py"
+        "../scripts/computed_values.py"

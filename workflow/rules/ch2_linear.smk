@@ -97,7 +97,7 @@ for _name, _data in CH2L_VERIFICATION.items():
         name:
             _name
         input:
-            _data,
+            data=_data,
         output:
             pdf=f"figures/ch2/{_name}.pdf",
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
@@ -106,10 +106,11 @@ for _name, _data in CH2L_VERIFICATION.items():
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="ch2_thrust.linear",
             name=_name,
             cfg=CH2L,
         script:
-            "../scripts/ch2_linear_figure.py"
+            "../scripts/figure.py"
 
 
 for _name in CH2L_TABLES:
@@ -130,12 +131,13 @@ for _name in CH2L_TABLES:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
-            table=_name,
+            area="ch2_thrust.linear",
+            name=_name,
             cfg=CH2L,
             sizes=CH2L_SIZES,
             seed=config["seed"],
         script:
-            "../scripts/ch2_linear_table.py"
+            "../scripts/table.py"
 
 
 # heat maps of Tables 2.5 and 2.6, drawn from the tables' CSV
@@ -145,7 +147,7 @@ for _name in CH2L_MAPS:
         name:
             f"{_name}_heatmap"
         input:
-            f"tables/ch2/{_name}.csv",
+            table=f"tables/ch2/{_name}.csv",
         output:
             pdf=f"figures/ch2/{_name}.pdf",
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
@@ -154,10 +156,11 @@ for _name in CH2L_MAPS:
         benchmark:
             f"results/benchmarks/{_name}_heatmap.tsv",
         params:
+            area="ch2_thrust.linear",
             name=_name,
             cfg=CH2L,
         script:
-            "../scripts/ch2_linear_figure.py"
+            "../scripts/figure.py"
 
 
 # computed/printed heat maps of Tables 2.4-2.6 with their one fitted scale factor
@@ -167,7 +170,7 @@ for _name, _table in CH2L_RATIOS.items():
         name:
             _name
         input:
-            f"tables/ch2/{_table}.csv",
+            table=f"tables/ch2/{_table}.csv",
         output:
             pdf=f"figures/ch2/{_name}.pdf",
             png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
@@ -176,10 +179,11 @@ for _name, _table in CH2L_RATIOS.items():
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="ch2_thrust.linear",
             name=_name,
             cfg=CH2L,
         script:
-            "../scripts/ch2_linear_figure.py"
+            "../scripts/figure.py"
 
 
 rule ch2_linear_computed_values:
@@ -194,6 +198,7 @@ rule ch2_linear_computed_values:
     benchmark:
         "results/benchmarks/ch2_linear_computed_values.tsv",
     params:
-        config={"ch2_linear": CH2L},
+        area="ch2_thrust.linear",
+        cfg=CH2L,
     script:
-        "../scripts/ch2_linear_computed_values.py"
+        "../scripts/computed_values.py"

@@ -8,7 +8,7 @@ from repro.ch2_thrust.enkf.files import FIGURE_INPUTS as CH2_FIGURES
 from repro.ch2_thrust.enkf.files import SWEEPS as CH2_SWEEPS
 from repro.ch2_thrust.enkf.files import figure_input_files as ch2_figure_inputs
 from repro.ch2_thrust.enkf.files import sweep_result_files as ch2_sweep_files
-from repro.ch2_thrust.enkf.tables import TABLES as CH2_TABLES
+from repro.ch2_thrust.enkf.outputs import TABLES as CH2_TABLES
 
 CH2 = config["ch2_thrust"]
 CH2_SIZES = run_sizes(config, "ch2_thrust")
@@ -101,13 +101,14 @@ for _name in CH2_FIGURES:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="ch2_thrust.enkf",
             name=_name,
             kwargs=CH2_FIGURE_KWARGS.get(_name, {}),
         script:
-            "../scripts/ch2_thrust_figure.py"
+            "../scripts/figure.py"
 
 
-for _name, _title in zip(CH2_TABLES, ["Table 2.1: modelling-error sources at 410 km (satkit force toggles)", "Table 2.3: Gaussian-process parameters per axis (derived)"]):
+for _name in CH2_TABLES:
 
     rule:
         name:
@@ -122,10 +123,10 @@ for _name, _title in zip(CH2_TABLES, ["Table 2.1: modelling-error sources at 410
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
-            table=_name,
-            title=_title,
+            area="ch2_thrust.enkf",
+            name=_name,
         script:
-            "../scripts/ch2_thrust_table.py"
+            "../scripts/table.py"
 
 
 rule ch2_computed_values:
@@ -142,7 +143,7 @@ rule ch2_computed_values:
     benchmark:
         "results/benchmarks/ch2_computed_values.tsv",
     params:
+        area="ch2_thrust.enkf",
         cfg=CH2,
-        sweeps=list(CH2_SWEEPS),
     script:
-        "../scripts/ch2_thrust_computed_values.py"
+        "../scripts/computed_values.py"

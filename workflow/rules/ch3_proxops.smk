@@ -2,8 +2,8 @@
 # Expensive results (plume maps, LQR runs) are compute rules writing results/ch3/*.npz;
 # every figure is its own rule; cheap figures sample the maneuver library directly.
 
-from repro.ch3_proxops.curves import COMPUTED as CH3_COMPUTED
-from repro.ch3_proxops.curves import FIGURES as CH3_FIGURES
+from repro.ch3_proxops.curves import FIGURE_RESULTS as CH3_FIGURES
+from repro.ch3_proxops.curves import RESULTS as CH3_RESULTS
 
 CH3 = config["ch3_proxops"]
 # the claims sweeps feed only the registry numbers: a figure or result rule does not rerun when they change
@@ -13,7 +13,7 @@ ALL_OUTPUTS += [f for name in CH3_FIGURES for f in figure_outputs("ch3", name)]
 COMPUTED_VALUES.append("results/computed/ch3_proxops.csv")
 
 
-for _name in CH3_COMPUTED:
+for _name in CH3_RESULTS:
 
     rule:
         name:
@@ -38,7 +38,7 @@ for _name, _data in CH3_FIGURES.items():
         name:
             _name
         input:
-            [f"results/ch3/{_data}.npz"] if _data else [],
+            **({"result": f"results/ch3/{_data}.npz"} if _data else {}),
         output:
             pdf=f"figures/ch3/{_name}.pdf",
             png=report(f"figures/ch3/{_name}.png", caption=report_caption("ch3", _name), category="Thesis Ch. 3"),
@@ -47,11 +47,12 @@ for _name, _data in CH3_FIGURES.items():
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="ch3_proxops",
             name=_name,
             cfg=CH3_MODEL,
             sizes=CH3_SIZES,
         script:
-            "../scripts/ch3_figure.py"
+            "../scripts/figure.py"
 
 
 rule ch3_computed_values:
@@ -62,6 +63,7 @@ rule ch3_computed_values:
     benchmark:
         "results/benchmarks/ch3_computed_values.tsv",
     params:
+        area="ch3_proxops",
         cfg=CH3,
     script:
-        "../scripts/ch3_computed_values.py"
+        "../scripts/computed_values.py"

@@ -29,11 +29,12 @@ for _name in [n for n in CH4_FIGURES if n != "ch4_fig06_anchoring_force"]:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="ch4_levitation",
             name=_name,
             cfg=CH4,
             n=CH4_SIZES["curve_points"],
         script:
-            "../scripts/ch4_figure.py"
+            "../scripts/figure.py"
 
 
 rule ch4_fig06_anchoring_force:
@@ -52,13 +53,14 @@ rule ch4_fig06_anchoring_force:
     benchmark:
         "results/benchmarks/ch4_fig06_anchoring_force.tsv",
     params:
+        area="ch4_levitation",
         name="ch4_fig06_anchoring_force",
         cfg=CH4,
         n=CH4_SIZES["curve_points"],
         lcdb=bool(CH4["lightcurve_database"]),
         highlighted=list(TABLE_4_2_ASTEROIDS),
     script:
-        "../scripts/ch4_figure.py"
+        "../scripts/figure.py"
 
 
 for _name in CH4_TABLES:
@@ -77,10 +79,11 @@ for _name in CH4_TABLES:
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
-            table=_name,
+            area="ch4_levitation",
+            name=_name,
             cfg=CH4,
         script:
-            "../scripts/ch4_table.py"
+            "../scripts/table.py"
 
 
 rule ch4_computed_values:
@@ -94,6 +97,7 @@ rule ch4_computed_values:
     benchmark:
         "results/benchmarks/ch4_computed_values.tsv",
     params:
+        area="ch4_levitation",
         cfg=CH4,
     script:
-        "../scripts/ch4_computed_values.py"
+        "../scripts/computed_values.py"

@@ -83,10 +83,11 @@ for _name, _study in COULOMB_FIGURES.items():
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
+            area="coulomb",
             name=_name,
             cfg=COULOMB,
         script:
-            "../scripts/coulomb_figure.py"
+            "../scripts/figure.py"
 
 
 for _name, _study in COULOMB_TABLES.items():
@@ -105,9 +106,10 @@ for _name, _study in COULOMB_TABLES.items():
         benchmark:
             f"results/benchmarks/{_name}.tsv",
         params:
-            table=_name,
+            area="coulomb",
+            name=_name,
         script:
-            "../scripts/coulomb_table.py"
+            "../scripts/table.py"
 
 
 rule coulomb_tab01_parameters:
@@ -121,11 +123,12 @@ rule coulomb_tab01_parameters:
     benchmark:
         "results/benchmarks/coulomb_tab01_parameters.tsv",
     params:
-        table="coulomb_tab01_parameters",
+        area="coulomb",
+        name="coulomb_tab01_parameters",
         studies=COULOMB_STUDIES,
         cfg=COULOMB,
     script:
-        "../scripts/coulomb_table.py"
+        "../scripts/table.py"
 
 
 rule coulomb_certificates:
@@ -140,10 +143,11 @@ rule coulomb_certificates:
     benchmark:
         "results/benchmarks/coulomb_certificates.tsv",
     params:
-        table="coulomb_certificates",
+        area="coulomb",
+        name="coulomb_certificates",
         studies=COULOMB_STUDIES,
     script:
-        "../scripts/coulomb_table.py"
+        "../scripts/table.py"
 
 
 rule coulomb_power_model:
@@ -158,13 +162,14 @@ rule coulomb_power_model:
     benchmark:
         "results/benchmarks/coulomb_power_model.tsv",
     params:
-        table="coulomb_power_model",
+        area="coulomb",
+        name="coulomb_power_model",
         studies=["expansion", "contraction", "along_track"],
         radii=COULOMB["power_model_radii"],
         debye_length=COULOMB["debye_length"],
         coulomb_constant=COULOMB["coulomb_constant"],
     script:
-        "../scripts/coulomb_table.py"
+        "../scripts/table.py"
 
 
 rule coulomb_computed_values:
@@ -183,6 +188,7 @@ rule coulomb_computed_values:
     benchmark:
         "results/benchmarks/coulomb_computed_values.tsv",
     params:
+        area="coulomb",
         cfg=COULOMB,
     script:
-        "../scripts/coulomb_computed_values.py"
+        "../scripts/computed_values.py"

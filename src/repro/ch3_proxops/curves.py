@@ -1,8 +1,8 @@
 """Data behind each Chapter 3 figure: configuration + run sizes in, SI arrays out (no plotting).
 
-``FIGURES`` names every figure; ``COMPUTED`` names the expensive results a
-compute rule writes to ``results/ch3/<name>.npz`` (arrays with unit-suffixed
-keys) for the figure rules to read.
+``FIGURE_RESULTS`` names every figure and the result it reads; ``RESULTS``
+names the expensive results a compute rule writes to ``results/ch3/<name>.npz``
+(arrays with unit-suffixed keys) for the figure rules to read.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from repro.ch3_proxops.plume import plume_map, trapezoid_weights
 from repro.ch3_proxops.radius_change import change_radius
 
 #: Figure name -> the compute result it reads (None: computed in the figure rule, cheap).
-FIGURES = {
+FIGURE_RESULTS = {
     "ch3_fig04_frequency_critical_points": None,
     "ch3_fig06_point_to_point": None,
     "ch3_fig07_point_to_point_acceleration": None,
@@ -30,7 +30,7 @@ FIGURES = {
     "ch3_lqr_nonlinear_plant": "ch3_lqr_runs",
 }
 #: Compute results (written by the compute rule as .npz).
-COMPUTED = ["ch3_plume_point_to_point", "ch3_plume_docking", "ch3_lqr_runs"]
+RESULTS = ["ch3_plume_point_to_point", "ch3_plume_docking", "ch3_lqr_runs"]
 
 
 def segment_arrays(segment, n: int, frame_rate: float = 0.0) -> dict[str, np.ndarray]:

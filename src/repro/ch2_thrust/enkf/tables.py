@@ -16,7 +16,6 @@ TABLE_2_1_PRINTED = {
     "Solar radiation pressure": ("srp", -3),
     "Other planets gravitational acceleration": ("planets", -7),
 }
-TABLES = ["ch2_tab01_model_error_sources", "ch2_tab03_gp_parameters"]
 
 
 def ch2_tab01_model_error_sources(me: dict) -> pd.DataFrame:
