@@ -8,7 +8,8 @@ separation). :func:`solution_metrics` gives the Tables 2-4 columns.
 
 Notes
 -----
-Documented formulation choices (see also :mod:`repro.coulomb.ocp`):
+Documented formulation choices (docs/deviations/coulomb.md; see also
+:mod:`repro.coulomb.ocp`):
 
 * minimum length acceleration has a fixed final time (τ_f = 5 expansion,
   τ_f = 8 contraction: the printed 0.7958 and 1.2732 orbits exactly) and no
@@ -16,18 +17,13 @@ Documented formulation choices (see also :mod:`repro.coulomb.ocp`):
 * contraction: Coulomb limit 30.9027 µN, the text's own maximum thrust (the
   stated rule, 29.9059 µN, cannot start the contraction from equilibrium);
 * radial minimum time and power are refined once with knots at their
-  switching times (:func:`repro.coulomb.ocp.refine_at_switches`: two knot
+  switching times (:func:`repro.coulomb.mesh.refine_at_switches`: two knot
   sets, segments held near their guess; kept where that lowers the cost);
   the along-track solves are not (it does not lower their cost);
 * expansion: with the stated limit (41.87 µN, the 35 m equilibrium force)
-  the problem is degenerate -- it is solved by continuation in the limit and
-  is slower than published (1.32 orbits); the calibrated limit 42.08 µN
-  gives 0.74 orbits. The continuation's one polynomial rides the bound
-  through the long final approach and misses both certificates (H off -1
-  by 0.19 at 60 nodes, 0.15 at 100; re-propagation 4.4e-4 at 60); knotted
-  at its switches, as the other radial solves, it meets them (0.019 and
-  1.6e-6 at 60 nodes, 4e-4 and 5e-9 at 100) at a lower cost. Knotted, the
-  exact stated limit still does not converge (1000 iterations).
+  the problem is degenerate -- it is solved by continuation in the limit
+  down to 2 nN above it, then knotted at its switches as the other radial
+  solves; the calibrated limit 42.08 µN gives the printed final time.
 """
 
 from __future__ import annotations
@@ -37,7 +33,9 @@ import math
 
 import numpy as np
 
-from repro.coulomb.ocp import HAMILTONIAN_THEORY, approach_knots, reconfigure, refine_at_switches, remesh_until_certified
+from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_certified
+from repro.coulomb.solution import HAMILTONIAN_THEORY
+from repro.coulomb.solve import reconfigure
 from repro.coulomb.power import coulomb_power, ep_power
 
 
@@ -97,7 +95,7 @@ def continuation(a, b, cost, nodes, start, name, common):
     name : str
         Problem name.
     common : dict
-        Shared :func:`repro.coulomb.ocp.reconfigure` keyword arguments (SI).
+        Shared :func:`repro.coulomb.solve.reconfigure` keyword arguments (SI).
 
     Returns
     -------
@@ -186,50 +184,26 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     (cost -> Ω t_f, dimensionless; config
     ``along_track.family_fixed_final_time_tau``) adds Fig. 7's other costs
     at a fixed one: min acceleration and min fuel have no finite optimum
-    with a free final time along the family (J* keeps falling as t_f grows;
-    warm started from min time the min-fuel members drift to t_f ≈ 1.5
-    orbits and miss the final state by 0.07-2.8 on re-propagation), and the
-    paper prints no family final time, so they are fixed at Table 4's
-    printed natural values of the same cost, an ASSUMPTION (as Fig. 6's
-    non-natural ones). The 25 m min-acceleration member is Table 4's
-    ill-posed problem (u_l cancels L'' exactly and L can stay at 25 m, so
-    J* = 0 with controls not unique). The min-fuel members, bang-off-bang
-    L¹ controls, are knotted at their switches
-    (:func:`repro.coulomb.ocp.refine_at_switches`, kept where that lowers
-    the cost), as the radial bang-bang solves are, where their Hamiltonian
-    certificate (``Reconfiguration.hamiltonian_check``) misses
-    ``hamiltonian_tol`` (every member if None): the certificate triggers the
-    re-solve, the cost picks the answer, and the paper profile is spared half
-    of the re-solves (its along-track rule: 137 s -> 118 s). Where the
-    knotted re-solves land at a higher cost (or the switches do not fit the
-    nodes at 6 a segment) the member stays one polynomial, which steps H at
-    its switches: the members that miss the 0.05 certificate are the default
-    profile's 125 m (0.10; eight switches on 40 nodes) and the paper
-    profile's 75, 95 and 125 m (0.058-0.085). Solving each member also from
-    its knotted predecessor, on that one's knots, found a lower cost at 75 m
-    (H 0.004); at 95 and 125 m the knotted solves met the certificate (0.030,
-    0.034) but cost more, so they are not the minimum. That chain took 87 s
-    for the paper profile's 11 fuel members (while another job shared the
-    cores), more than the Coulomb part's 3-minute budget leaves.
-
-    Against the paper's reading of Fig. 7 (§V.C; paper profile): min time
-    uses the most EP at every separation (29.5-29.7 µN RMS, the others
-    9.5-20.2), as printed, but min fuel uses as much Coulomb thrust (28.8-29.9
-    against 28.9-29.5 µN) and, at the assumed t_f, min acceleration, not min
-    fuel, the least EP (9.5-15.0 against 12.2-15.9 µN); the min-power
-    Coulomb thrust is negligible at every separation, not from 90 m only
-    (as for Table 4's min power: the free-t_f minimum of our calibrated
-    power model drops the Coulomb force).
+    with a free final time along the family, and the paper prints no family
+    final time, so they are fixed at Table 4's printed natural values of the
+    same cost, an ASSUMPTION (as Fig. 6's non-natural ones). The min-fuel
+    members, bang-off-bang L¹ controls, are knotted at their switches
+    (:func:`repro.coulomb.mesh.refine_at_switches`, kept where that lowers
+    the cost) where their Hamiltonian certificate
+    (``Reconfiguration.hamiltonian_check``) misses ``hamiltonian_tol``
+    (every member if None): the certificate triggers the re-solve, the cost
+    picks the answer. Where the knotted re-solves land at a higher cost (or
+    the switches do not fit the nodes at 6 a segment) the member stays one
+    polynomial (docs/deviations/coulomb.md lists the members that miss).
 
     ``start`` (cost -> Reconfiguration, optional) holds solves already made of
     a first member's problem, e.g. :func:`along_track`'s ``time``, ``power``
     and ``acceleration`` (the 25 m member is Table 4's maneuver, solved the
     same way: min time cold, the others warm started from it). One is used as
     that member where it is the same problem (final time included) with the
-    same settings at ``nodes`` nodes (the paper profile: 75 and 75), so it is
-    not solved twice. Each first member of a cost is warm started from the
-    min-time member at its separation. Returns (cost, separation) ->
-    Reconfiguration.
+    same settings at ``nodes`` nodes, so it is not solved twice. Each first
+    member of a cost is warm started from the min-time member at its
+    separation. Returns (cost, separation) -> Reconfiguration.
 
     Parameters
     ----------
@@ -293,7 +267,7 @@ def _same_problem(r, initial, final, cost, nodes, common):
 def remesh_uncertified(results, hamiltonian_tol, propagation_bound):
     """A study's solutions with each knotted one whose certificate misses re-meshed (problem name -> result).
 
-    :func:`repro.coulomb.ocp.remesh_until_certified` on every solution, after
+    :func:`repro.coulomb.mesh.remesh_until_certified` on every solution, after
     the study (the warm-start chains are those of the study). ``hamiltonian_tol``
     and ``propagation_bound`` are the certificate limits (the registry's,
     :func:`repro.coulomb.tables.certificate_limits`).
@@ -387,75 +361,35 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
 
     The non-natural path runs against the formation's rotation: the craft
     falls toward the other and swings past it (the paper: "collisions may
-    occur"), and near the other craft the 1/L terms of the ψ equation turn
-    ψ through 2 rad in a few hundredths of an orbit. One global polynomial
-    does not follow that: IPOPT converges only from a 16-node solve (to its
-    acceptable level, ~800 iterations), and warm started 16 -> 30 -> 50 ->
-    75 nodes the 75-node polynomial misses the final state by 2.5e-3. So
-    a 24-node warm start is followed by one at ``nodes`` knotted at the close approach
-    (:func:`repro.coulomb.ocp.approach_knots`, segment durations kept within
-    a factor 2 of the guess; free knots collapse a segment there), which
-    closes the re-propagation to 1e-6 at 75 nodes. The path then touches the
-    separation floor (``min_separation``, default 2.5 m; the paper gives no
-    craft radius): 25 m, 75 nodes, t_f = 0.3192 orbits; with a 1 m floor it
-    passes at 1.2-1.9 m (depending on the warm start) in 0.3180-0.3187
-    orbits, with 4, 6 and 8 m floors it takes 0.3220, 0.3272-0.3274 and
-    0.3355-0.3357 orbits.
+    occur"), and near the other craft the 1/L terms of the ψ equation turn ψ
+    faster than one global polynomial can follow. So a cold start at
+    ``start_nodes`` nodes and a 24-node warm start are followed by one at
+    ``nodes`` knotted at the close approach
+    (:func:`repro.coulomb.mesh.approach_knots`, segment durations kept within
+    a factor 2 of the guess; free knots collapse a segment there). The path
+    touches the separation floor (``min_separation``, default a tenth of the
+    initial separation; the paper gives no craft radius); the floor is held
+    at the nodes only (``Reconfiguration.separation_bound_excess``).
 
     ``separations`` (m, > 25) continue the solution along the Fig. 8 family
     (final separations), in steps of at most ``step`` m (the intermediate
     solves are warm starts only), each knotted at its predecessor's close
     approach (three segments across it) and re-knotted once at its own, with
-    four, where the re-propagation misses by more than 1e-4 (mesh refinement
-    on the feasibility error; the better of the two is kept). A member's
-    ``solve_time`` and ``iterations`` sum its passes, and the 25 m solve's
-    also its cold-start chain (the natural family's first member starts cold
-    too). Problems: ``time`` (25 m) and ``family_time_<L>m``.
-
-    Their Hamiltonian certificate (tables/coulomb/coulomb_certificates) is
-    met by every member in both profiles; in the paper profile 3 of the 11
-    (65, 105 and 125 m: 0.072-0.085) and Fig. 6's fixed-t_f min power
-    (0.056) meet it only after the workflow re-meshes them
-    (:func:`remesh_uncertified`, below). The paths swing past the
-    other craft at the floor and touch it between nodes, leaving one or two
-    nodes held on it where the separation rate is not 0 (up to ±0.3 in
-    L_ref Ω units). The floor's multiplier acts at the touch, as a costate
-    jump (:func:`repro.coulomb.certificates.touch_points`); spread over
-    those nodes' quadrature cells instead it stepped H by up to 0.17 (the
-    default 75 m member: 0.116 against 0.045 at the touch; in the paper
-    profile 9 of the 11 members missed, up to 0.22). What is left
-    is H stepping where the EP or Coulomb control switches inside the
-    approach segments (a step is the switching function times the jump) and
-    on the singular ψ-EP arc before the approach. IPOPT's acceptable stop
-    (``acceptable_tol`` 1e-5) is much of it: re-solved on their knots to
-    ``tol`` the paper profile's three misses give 0.054 (65 m, not
-    converged in 1500 iterations), 0.028 (105 m, 1445 iterations, 28 s) and
-    0.045 (125 m, 696 iterations, 16 s), a cost the DAG's 3-minute budget
-    cannot carry. One re-mesh pass (:func:`repro.coulomb.ocp.remesh`: the
-    nodes re-shared by the solved segment durations, IPOPT restarted from
-    the solution) instead lowers each one's cost and certificate, in 2-10 s:
-    65 m 0.073 -> 0.054 (a second pass: 0.010), 105 m 0.072 -> 0.028, 125 m
-    0.085 -> 0.045, the min power 0.056 -> 0.014 about its mean.
-
-    The floor is held at the nodes only: between two floor nodes the
-    re-propagated path dips under it, by up to 1.1 % (3 cm) on the min-time
-    paths and 1.3 % on the fixed-t_f min power
-    (``Reconfiguration.separation_bound_excess``).
+    four, where the re-propagation misses by more than 1e-4 (the better of
+    the two is kept). A member's ``solve_time`` and ``iterations`` sum its
+    passes, and the 25 m solve's also its cold-start chain. Problems:
+    ``time`` (25 m) and ``family_time_<L>m``.
 
     The other three costs (problems ``acceleration``, ``fuel``, ``power``)
-    have no finite optimum with a free final time: warm started from the
-    30-node solution, min power drifts to t_f ≈ 1.56 orbits and min fuel to
-    12.9 orbits, both with re-propagation errors > 1; knotted at the
-    approach they drift likewise (1.8 and 2.2 orbits, errors 9 and 31).
-    They are solved with t_f fixed at the natural maneuver's printed value
-    of the same cost (config ``along_track.non_natural_fixed_final_time_tau``, Ω t_f,
-    an assumption: the paper prints none for this case), warm started from
-    and knotted at the min time's approach. They converge and re-propagate
-    within 1e-5 (min acceleration passes at 19.5 m, min fuel at 10.2 m, min
-    power touches the floor). With t_f fixed, H = -∂J*/∂t_f is constant but
-    not 0 (-0.53, -0.69, -1.15 to -1.17); its constancy about the mean is the
-    certificate (``Reconfiguration.hamiltonian_constancy``). Fig. 7's natural
-    min-acceleration and min-fuel families are fixed likewise (:func:`family`).
+    have no finite optimum with a free final time; they are solved with t_f
+    fixed at the natural maneuver's printed value of the same cost (config
+    ``along_track.non_natural_fixed_final_time_tau``, Ω t_f, an assumption:
+    the paper prints none for this case), warm started from and knotted at
+    the min time's approach. With t_f fixed, H = -∂J*/∂t_f is constant but
+    not 0; its constancy about the mean is the certificate
+    (``Reconfiguration.hamiltonian_constancy``). The members whose
+    certificate misses are re-meshed by the workflow
+    (:func:`remesh_uncertified`).
 
     Parameters
     ----------
