@@ -15,14 +15,18 @@ from repro._lazy import lazy_exports
 __getattr__, __dir__ = lazy_exports(__name__, {
     "dynamics": ["coulomb_force"],
     "equilibria": ["equilibrium_charge", "equilibrium_force"],
-    "ocp": ["Reconfiguration", "ReconfigurationError", "reconfigure"],
+    "ocp": ["Reconfiguration", "ReconfigurationError", "reconfigure", "solve_nlp"],
+    "certified": ["ReconfigurationNotCertified", "solve_reconfiguration"],
 })
 
 __all__ = [
     "Reconfiguration",
     "ReconfigurationError",
+    "ReconfigurationNotCertified",
     "coulomb_force",
     "equilibrium_charge",
     "equilibrium_force",
     "reconfigure",
+    "solve_nlp",
+    "solve_reconfiguration",
 ]

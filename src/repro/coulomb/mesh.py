@@ -205,7 +205,9 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
         if knots and knots not in knot_sets and result.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1):
             knot_sets.append(knots)
     for knots in knot_sets:
-        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio, "max_iter": max_iter}
+        # an optional refinement: one that does not converge does not fail the caller (result converged)
+        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio, "max_iter": max_iter,
+                  "raise_on_failure": False}
         knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
                               knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)", **kwargs)
         if knotted.success and knotted.objective <= best.objective:

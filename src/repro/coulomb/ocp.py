@@ -48,10 +48,10 @@ from __future__ import annotations
 
 from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh, remesh_until_certified, switching_knots
 from repro.coulomb.solution import COSTS, HAMILTONIAN_THEORY, Reconfiguration, ReconfigurationError
-from repro.coulomb.solve import reconfigure
+from repro.coulomb.solve import reconfigure, solve_nlp
 from repro.coulomb.transcription import (MIN_SEGMENT_NODES, PATH_SAMPLES, PSI_BOUND, THETA_BOUND,  # noqa: F401
                                          _constraint_jacobian, holding_controls, segment_node_counts)
 
 __all__ = ["COSTS", "HAMILTONIAN_THEORY", "MIN_SEGMENT_NODES", "PATH_SAMPLES", "PSI_BOUND", "THETA_BOUND",
            "Reconfiguration", "ReconfigurationError", "approach_knots", "holding_controls", "reconfigure",
-           "refine_at_switches", "remesh", "remesh_until_certified", "segment_node_counts", "switching_knots"]
+           "refine_at_switches", "remesh", "remesh_until_certified", "segment_node_counts", "solve_nlp", "switching_knots"]

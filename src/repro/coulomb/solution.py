@@ -25,6 +25,39 @@ class ReconfigurationError(RuntimeError):
     """IPOPT did not converge (the message names the problem)."""
 
 
+class ReconfigurationNotCertified(ReconfigurationError):
+    """No solve of a problem both converged and met the certificates (the message says which failed).
+
+    Attributes
+    ----------
+    result : Reconfiguration
+        The attempt reported: the finest-grid converged one, else the last (``success`` False). Not a
+        solution: a diagnostic.
+    status : str
+        Its IPOPT return status.
+    iterations : int
+        Its IPOPT iterations.
+    certificate : str
+        What failed: ``"ipopt"`` (no convergence), ``"propagation"`` or ``"hamiltonian"``.
+    value, limit
+        The failed figure and its limit (dimensionless; the status and "converged" for ``"ipopt"``).
+    solves : int
+        NLP solves made.
+    wall_time : float
+        Wall time of the whole attempt (s).
+    """
+
+    def __init__(self, name, result, certificate, value, limit, solves, wall_time):
+        self.result, self.status, self.iterations = result, result.status, result.iterations
+        self.certificate, self.value, self.limit, self.solves, self.wall_time = certificate, value, limit, solves, wall_time
+        if certificate == "ipopt":
+            what = "IPOPT did not converge"
+        else:
+            what = f"the {certificate} certificate failed: {value:.3g} > {limit:g}"
+        super().__init__(f"{name}: not certified after {solves} solves ({wall_time:.1f} s): {what} "
+                         f"(IPOPT status {result.status!r}, {result.iterations} iterations, {result.nodes} nodes)")
+
+
 @dataclass
 class Reconfiguration:
     """One optimal reconfiguration (SI unless stated)."""

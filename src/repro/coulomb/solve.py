@@ -28,8 +28,19 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
                 specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, min_separation=None,
                 max_separation_acceleration=None,
                 knots=None, segment_ratio=None, guess=None, final_time_guess=None, hessian="exact", tol=1e-8,
-                acceptable_tol=1e-5, max_iter=1000, name=None, raise_on_failure=False, verbose=False):
-    """Optimal reconfiguration between two equilibria (§IV-V), LGL pseudospectral + IPOPT.
+                acceptable_tol=1e-5, max_iter=1000, name=None, raise_on_failure=True, verbose=False):
+    """One NLP solve of a reconfiguration between two equilibria (§IV-V), LGL pseudospectral + IPOPT: for experts.
+
+    The single transcription and IPOPT call, with no continuation, knotting
+    or re-meshing, and no certificate enforced: the returned solution carries
+    both certificates' figures (``propagation_error``,
+    ``hamiltonian_check``) for the caller to judge. Users call
+    :func:`repro.coulomb.certified.solve_reconfiguration`, which returns only
+    certified solutions. A solve that IPOPT did not converge raises
+    :class:`ReconfigurationError`; with ``raise_on_failure=False`` it is
+    returned as a failed record (``success`` False, ``status`` IPOPT's), for
+    a refinement pass that checks ``success`` and keeps what it had. Also
+    importable as :func:`solve_nlp`.
 
     Parameters
     ----------
@@ -42,7 +53,10 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     nodes : int
         Number of LGL nodes (≥ 10).
     coulomb_limit : float, optional
-        Largest |F_cf| (N); default the maneuver's largest equilibrium force (§V).
+        Largest |F_cf| (N); default the maneuver's largest equilibrium force (the §V rule, as the
+        paper's studies use it). That default is degenerate for a radial end state (the control must
+        sit on its bound to hold it) and IPOPT may stall on it; the certified path's default is 1 µN
+        above it (:func:`repro.coulomb.certified.default_coulomb_limit`).
     ep_limit : float
         Largest |F_ψ|, |F_θ| (N), Table 1 (30 µN).
     final_time : float, optional
@@ -99,11 +113,23 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     name : str, optional
         Problem name for messages.
     raise_on_failure : bool
-        Raise :class:`ReconfigurationError` if IPOPT does not converge.
+        Raise :class:`ReconfigurationError` if IPOPT does not converge (default); False returns the
+        failed record (``success`` False).
+    verbose : bool
+        Print IPOPT's iteration log.
 
     Returns
     -------
     Reconfiguration
+        The solution, or with ``raise_on_failure=False`` possibly a failed record (``success`` False).
+
+    Raises
+    ------
+    ReconfigurationError
+        If IPOPT did not converge and ``raise_on_failure`` (the message names the problem, status and
+        iterations).
+    ValueError, TypeError
+        For bad input, naming the parameter and its accepted range.
     """
     import casadi as ca
 
@@ -258,3 +284,6 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         control_bound_excess=control_bound_excess(mesh, Uv, box), separation_bound_excess=separation_excess,
     )
 
+
+#: The experts' name of the single NLP solve (:func:`reconfigure`).
+solve_nlp = reconfigure

@@ -71,6 +71,35 @@ def holding_controls(x):
     return np.array([u_l, u_psi, u_th])
 
 
+def holding_force(initial, final, mass1, mass2, omega):
+    """The larger of the two end states' holding Coulomb forces (N): the §V rule for the Coulomb limit.
+
+    Parameters
+    ----------
+    initial, final : dict
+        End states as :func:`repro.coulomb.solve.reconfigure`'s (``separation`` in m, ``psi`` and
+        ``theta`` in rad).
+    mass1, mass2 : float
+        Craft masses (kg).
+    omega : float
+        Orbit rate (rad/s).
+
+    Returns
+    -------
+    float
+        max(|F_hold(initial)|, |F_hold(final)|) (N), Eq. 17 at rest; 0 for two along-track ends.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`repro.coulomb.solve.reconfigure` for a bad end state.
+    """
+    length_ref = float(initial.get("separation", 25.0)) if isinstance(initial, dict) else 25.0
+    x0, xf = _endpoint("initial", initial, length_ref), _endpoint("final", final, length_ref)
+    force_scale = mass1 * mass2 / (mass1 + mass2) * omega**2 * length_ref  # N per unit u (Eq. 16)
+    return max(abs(holding_controls(x0)[0]), abs(holding_controls(xf)[0])) * force_scale
+
+
 #: Fewest LGL nodes in one segment of a knotted mesh.
 MIN_SEGMENT_NODES = 6
 #: points of the re-propagated path (over t_f) at which the bounds and the touch points are found
