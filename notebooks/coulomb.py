@@ -25,7 +25,7 @@
 import numpy as np
 
 from repro.config import load_config
-from repro.coulomb import equilibrium_charge, equilibrium_force, lgl, reconfigure
+from repro.coulomb import equilibrium_charge, equilibrium_force, lgl, reconfigure, solve_reconfiguration
 from repro.coulomb.ocp import approach_knots, refine_at_switches
 from repro.coulomb.studies import solution_metrics
 from repro.figstyle import apply_style, new_figure
@@ -67,6 +67,29 @@ print(r.status, f"t_f = {r.final_time_orbits:.4f} orbits (paper 0.5648), "
 fig, ax = new_figure()
 ax.plot(r.t * cfg["omega"] / (2 * np.pi), r.coulomb_force * 1e6, ".-")
 ax.set(xlabel="time (orbits)", ylabel="Coulomb force (µN)")
+
+# %% [markdown]
+# ## Your own problem: the certified solve path
+# `solve_reconfiguration` is the one call for a problem of your own. It runs
+# the studies' strategy (a cold start, continuation in the Coulomb limit if
+# the limit is degenerate, knotting at the switches of a bang-bang control,
+# re-meshing and finer grids) and returns only a solution that meets both
+# certificates below (re-propagation within 1e-4 of the separation, the
+# Hamiltonian within 0.05 of its constant); otherwise it raises
+# `ReconfigurationNotCertified`, naming IPOPT's status, the iterations and the
+# certificate that failed. Without a `coulomb_limit` the limit is the larger
+# holding force of the two end states **plus 1 µN** (§V's rule for the
+# contraction): the holding force itself, the raw solve's default and the
+# paper's stated rule, leaves a radial end with its control on the bound, a
+# degenerate problem on which IPOPT stalls. `reconfigure` (also `solve_nlp`)
+# is the raw single NLP solve, for experts: it raises on non-convergence but
+# enforces no certificate.
+
+# %%
+mine = solve_reconfiguration({"separation": 30.0}, {"separation": 20.0}, "time")
+print(f"30 -> 20 m: Coulomb limit {mine.coulomb_limit * 1e6:.4f} µN, t_f = {mine.final_time_orbits:.4f} orbits, "
+      f"{len(mine.segment_nodes)} segments, propagation error {mine.propagation_error:.1e}, "
+      f"Hamiltonian within {mine.hamiltonian_check:.3f} of -1")
 
 # %% [markdown]
 # ## Is it optimal? The two certificates

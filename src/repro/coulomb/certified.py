@@ -54,7 +54,9 @@ CONTINUATION_STEPS = (0.6, 0.3, 0.1, 0.03, 0.01, 0.0)
 #: needs hundreds has left the warm start's basin
 KNOT_MAX_ITER = 150
 #: a knotted solve is re-meshed where its Hamiltonian misses by at most this many tolerances
-REMESH_WITHIN = 3.0
+REMESH_WITHIN = 10.0
+#: re-mesh passes a grid at most
+REMESH_PASSES = 2
 
 
 def default_coulomb_limit(initial, final, mass1=MASS1, mass2=MASS2, omega=OMEGA):
@@ -124,7 +126,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
                           ep_limit=EP_LIMIT, mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                           specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None,
                           min_separation=None, propagation_bound=PROPAGATION_BOUND, hamiltonian_tol=HAMILTONIAN_TOL,
-                          refinements=2, max_iter=300, name=None):
+                          refinements=2, tol=1e-8, max_iter=300, name=None):
     """A certified optimal reconfiguration between two equilibria (§IV-V), or an error.
 
     Runs the module's strategy (cold start, continuation in the Coulomb
@@ -189,12 +191,15 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     _check_positive("hamiltonian_tol", hamiltonian_tol)
     if isinstance(refinements, bool) or not isinstance(refinements, int) or refinements < 0:
         raise ValueError(f"refinements must be a non-negative integer, got {refinements!r}")
+    if coulomb_limit is not None and (isinstance(coulomb_limit, bool) or not isinstance(coulomb_limit, (int, float))
+                                      or not coulomb_limit > 0):
+        raise ValueError(f"coulomb_limit must be a positive number (N) or None, got {coulomb_limit!r}")
     limit = default_coulomb_limit(initial, final, mass1, mass2, omega) if coulomb_limit is None else coulomb_limit
     name = name or f"{cost} {initial} -> {final}"
     settings = dict(coulomb_limit=limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
                     omega=omega, debye_length=debye_length, specific_impulse=specific_impulse,
                     power_constant=power_constant, max_separation=max_separation, min_separation=min_separation,
-                    max_iter=max_iter, raise_on_failure=False, name=name)
+                    tol=tol, max_iter=max_iter, raise_on_failure=False, name=name)
     spent = {"time": 0.0, "iterations": 0, "solves": 0}
     started = _time.perf_counter()
 
@@ -218,15 +223,18 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         r = solve(nodes, guess=start if start is not None and start.success else None)
         if not r.success and start is not None and start.success:
             r = solve(nodes)  # the warm start's basin did not hold: cold
-    best = r  # the attempt the error reports: the finest converged one, else the last
+    best, reported = r, []  # the attempts the error may report
     knotted = None  # the last grid's best knotted solve, carried to the next grid on its solved knots
     for level in range(refinements + 1):
         n = int(round(nodes * 1.5**level))
         candidates = []
         if level:
             if knotted is not None:
-                candidates.append(solve(n, knots=knotted.knots, segment_ratio=2.0, guess=knotted,
-                                        max_iter=min(max_iter, KNOT_MAX_ITER)))
+                carried = solve(n, knots=knotted.knots, segment_ratio=2.0, guess=knotted,
+                                max_iter=min(max_iter, KNOT_MAX_ITER))
+                if failure(carried) is None:
+                    return replace(carried, solve_time=spent["time"], iterations=spent["iterations"])
+                candidates.append(carried)
             r = solve(n, guess=best) if best.success else solve(n)
         if r.success:
             best = r
@@ -246,23 +254,36 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         if converged:
             knotted = min(converged, key=lambda c: c.hamiltonian_check if c.hamiltonian_check == c.hamiltonian_check
                           else math.inf)
-            # 4. re-meshed on its solved segments where only the Hamiltonian misses, and not by much
-            miss = failure(knotted)
-            if miss is not None and miss[0] == "hamiltonian" and miss[1] <= REMESH_WITHIN * hamiltonian_tol \
-                    and not any(failure(c) is None for c in candidates):
+            # 4. re-meshed on its solved segments where only the Hamiltonian misses, and not by much;
+            # a pass is kept while IPOPT converges at a cost no higher
+            for _ in range(REMESH_PASSES):
+                miss = failure(knotted)
+                if miss is None or miss[0] != "hamiltonian" or not miss[1] <= REMESH_WITHIN * hamiltonian_tol:
+                    break
                 again = remesh(knotted, max_iter=min(max_iter, KNOT_MAX_ITER))
                 spent["time"] += again.solve_time
                 spent["iterations"] += again.iterations
                 spent["solves"] += 1
                 candidates.append(again)
-                if again.success:
-                    knotted = again
+                if not (again.success and again.objective <= knotted.objective):
+                    break
+                knotted = again
+        reported.extend(c for c in candidates if c.success)
         certified = [c for c in candidates if failure(c) is None]
         if certified:
             chosen = min(certified, key=lambda c: c.objective)
             return replace(chosen, solve_time=spent["time"], iterations=spent["iterations"])
+    # the error reports the converged attempt closest to both certificates, else the last attempt
+    if reported:
+        best = min(reported, key=lambda c: _miss(c, propagation_bound, hamiltonian_tol))
     what, value, bound = failure(best)
     raise ReconfigurationNotCertified(name, best, what, value, bound, spent["solves"], _time.perf_counter() - started)
+
+
+def _miss(result, propagation_bound, hamiltonian_tol):
+    """How far a converged solve is from certified: its larger certificate as a multiple of its limit."""
+    ratios = (result.propagation_error / propagation_bound, result.hamiltonian_check / hamiltonian_tol)
+    return max(math.inf if v != v else v for v in ratios)
 
 
 def _continuation(solve, nodes, limit):
