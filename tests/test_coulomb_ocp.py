@@ -404,7 +404,7 @@ def test_coulomb_knotting_holds_the_segments_near_their_guess():
     their guess they reach the switches, with H -1 to 0.01, at a cost no higher than one polynomial's."""
     b = {"separation": 35.0}
     single = reconfigure(A, b, cost="time", nodes=40, coulomb_limit=42.08e-6)
-    settings = single.problem["reconfigure_kwargs"]
+    settings = single.spec.settings()
     free = reconfigure(A, b, "time", 40, knots=switching_knots(single), guess=single, **settings)
     held = refine_at_switches(single)
     assert len(held.segment_nodes) == 4 and held.objective <= single.objective
@@ -588,7 +588,7 @@ def test_coulomb_max_separation_acceleration_barely_costs_time():
     assert 0 < held.final_time / free.final_time - 1 < 5e-3 and held.propagation_error < 1e-4
     assert np.isnan(held.hamiltonian).all() and np.isfinite(free.hamiltonian).all()
     assert remesh_until_certified(held, 0.05, 1e-4) is held  # no certificate: nothing triggers a pass
-    assert held.problem["reconfigure_kwargs"]["max_separation_acceleration"] == printed
+    assert held.spec.max_separation_acceleration == printed
     for bad in (0.0, -1e-7, math.inf, True, "3e-7"):
         with pytest.raises(ValueError, match="max_separation_acceleration"):
             reconfigure(A, B, "time", 20, max_separation_acceleration=bad)

@@ -167,8 +167,10 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         Pontryagin certificate: largest node distance of the minimised Hamiltonian from its constant.
     refinements : int
         Finer grids tried after the first (≥ 0).
+    tol : float
+        IPOPT's convergence tolerance (dimensionless, in (0, 1)); its acceptable level stays 1e-5.
     max_iter : int
-        IPOPT iterations per NLP solve (≥ 1).
+        IPOPT iterations per NLP solve (≥ 1); a knotted re-solve gets at most 150.
     name : str, optional
         Problem name for messages.
 

@@ -206,10 +206,10 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
             knot_sets.append(knots)
     for knots in knot_sets:
         # an optional refinement: one that does not converge does not fail the caller (result converged)
-        kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio, "max_iter": max_iter,
-                  "raise_on_failure": False}
-        knotted = reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
-                              knots=knots, guess=result, name=name or f"{result.problem['name']} (knotted)", **kwargs)
+        spec = result.spec
+        kwargs = {**spec.settings(), "segment_ratio": segment_ratio, "max_iter": max_iter, "raise_on_failure": False}
+        knotted = reconfigure(spec.initial, spec.final, spec.cost, result.nodes, knots=knots, guess=result,
+                              name=name or f"{result.problem['name']} (knotted)", **kwargs)
         if knotted.success and knotted.objective <= best.objective:
             best = knotted
     return best
@@ -258,10 +258,10 @@ def remesh(result, name=None, segment_ratio=2.0, max_iter=1000):
                          f"{result.problem.get('name', 'this solve')!r} has one segment")
     _check_segment_ratio(segment_ratio)
     _check_max_iter(max_iter)
-    kwargs = {**result.problem["reconfigure_kwargs"], "segment_ratio": segment_ratio, "max_iter": max_iter,
-              "raise_on_failure": False}
-    return reconfigure(result.problem["initial"], result.problem["final"], result.cost, result.nodes,
-                       knots=result.knots, guess=result, name=name or f"{result.problem['name']} (re-meshed)", **kwargs)
+    spec = result.spec
+    kwargs = {**spec.settings(), "segment_ratio": segment_ratio, "max_iter": max_iter, "raise_on_failure": False}
+    return reconfigure(spec.initial, spec.final, spec.cost, result.nodes, knots=result.knots, guess=result,
+                       name=name or f"{result.problem['name']} (re-meshed)", **kwargs)
 
 
 def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2, segment_ratio=2.0, max_iter=1000):

@@ -10,7 +10,7 @@ principle predicts for each (§IV.C).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -58,6 +58,41 @@ class ReconfigurationNotCertified(ReconfigurationError):
                          f"(IPOPT status {result.status!r}, {result.iterations} iterations, {result.nodes} nodes)")
 
 
+@dataclass(frozen=True)
+class ReconfigurationProblem:
+    """What one NLP solve was asked (SI): end states, cost, bounds, constants and IPOPT settings.
+
+    :meth:`settings` are :func:`repro.coulomb.solve.reconfigure`'s keyword
+    arguments, so a refinement (:mod:`repro.coulomb.mesh`) re-solves the same
+    problem on another mesh. ``coulomb_limit`` is the limit the solve used
+    (the default resolved).
+    """
+
+    initial: dict
+    final: dict
+    cost: str
+    coulomb_limit: float
+    ep_limit: float
+    final_time: float | None
+    mass1: float
+    mass2: float
+    omega: float
+    debye_length: float
+    specific_impulse: float
+    power_constant: float
+    max_separation: float | None
+    min_separation: float | None
+    max_separation_acceleration: float | None
+    hessian: str
+    tol: float
+    acceptable_tol: float
+    max_iter: int
+
+    def settings(self) -> dict:
+        """The keyword arguments of :func:`repro.coulomb.solve.reconfigure` (all but the end states and cost)."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("initial", "final", "cost")}
+
+
 @dataclass
 class Reconfiguration:
     """One optimal reconfiguration (SI unless stated)."""
@@ -90,7 +125,11 @@ class Reconfiguration:
     coulomb_limit: float
     ep_limit: float
     nodes: int
+    #: the solve's diagnostics: its name, the raw costate map, the state-bound multipliers and touch
+    #: points, the adjoint right-hand side, the control box and the Pontryagin control
     problem: dict = field(default_factory=dict)
+    #: the problem solved (typed; a refinement re-solves it)
+    spec: ReconfigurationProblem | None = None
     # non-dimensional solution, for warm starts
     x_nd: np.ndarray | None = None
     u_nd: np.ndarray | None = None

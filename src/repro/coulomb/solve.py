@@ -20,7 +20,7 @@ import numpy as np
 from repro.blas import pin_solver_blas
 from repro.coulomb import lgl, power
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
-from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationError
+from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationError, ReconfigurationProblem
 from repro.coulomb.transcription import PATH_SAMPLES, _check_knots, _check_max_iter, _check_segment_ratio, transcribe
 
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
@@ -268,18 +268,17 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         hamiltonian=h_min, hamiltonian_nlp=h_nlp, hamiltonian_raw=h_raw, costate=lam_fit,
         propagation_error=perr, propagation_separation_error=perr * nlp.length_ref,
         coulomb_limit=nlp.coulomb_limit, ep_limit=nlp.ue_max * nlp.force_scale, nodes=n,
-        problem={"name": name, "initial": dict(initial), "final": dict(final), "mass": nlp.mass, "omega": omega,
+        problem={"name": name, "mass": nlp.mass, "omega": omega,
                  "lam_raw": lam, "state_multipliers": eta, "touched": moved, "touch_impulses": impulses,
                  "adjoint_rhs": adjoint_rhs,
                  "length_ref": nlp.length_ref, "debye_length": debye_length, "radial": nlp.radial,
-                 "control_box": box, "pontryagin_control": u_min,
-                 "reconfigure_kwargs": dict(
-                     coulomb_limit=nlp.coulomb_limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
-                     omega=omega, debye_length=debye_length, specific_impulse=specific_impulse,
-                     power_constant=power_constant, max_separation=max_separation, min_separation=min_separation,
-                     max_separation_acceleration=max_separation_acceleration,
-                     hessian=hessian, tol=tol,
-                     acceptable_tol=acceptable_tol, max_iter=max_iter)},
+                 "control_box": box, "pontryagin_control": u_min},
+        spec=ReconfigurationProblem(
+            initial=dict(initial), final=dict(final), cost=cost, coulomb_limit=nlp.coulomb_limit, ep_limit=ep_limit,
+            final_time=final_time, mass1=mass1, mass2=mass2, omega=omega, debye_length=debye_length,
+            specific_impulse=specific_impulse, power_constant=power_constant, max_separation=max_separation,
+            min_separation=min_separation, max_separation_acceleration=max_separation_acceleration, hessian=hessian,
+            tol=tol, acceptable_tol=acceptable_tol, max_iter=max_iter),
         x_nd=Xv, u_nd=Uv, tau_f=tau_f, segment_nodes=tuple(seg_n), knots=knots_out, final_time_fixed=not nlp.free_time,
         control_bound_excess=control_bound_excess(mesh, Uv, box), separation_bound_excess=separation_excess,
     )

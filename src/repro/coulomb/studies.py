@@ -258,10 +258,10 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
 
 def _same_problem(r, initial, final, cost, nodes, common):
     """Whether solve ``r`` is ``reconfigure(initial, final, cost, nodes, **common)`` (one polynomial)."""
-    settings = r.problem["reconfigure_kwargs"]
+    settings = r.spec.settings()
     same_settings = all(settings[k] == v for k, v in common.items() if k in settings)
     return (r.cost == cost and r.nodes == nodes and not r.knots and same_settings
-            and r.problem["initial"] == initial and r.problem["final"] == final)
+            and r.spec.initial == initial and r.spec.final == final)
 
 
 def remesh_uncertified(results, hamiltonian_tol, propagation_bound):
