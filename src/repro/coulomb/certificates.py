@@ -1,4 +1,4 @@
-"""Optimality certificates of a pseudospectral solution (issue item 5).
+"""Optimality certificates of a pseudospectral solution (§IV, §V).
 
 * Feasibility: propagate the LGL Lagrange interpolant of the optimal
   controls (the pseudospectral control itself; segment by segment on a

@@ -16,9 +16,11 @@ runs the strategy of the paper's studies on any problem:
 3. knotting at the switches of a bang-bang solution
    (:func:`repro.coulomb.mesh.switching_knots`, both verdicts; the segments
    held within a factor 2 of their guess);
-4. re-meshing a knotted solution on its solved segments
-   (:func:`repro.coulomb.mesh.remesh`), and, where that still misses, the
-   whole sequence again on a finer grid (``nodes`` × 1.5, twice at most).
+4. re-meshing a knotted solution whose Hamiltonian misses by at most ten
+   tolerances on its solved segments (:func:`repro.coulomb.mesh.remesh`, two
+   passes at most, each kept at a cost no higher), and, where that still
+   misses, the whole sequence again on a finer grid (``nodes`` × 1.5, twice
+   by default), starting from the last grid's knotted solution on its knots.
 
 A solution is returned only when IPOPT converged and both certificates
 pass (:func:`certificate_failure`): the re-propagation of the interpolated

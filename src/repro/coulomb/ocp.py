@@ -41,7 +41,11 @@ equilibrium force (the §V rule), which makes a radial maneuver degenerate
 
 Solver records: ``status`` (IPOPT return status), ``iterations``,
 ``solve_time`` (IPOPT wall time, s); IPOPT's "Solved_To_Acceptable_Level"
-counts as converged (CasADi ``success``).
+counts as converged (CasADi ``success``). :func:`reconfigure` (also
+:func:`solve_nlp`) is the single NLP solve for experts and raises
+:class:`ReconfigurationError` when IPOPT does not converge; the users' path,
+which returns only certified solutions, is
+:func:`repro.coulomb.certified.solve_reconfiguration`.
 """
 
 from __future__ import annotations
