@@ -58,8 +58,7 @@ def test_coulomb_degenerate_limit_is_certified_or_raises():
     # the limit exactly at the 30 m holding force: continuation in the limit down to it, then certified or raised
     a, b = {"separation": 30.0}, {"separation": 20.0}
     try:
-        r = solve_reconfiguration(a, b, "time", coulomb_limit=holding_force(a, b, 150.0, 150.0, 7.2915e-5),
-                                  refinements=0)
+        r = solve_reconfiguration(a, b, "time", coulomb_limit=holding_force(a, b, 150.0, 150.0, 7.2915e-5))
     except ReconfigurationNotCertified as err:
         assert err.certificate in ("ipopt", "propagation", "hamiltonian")
         return

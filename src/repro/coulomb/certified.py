@@ -222,6 +222,9 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     degenerate = math.isfinite(limit) and limit <= holding_force(initial, final, mass1, mass2, omega) * (1 + 1e-9)
     if degenerate:
         r = _continuation(solve, nodes, limit)
+        if not r.success:
+            # finer grids do not lift a degenerate limit: the control still has to sit on its bound
+            raise ReconfigurationNotCertified(name, r, *failure(r), spent["solves"], _time.perf_counter() - started)
     else:
         start = solve(nodes, cost="time", final_time=None) if cost in ("power", "fuel") else None
         r = solve(nodes, guess=start if start is not None and start.success else None)
