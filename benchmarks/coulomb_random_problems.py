@@ -24,6 +24,7 @@ from repro.coulomb.certified import certificate_failure
 from repro.coulomb.parameters import OMEGA
 from repro.coulomb.problems import random_problems
 
+
 def run(problems):
     """Solve each problem; a list of (problem, outcome, wall time (s), result or error)."""
     rows = []

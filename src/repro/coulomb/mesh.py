@@ -24,6 +24,7 @@ from repro.coulomb import lgl
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.transcription import MIN_SEGMENT_NODES, _check_max_iter, _check_segment_ratio
 
+
 def switching_knots(result, level_tol=1e-3, verdict="pontryagin"):
     """Fractions of t_f where a solution's controls switch between bound levels.
 
@@ -324,4 +325,3 @@ def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2,
         return result
     return replace(best, solve_time=result.solve_time + spent_time, iterations=result.iterations + spent_iter,
                    remesh_passes=result.remesh_passes + kept)
-

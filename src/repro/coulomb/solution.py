@@ -188,4 +188,3 @@ class Reconfiguration:
         """The Pontryagin certificate (dimensionless): :attr:`hamiltonian_spread` (about -1 / 0) with a
         free final time, :attr:`hamiltonian_constancy` (about the mean) with a fixed one."""
         return self.hamiltonian_constancy if self.final_time_fixed else self.hamiltonian_spread
-

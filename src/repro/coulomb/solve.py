@@ -23,6 +23,7 @@ from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA
 from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationError, ReconfigurationProblem
 from repro.coulomb.transcription import PATH_SAMPLES, _check_knots, _check_max_iter, _check_segment_ratio, transcribe
 
+
 def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=EP_LIMIT, final_time=None,
                 mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                 specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None, min_separation=None,
@@ -167,7 +168,6 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     if segment_ratio is not None and not knot_guess:
         raise ValueError("segment_ratio bounds the segments that knots cut: give knots too, or segment_ratio=None")
 
-
     nlp = transcribe(initial, final, cost, nodes, coulomb_limit=coulomb_limit, ep_limit=ep_limit, final_time=final_time,
                      mass1=mass1, mass2=mass2, omega=omega, debye_length=debye_length,
                      specific_impulse=specific_impulse, power_constant=power_constant, max_separation=max_separation,
@@ -208,7 +208,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     h_raw = run_v + np.sum(lam * Fv, axis=0)
 
     from repro.coulomb.certificates import (adjoint_costate, control_bound_excess, minimised_hamiltonian, propagate,
-                                             touch_points)
+                                            touch_points)
 
     # Hamiltonian H(x, u, λ) = F + λᵀ f with |u| written out (no split), for the PMP minimum condition
     lam_sym = ca.SX.sym("lam", 6)
