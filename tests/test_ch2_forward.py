@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from repro.ch2_thrust import environment
-from repro.ch2_thrust.enkf.forward import gp_realisations, gp_step_averages, propagate_ensemble, step_grid
+from repro.ch2_thrust.enkf.forward import propagate_ensemble, step_grid
+from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise, gp_realisations, gp_step_averages
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration, jgm3
 from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, satkit_trajectory
 
@@ -158,7 +159,6 @@ def test_epoch_must_be_a_datetime():
 
 def test_sample_and_hold_noise_is_independent_of_the_step():
     """With a hold cell, steps inside one cell share its sample whatever the step size."""
-    from repro.ch2_thrust.enkf.forward import GaussianProcessNoise
 
     noise = GaussianProcessNoise((1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0), hold=150.0)
     fine = noise.draw(np.arange(0.0, 601.0, 75.0), 2)
@@ -170,7 +170,6 @@ def test_sample_and_hold_noise_is_independent_of_the_step():
 
 
 def test_process_noise_bad_input():
-    from repro.ch2_thrust.enkf.forward import GaussianProcessNoise
 
     with pytest.raises(ValueError, match="scale"):
         GaussianProcessNoise((-1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0))
@@ -210,7 +209,7 @@ def test_compiled_integrator_matches_the_numpy_reference(monkeypatch):
     times = np.arange(0.0, 7201.0, 600.0)
 
     def run():
-        noise = forward.GaussianProcessNoise((1e-6, 2e-6, 1e-6), (30.0, 40.0, 50.0), np.random.default_rng(2))
+        noise = GaussianProcessNoise((1e-6, 2e-6, 1e-6), (30.0, 40.0, 50.0), np.random.default_rng(2))
         return propagate_ensemble(states, EPOCH, times, thrust, kappa, 4.0, 3000.0, process_noise=noise, return_velocity=True)
 
     pos, vel = run()

@@ -54,3 +54,10 @@ def test_the_package_is_walked_whole(graph):
 def test_import_contracts_hold(monkeypatch):
     monkeypatch.chdir(REPO_ROOT)
     assert lint_imports(config_filename=os.fspath(REPO_ROOT / "pyproject.toml"), no_cache=True) == 0
+
+
+def test_no_module_is_over_500_lines():
+    """A module is a few functions on one concern; past 500 lines it holds two."""
+    src = Path(__file__).resolve().parents[1] / "src" / "repro"
+    long = {str(p.relative_to(src)): n for p in src.rglob("*.py") if (n := len(p.read_text(encoding="utf-8").splitlines())) > 500}
+    assert not long, long

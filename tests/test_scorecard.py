@@ -16,13 +16,12 @@ from repro.scorecard import (
     build_scorecard,
     chapter_of,
     read_computed_values,
-    scorecard_markdown,
-    scorecard_summary_html,
     summary_line,
     table_shape,
     verdict_mismatches,
     write_computed_values,
 )
+from repro.scorecard_page import scorecard_markdown, scorecard_summary_html
 
 THESIS = "001_b6aea43f65f44efd.txt"
 COULOMB = "003_0c21f41b546dc5ca.txt"

@@ -3,7 +3,8 @@
 from pathlib import Path
 
 from repro.published import load_registry
-from repro.scorecard import build_scorecard, read_computed_values, scorecard_markdown, summary_line
+from repro.scorecard import build_scorecard, read_computed_values, summary_line
+from repro.scorecard_page import scorecard_markdown
 from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.scorecard import scorecard_summary_html
+from repro.scorecard_page import scorecard_summary_html
 from repro.workflow import logged
 
 snakemake = globals()["snakemake"]  # injected by Snakemake

@@ -30,7 +30,8 @@ from repro._lazy import lazy_exports
 # pull in the others' dependencies
 __getattr__, __dir__ = lazy_exports(__name__, {
     "computed": ["computed_values"],
-    "spiral": ["SpiralDesign", "design_flat_floor_spiral", "escape_radius", "escape_time", "escape_time_eq2", "escape_time_eq6", "escape_time_eq7", "gamma_ratio", "orbital_speed", "radius_at_escape", "spiral_angle", "spiral_state", "spiral_waypoints"],
+    "spiral_design": ["SpiralDesign", "design_flat_floor_spiral", "spiral_waypoints"],
+    "spiral": ["escape_radius", "escape_time", "escape_time_eq2", "escape_time_eq6", "escape_time_eq7", "gamma_ratio", "orbital_speed", "radius_at_escape", "spiral_angle", "spiral_state"],
     "waypoint_lp": ["InfeasibleWaypointError", "Waypoint", "WaypointPlan", "plan_waypoints"],
 })
 

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from repro.airbearing import claims, curves, spiral, timing, waypoint_lp
+from repro.airbearing import claims, curves, spiral, spiral_design, timing, waypoint_lp
 from repro.airbearing.platform import PlatformParameters, tracking_summary
 
 #: Rows measured on the simulated escape runs (the workflow's ``escape_run.npz`` and
@@ -72,7 +72,7 @@ def computed_values(config: dict, run: dict | None = None, run_no_delay: dict | 
     sc = cfg["scaling"]
     p = PlatformParameters.from_config(cfg["platform"])
 
-    design = spiral.design_flat_floor_spiral(ff["start_radius"], ff["escape_radius"], ff["total_time"])
+    design = spiral_design.design_flat_floor_spiral(ff["start_radius"], ff["escape_radius"], ff["total_time"])
     # the design's own (gamma, a_p, mu) must give back the floor numbers: r0 from Eq. 3, r_esc Eq. 4, t_esc Eq. 2
     r0_back = math.sqrt(design.gamma * design.mu / design.accel)
 

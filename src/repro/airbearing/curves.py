@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro.airbearing import mocap, spiral, timing, twobody, waypoint_lp
+from repro.airbearing import mocap, spiral, spiral_design, timing, twobody, waypoint_lp
 from repro.airbearing.platform import PlatformParameters, simulate_escape_tracking, tracking_summary
 
 #: Stream numbers of the seeded generators (one per simulation).
@@ -38,7 +38,7 @@ def rng_for(seed: int, stream: str) -> np.random.Generator:
     return np.random.default_rng([int(seed), 4, STREAMS[stream]])
 
 
-def flat_floor_design(cfg) -> spiral.SpiralDesign:
+def flat_floor_design(cfg) -> spiral_design.SpiralDesign:
     """The Fig. 3 flat-floor design (0.4 m -> 1.5 m in 120 s).
 
     Parameters
@@ -52,7 +52,7 @@ def flat_floor_design(cfg) -> spiral.SpiralDesign:
         The design.
     """
     ff = cfg["spiral"]["flat_floor"]
-    return spiral.design_flat_floor_spiral(ff["start_radius"], ff["escape_radius"], ff["total_time"])
+    return spiral_design.design_flat_floor_spiral(ff["start_radius"], ff["escape_radius"], ff["total_time"])
 
 
 def hispeed_params(cfg):
@@ -118,7 +118,7 @@ def fig03_escape_spirals(cfg, n):
     revolutions = spiral.spiral_angle(t_esc, r0, accel, mu) / (2 * np.pi)
     t_h = np.linspace(0.0, t_esc, max(n, int(60 * revolutions)))
     hispeed = spiral.spiral_state(t_h, r0, accel, mu, ff["start_angle"])
-    waypoints = spiral.spiral_waypoints(design.r0, design.accel, design.mu, design.escape_time, ff["n_waypoints"],
+    waypoints = spiral_design.spiral_waypoints(design.r0, design.accel, design.mu, design.escape_time, ff["n_waypoints"],
                                         ff["start_angle"])
     return {
         "floor_x_m": floor["x"], "floor_y_m": floor["y"], "hispeed_x_m": hispeed["x"], "hispeed_y_m": hispeed["y"],

@@ -295,7 +295,7 @@ def simulate_escape_tracking(design, params: PlatformParameters, vicon: dict, rn
 
     Parameters
     ----------
-    design : repro.airbearing.spiral.SpiralDesign
+    design : repro.airbearing.spiral_design.SpiralDesign
         The scaled spiral (r0, a_p, mu).
     params : PlatformParameters
     vicon : dict

@@ -14,15 +14,11 @@ arguments (``ValueError`` naming the parameter).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from repro._checks import finite, positive, scalar_or_array
 
 __all__ = [
-    "SpiralDesign",
-    "design_flat_floor_spiral",
     "escape_radius",
     "escape_time",
     "escape_time_eq2",
@@ -35,7 +31,6 @@ __all__ = [
     "spiral_acceleration",
     "spiral_angle",
     "spiral_state",
-    "spiral_waypoints",
 ]
 
 
@@ -446,120 +441,3 @@ def revolution_spacing(r0, accel, mu):
     """
     gamma = np.asarray(gamma_ratio(r0, accel, mu))
     return scalar_or_array(4.0 * np.pi * gamma * np.asarray(r0, dtype=float))
-
-
-@dataclass(frozen=True)
-class SpiralDesign:
-    """A scaled escape spiral: start radius, gamma, a_p and mu (SI).
-
-    Attributes
-    ----------
-    r0 : float
-        Start radius (m).
-    gamma : float
-        Acceleration ratio (dimensionless).
-    accel : float
-        Propulsive acceleration a_p (m/s^2).
-    mu : float
-        Gravitational parameter of the scaled central body (m^3/s^2).
-    """
-
-    r0: float
-    gamma: float
-    accel: float
-    mu: float
-
-    def __getitem__(self, key):
-        return getattr(self, key)
-
-    def as_dict(self) -> dict:
-        return {"r0": self.r0, "gamma": self.gamma, "accel": self.accel, "mu": self.mu}
-
-    @property
-    def escape_time(self) -> float:
-        """Escape time of the design, Eq. 2 (s)."""
-        return escape_time(self.r0, self.accel, self.mu)
-
-    @property
-    def escape_radius(self) -> float:
-        """Radius at escape, Eq. 4 (m)."""
-        return radius_at_escape(self.r0, self.accel, self.mu)
-
-
-def design_flat_floor_spiral(r_start, r_escape, total_time):
-    """Scaled system whose spiral goes from ``r_start`` to escape at ``r_escape`` in ``total_time``.
-
-    Parameters
-    ----------
-    r_start : float
-        Start radius on the floor (m), > 0.
-    r_escape : float
-        Radius at escape (m), > r_start.
-    total_time : float
-        Escape time (s), > 0.
-
-    Returns
-    -------
-    SpiralDesign
-        ``gamma`` (Eq. 4 inverted: ``(r_start / r_escape)^2 / 2``), ``mu``
-        (Eq. 7 inverted) and ``accel = gamma mu / r_start^2`` (Eq. 3).
-
-    Raises
-    ------
-    ValueError
-        Non-positive argument (named), or ``r_escape <= r_start`` (gamma >= 1/2).
-
-    Notes
-    -----
-    Paper §III.A, Fig. 3 (0.4 m -> 1.5 m in 120 s), "designed based on the
-    method in Ref. [15]": Eqs. 3, 4 and 7 solved for gamma, mu and a_p.
-    """
-    r_start = float(positive("r_start", r_start))
-    r_escape = float(positive("r_escape", r_escape))
-    total_time = float(positive("total_time", total_time))
-    if r_escape <= r_start:
-        raise ValueError(f"r_escape must be > r_start (else gamma >= 1/2), got {r_escape!r} <= {r_start!r}")
-    gamma = 0.5 * (r_start / r_escape) ** 2
-    sqrt_mu = r_start**1.5 * (1.0 - (2.0 * gamma) ** 0.25) / (gamma * total_time)
-    mu = sqrt_mu**2
-    accel = gamma * mu / r_start**2
-    return SpiralDesign(r0=r_start, gamma=gamma, accel=accel, mu=mu)
-
-
-def spiral_waypoints(r0, accel, mu, total_time, n, theta0=0.0, stop_last=False):
-    """Waypoints ``W[j] = (x, y, tau, delta)`` sampled from the spiral (Eq. 8).
-
-    Parameters
-    ----------
-    r0, accel, mu : float
-        Spiral parameters (m, m/s^2, m^3/s^2).
-    total_time : float
-        Time of the last waypoint (s), <= escape time.
-    n : int
-        Number of waypoints after the start (>= 1), equally spaced in time.
-    theta0 : float, optional
-        Start angle (rad).
-    stop_last : bool, optional
-        Stop flag of the last waypoint.
-
-    Returns
-    -------
-    list of tuple
-        ``(x (m), y (m), tau (s), delta)``; the first waypoint is the start
-        with ``tau = 0``; ``tau`` is the time allowed from the previous one.
-
-    Notes
-    -----
-    Paper Eq. 8.
-    """
-    total_time = float(positive("total_time", total_time))
-    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
-    t = np.linspace(0.0, total_time, n + 1)
-    state = spiral_state(t, r0, accel, mu, theta0)
-    tau = np.diff(t, prepend=0.0)
-    points = []
-    for j in range(n + 1):
-        stop = bool(stop_last and j == n)
-        points.append((float(state["x"][j]), float(state["y"][j]), float(tau[j]), stop))
-    return points

@@ -10,7 +10,8 @@ Two halves, one folder each; :mod:`.environment` (satkit's offline data) serves 
 
 - :mod:`.enkf` -- Part 1 (§2.1-2.7.1), the ensemble Kalman update:
   :mod:`.enkf.truth` (satkit 'observed' data), :mod:`.enkf.gravity` and
-  :mod:`.enkf.forward` (vectorised ensemble forward model, Eq. 2.5),
+  :mod:`.enkf.forward` (vectorised ensemble forward model, Eq. 2.5) and
+  :mod:`.enkf.process_noise` (its modeling-error GP),
   :mod:`.enkf.modelerror` (§2.4), :mod:`.enkf.update` (Algorithm 1),
   :mod:`.enkf.inference` (§2.5-2.6); the rules' glue in :mod:`.enkf.runs`,
   :mod:`.enkf.files`, :mod:`.enkf.computed`, :mod:`.enkf.figures`,

@@ -22,7 +22,6 @@ precomputed once per stage time and shared by every member.
 from __future__ import annotations
 
 import datetime as _dt
-from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -30,6 +29,7 @@ from scipy.integrate._ivp import dop853_coefficients as _dop853
 
 from repro.blas import single_threaded_blas
 from repro.ch2_thrust.enkf.gravity import CHUNK, _numba, _numpy_gravity_t, compiled_terms
+from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
 from repro.ch2_thrust.environment import satkit as _satkit
 from repro.progress import Progress
 
@@ -42,143 +42,6 @@ _N = _dop853.N_STAGES
 _A = _dop853.A[:_N, :_N]
 _B = _dop853.B
 _C = _dop853.C[:_N]
-
-
-@dataclass(frozen=True)
-class GaussianProcessNoise:
-    """Process noise n(t) of Eq. 2.5: independent GPs per RTN axis (§2.4, Eq. 2.8).
-
-    Attributes
-    ----------
-    scale : tuple of 3 floats
-        Kernel scale tau per axis, radial/along-track/cross-track (m/s^2): the
-        noise standard deviation.
-    length : tuple of 3 floats
-        Kernel length L per axis (s).
-    rng : numpy.random.Generator
-        Source of the realisations (one per member and axis).
-    hold : float or None
-        Noise cell (s). With a value, the process is *sampled* at the centres
-        of fixed cells of this length and each integration step holds the
-        sample of the cell containing its midpoint (sample-and-hold, the
-        thesis-like reading that reproduces the published posterior width;
-        its strength depends on ``hold``, not on the integration step). With
-        None, each step holds the exact *average* of the process over the
-        step (:func:`gp_step_averages`; the continuous GP's impulse).
-    """
-
-    scale: tuple
-    length: tuple
-    rng: np.random.Generator
-    hold: float | None = None
-
-    def __post_init__(self):
-        if len(self.scale) != 3 or len(self.length) != 3:
-            raise ValueError("process_noise scale and length need three axes (radial, along-track, cross-track)")
-        if any(s < 0 for s in self.scale):
-            raise ValueError(f"process_noise scale must be >= 0 (m/s^2), got {self.scale}")
-        if any(length <= 0 for length in self.length):
-            raise ValueError(f"process_noise length must be > 0 (s), got {self.length}")
-        if self.hold is not None and not self.hold > 0:
-            raise ValueError(f"process_noise hold must be > 0 (s) or None, got {self.hold}")
-
-    def draw(self, grid: np.ndarray, members: int) -> np.ndarray:
-        """Per-step noise, shape (3 RTN axes, members, len(grid) - 1) (m/s^2), for step edges ``grid`` (s)."""
-        if self.hold is None:
-            return np.stack([gp_step_averages(grid, s, length, members, self.rng) for s, length in zip(self.scale, self.length)])
-        n_cells = int(np.ceil(grid[-1] / self.hold - 1e-9)) or 1
-        centres = self.hold * (np.arange(n_cells) + 0.5)
-        cells = np.stack([gp_realisations(centres, s, length, members, self.rng) for s, length in zip(self.scale, self.length)])
-        mid = 0.5 * (grid[:-1] + grid[1:])
-        return cells[:, :, np.minimum((mid // self.hold).astype(int), n_cells - 1)]
-
-
-def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng: np.random.Generator) -> np.ndarray:
-    """``n`` realisations of a zero-mean GP with the kernel of Eq. 2.8 at ``times``.
-
-    Parameters
-    ----------
-    times : ndarray
-        Sample times (s).
-    scale : float
-        Kernel scale tau, the standard deviation (m/s^2).
-    length : float
-        Kernel length L (s).
-    n : int
-        Number of realisations.
-    rng : numpy.random.Generator
-
-    Returns
-    -------
-    ndarray, shape (n, len(times))
-        Realisations (m/s^2).
-
-    Notes
-    -----
-    Covariance k(dt) = tau^2 exp(-dt^2 / (2 L^2)) (thesis Eq. 2.8 read as the
-    autocovariance with tau the standard deviation). A small jitter keeps the
-    Cholesky factor of the near-singular squared-exponential matrix finite.
-    """
-    times = np.asarray(times, dtype=float)
-    _check_kernel(scale, length)
-    lag = times[:, None] - times[None, :]
-    cov = np.exp(-0.5 * (lag / length) ** 2) + 1e-9 * np.eye(times.size)
-    return scale * rng.standard_normal((n, times.size)) @ np.linalg.cholesky(cov).T
-
-
-def _check_kernel(scale, length):
-    if scale < 0:
-        raise ValueError(f"scale must be >= 0 (m/s^2), got {scale}")
-    if length <= 0:
-        raise ValueError(f"length must be > 0 (s), got {length}")
-
-
-def _se_double_integral(u, length):
-    """G(u) with G'' = exp(-u^2 / 2L^2): the double antiderivative of the unit-scale kernel (s^2)."""
-    from scipy.special import erf
-
-    return u * length * np.sqrt(np.pi / 2) * erf(u / (length * np.sqrt(2))) + length**2 * np.exp(-0.5 * (u / length) ** 2)
-
-
-def gp_step_averages(edges: np.ndarray, scale: float, length: float, n: int, rng: np.random.Generator) -> np.ndarray:
-    """``n`` realisations of the GP of Eq. 2.8 averaged over each step [edges[i], edges[i+1]].
-
-    Parameters
-    ----------
-    edges : ndarray, shape (k + 1,)
-        Step boundaries (s), increasing.
-    scale, length : float
-        Kernel scale tau (m/s^2) and length L (s).
-    n : int
-        Number of realisations.
-    rng : numpy.random.Generator
-
-    Returns
-    -------
-    ndarray, shape (n, k)
-        Step means of the process (m/s^2).
-
-    Notes
-    -----
-    The integrator holds the noise constant over each step (a noise that
-    varies inside a step is sampled at the Runge-Kutta stage times and
-    amplified). Holding the exact *step average* of the process, whose
-    covariance is the double integral of the kernel
-    (G(b - c) - G(a - c) - G(b - d) + G(a - d)) / (h_i h_j), gives each step
-    the velocity impulse the continuous process gives it, so the effect of
-    the noise does not depend on the step size.
-    """
-    edges = np.asarray(edges, dtype=float)
-    _check_kernel(scale, length)
-    a, b = edges[:-1], edges[1:]
-    h = b - a
-
-    def g(u):
-        return _se_double_integral(u, length)
-
-    cov = (g(b[:, None] - a[None, :]) - g(a[:, None] - a[None, :]) - g(b[:, None] - b[None, :]) + g(a[:, None] - b[None, :])) / np.outer(h, h)
-    cov += 1e-12 * np.max(np.diag(cov)) * np.eye(h.size)
-    return scale * rng.standard_normal((n, h.size)) @ np.linalg.cholesky(cov).T
 
 
 def _per_member(value, members: int, name: str) -> np.ndarray:
@@ -293,7 +156,7 @@ def propagate_ensemble(
     process_noise : GaussianProcessNoise, optional
         GP process noise in RTN, held constant over each integration step (a
         noise varying inside a step would be sampled at the Runge-Kutta stage
-        times and amplified); see :class:`GaussianProcessNoise` for the two
+        times and amplified); see :class:`repro.ch2_thrust.enkf.process_noise.GaussianProcessNoise` for the two
         ways of drawing the held values.
     max_step : float
         Largest integration step (s); steps also end on every output time

@@ -15,7 +15,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from repro.ch2_thrust.enkf.update import enkf_update
-from repro.ch2_thrust.enkf.forward import GaussianProcessNoise, propagate_ensemble
+from repro.ch2_thrust.enkf.forward import propagate_ensemble
+from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
 from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
 
 
@@ -202,7 +203,7 @@ def posterior(
     rng : numpy.random.Generator
     process_noise : dict, optional
         ``{"scale": (3,) m/s^2, "length": (3,) s, "hold": s or None}`` of the
-        GP (see :class:`repro.ch2_thrust.enkf.forward.GaussianProcessNoise`); None = none.
+        GP (see :class:`repro.ch2_thrust.enkf.process_noise.GaussianProcessNoise`); None = none.
     with_drag : bool
         Infer kappa (False: the forward model has no drag, §2.7.1).
     degree : int

@@ -15,7 +15,7 @@ from scipy import optimize, stats
 
 from repro import _checks
 from repro.ch2_thrust.enkf import modelerror
-from repro.ch2_thrust.enkf.forward import gp_realisations
+from repro.ch2_thrust.enkf.process_noise import gp_realisations
 from repro.ch2_thrust.enkf.inference import Scenario, observe, posterior, power_law_exponent, scenario_from_config
 from repro.ch2_thrust.enkf.files import sweep_values
 from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state
