@@ -37,6 +37,7 @@ from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_
 from repro.coulomb.solution import HAMILTONIAN_THEORY
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.power import coulomb_power, ep_power
+from repro.progress import Progress
 
 
 def _common(cfg):
@@ -239,6 +240,10 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     if set(fixed) & set(costs):
         raise ValueError(f"fixed_final_time_tau must not name a free-final-time cost of costs {costs}, got {sorted(fixed)}")
     out = {}
+    solves = len(separations) * (len(costs) + len(fixed))
+    progress = Progress(f"family at {len(separations)} separations", solves, unit="solves") if solves else None
+    if progress is not None:
+        progress.update(0)
     for cost in (*costs, *fixed):
         kw = {**c, "final_time": fixed[cost] / cfg["omega"] if cost in fixed else None}
         prev = None
@@ -253,6 +258,7 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
             prev = r  # the chain warm starts from the one polynomial
             knot = cost == "fuel" and (hamiltonian_tol is None or not r.hamiltonian_check <= hamiltonian_tol)
             out[(cost, float(sep))] = refine_at_switches(r) if knot else r
+            progress.update(len(out))  # at least one solve when the loop runs
     return out
 
 
@@ -429,13 +435,18 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
                                 knots=knots or None, segment_ratio=2.0 if knots else None,
                                 name=f"along-track (non-natural) min {cost}, fixed t_f", **c)
     prev, prev_sep = r, float(at["separation"])
-    for target in sorted(float(v) for v in separations if v > at["separation"]):
+    targets = sorted(float(v) for v in separations if v > at["separation"])
+    progress = Progress("non-natural family", len(targets), unit="members") if targets else None
+    if progress is not None:
+        progress.update(0)
+    for done, target in enumerate(targets, start=1):
         while prev_sep < target:
             sep = min(target, prev_sep + step)
             prev = _knotted_at_approach(a, {"separation": sep, "psi": at["non_natural_psi"]}, nodes, prev,
                                         f"non-natural family min time to {sep:g} m", c)
             prev_sep = sep
         out[f"family_time_{target:g}m"] = prev
+        progress.update(done)  # targets is not empty inside the loop
     return out
 
 
