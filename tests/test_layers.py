@@ -4,8 +4,10 @@
   the rules call (:mod:`repro.workflow`) may import matplotlib, directly or
   through another module; physics, tables and computed values may not.
 - No module imports snakemake: the rules call the package, never the reverse.
-- The import-linter contracts in pyproject.toml hold (the area packages sit
-  above the shared core).
+- The shared core, every top-level module but :mod:`repro.workflow`, imports
+  no area package and not the glue, directly or through another module.
+- The import-linter contracts in pyproject.toml hold (the glue above the area
+  packages, the areas independent of each other).
 
 A new module is covered the moment it exists.
 """
@@ -42,6 +44,17 @@ def test_no_module_imports_snakemake(graph):
         return
     reaching = {m: graph.find_shortest_chain(m, "snakemake") for m in graph.modules if m.startswith("repro")}
     assert {m: chain for m, chain in reaching.items() if chain} == {}
+
+
+def test_the_shared_core_imports_no_area_and_not_the_glue(graph):
+    """A subpackage of repro is an area; a top-level module is the shared core, except the glue (repro.workflow)."""
+    src = REPO_ROOT / "src" / "repro"
+    areas = {f"repro.{p.parent.name}" for p in src.glob("*/__init__.py")}
+    core = {f"repro.{p.stem}" for p in src.glob("*.py") if p.stem not in ("__init__", "workflow")}
+    assert {"repro.ch2_thrust", "repro.coulomb"} <= areas and {"repro.scorecard", "repro.progress"} <= core
+    reaching = {(m, target): graph.find_shortest_chain(m, target, as_packages=True)
+                for m in core for target in areas | {"repro.workflow"}}
+    assert {k: chain for k, chain in reaching.items() if chain} == {}
 
 
 def test_the_package_is_walked_whole(graph):
