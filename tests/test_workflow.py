@@ -117,7 +117,13 @@ def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_th
     assert html.escape(summary_line(card)) in summary_page
     # and the scorecard's own summaries and per-area tables, as a page of its own
     assert "<th>reproduced</th>" in summary_page and "<th>not yet</th>" in summary_page
-    assert all(f"<td><code>{row_id}</code></td>" in summary_page for row_id in card["id"])
+    # every row: a line of its own, or a cell of its printed table's grid (ids <prefix>.<row>.<column>)
+    in_grids = [row_id for row_id in card["id"] if f"<td><code>{row_id}</code></td>" not in summary_page]
+    for row_id in in_grids:
+        prefix, row, column = row_id.rsplit(".", 2)
+        assert f"<code>{prefix}.&lt;row&gt;.&lt;column&gt;</code>" in summary_page, row_id
+        assert f"<td>{row}</td>" in summary_page and f"<th>{column}</th>" in summary_page, row_id
+    assert len(in_grids) < len(card) / 2
     assert "tables/scorecard.csv" in results
     # each rendered notebook is in the report, and the front page links to it
     front = _report_variable(page, "workflow_desc")
