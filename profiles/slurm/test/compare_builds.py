@@ -6,7 +6,10 @@ Every file under ``figures/``, ``tables/`` and ``results/`` must exist in both
 trees with the same bytes. A ``.npz`` is compared member by member (name and
 bytes of every stored array): ``numpy.savez`` stamps each zip member with the
 time it was written, so two builds a minute apart never share the container's
-bytes even when every array does. Exits 1 and names the files that differ.
+bytes even when every array does. Snakemake's benchmark files
+(``results/benchmarks/``) hold each job's timings: they must exist in both
+trees, and their contents differ by design. Exits 1 and names the files that
+differ.
 """
 
 from __future__ import annotations
@@ -17,6 +20,8 @@ from pathlib import Path
 
 #: Output folders of the workflow (logs and .snakemake/ differ by design).
 OUTPUT_DIRS = ("figures", "tables", "results")
+#: Under the output folders, what records how a job ran rather than what it made: present in both, not compared.
+TIMINGS = "results/benchmarks/"
 
 
 def output_files(root: Path) -> set[str]:
@@ -44,14 +49,15 @@ def main(argv: list[str]) -> int:
     local_files, cluster_files = output_files(local), output_files(cluster)
     problems = [f"only in the local build: {f}" for f in sorted(local_files - cluster_files)]
     problems += [f"only in the cluster build: {f}" for f in sorted(cluster_files - local_files)]
-    problems += [f"differs: {f}" for f in sorted(local_files & cluster_files) if not same_output(local / f, cluster / f)]
+    compared = sorted(f for f in local_files & cluster_files if not f.startswith(TIMINGS))
+    problems += [f"differs: {f}" for f in compared if not same_output(local / f, cluster / f)]
     if not local_files:
         problems.append("the local build wrote no outputs")
     for line in problems:
         print(f"compare_builds: {line}", file=sys.stderr)
     if problems:
         return 1
-    print(f"compare_builds: {len(local_files)} output files identical")
+    print(f"compare_builds: {len(compared)} output files identical, {len(local_files) - len(compared)} timing files in both")
     return 0
 
 
