@@ -174,6 +174,11 @@ class PlatformParameters:
 def thruster_geometry(lever_arm):
     """Body-frame positions (m) and force directions of the eight thrusters.
 
+    Parameters
+    ----------
+    lever_arm : float
+        Half-side of the thruster square (m), > 0.
+
     Returns
     -------
     positions : numpy.ndarray, shape (8, 2)
@@ -181,6 +186,11 @@ def thruster_geometry(lever_arm):
         Unit force direction (opposite to the exhaust). Pairs (0, 1): +x,
         (2, 3): -x, (4, 5): +y, (6, 7): -y; within a pair the two thrusters
         give opposite torques.
+
+    Raises
+    ------
+    ValueError, TypeError
+        If ``lever_arm`` is not finite and > 0 (ValueError) or not a real number (TypeError).
 
     Notes
     -----
@@ -225,11 +235,25 @@ def allocate_thrust(wrench, mix, thrust_max):
     scaled down uniformly (§V.B's thrust scaling, which keeps the wrench's
     direction but not its size).
 
+    Parameters
+    ----------
+    wrench : array_like, shape (3,)
+        Body force x, y (N) and torque (N m), finite.
+    mix : numpy.ndarray, shape (3, 8)
+        Thrust-to-wrench matrix of :func:`mixing_matrix` (N per N, N m per N).
+    thrust_max : float
+        Largest thrust of one thruster (N).
+
     Returns
     -------
     thrust : numpy.ndarray, shape (8,)
     scale : float
         The scaling applied (1 when unsaturated).
+
+    Raises
+    ------
+    ValueError, TypeError
+        If ``wrench`` is not finite (ValueError) or not real numbers (TypeError).
     """
     wrench = finite("wrench", wrench)
     result = linprog(np.ones(mix.shape[1]), A_eq=mix, b_eq=wrench, bounds=(0.0, None), method="highs")

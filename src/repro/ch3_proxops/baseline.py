@@ -45,6 +45,11 @@ def max_orbit_frequency(thrust: float, mass: float, radius: float) -> float:
 def orbit_period(omega: float) -> float:
     """Period 2π/Ω (s) of an orbit of frequency ``omega`` (rad/s).
 
+    Parameters
+    ----------
+    omega : float
+        Orbit frequency Ω (rad/s), > 0.
+
     Returns
     -------
     float
@@ -54,6 +59,8 @@ def orbit_period(omega: float) -> float:
     ------
     ValueError
         If ``omega`` is not finite or not > 0.
+    TypeError
+        If ``omega`` is not a single real number.
     """
     return 2.0 * math.pi / positive_scalar("omega", omega)
 

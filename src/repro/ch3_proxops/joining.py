@@ -9,8 +9,18 @@ from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
 def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 2) -> float:
-    """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51); ``radius`` (m), ``omega``
-    (rad/s) and ``accel_max`` (m/s²) > 0, ``n`` > 1 (Eq. 3.33).
+    """Profile time t_p,1 = (n+1) r_d Ω_d / (F_max/m) (s) (Eq. 3.51).
+
+    Parameters
+    ----------
+    radius : float
+        Orbit radius r_d (m), > 0.
+    omega : float
+        Orbit frequency Ω_d (rad/s), > 0.
+    accel_max : float
+        Largest acceleration F_max/m (m/s²), > 0.
+    n : float, optional
+        Degree of the a_x profile (dimensionless), > 1 (Eq. 3.33); default 2.
 
     Returns
     -------
@@ -21,6 +31,8 @@ def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 
     ------
     ValueError
         If ``radius``, ``omega`` or ``accel_max`` is not > 0, or ``n`` <= 1.
+    TypeError
+        If an argument is not a single real number.
     """
     radius, omega = positive_scalar("radius", radius), positive_scalar("omega", omega)
     accel_max = positive_scalar("accel_max", accel_max)
@@ -172,7 +184,22 @@ def join_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=
 
 
 def leave_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=0.0) -> LeaveOrbit:
-    """Leave the circular orbit (``radius`` (m), ``omega`` (rad/s)) to rest; arguments as :func:`join_orbit`.
+    """Leave the circular orbit (``radius`` (m), ``omega`` (rad/s)) to rest at that radius.
+
+    Parameters
+    ----------
+    radius : float
+        Orbit radius r_d (m).
+    omega : float
+        Orbit frequency Ω_d (rad/s).
+    accel_max : float
+        Largest acceleration F_max/m (m/s²); must be >= Ω_d² r_d (Eq. 3.49).
+    n : float
+        Degree of the a_x profile (dimensionless), > 1 (Eq. 3.32).
+    start_angle : float, optional
+        Absolute angle at the start (rad); checked when stitched.
+    start_height : float
+        Height of the orbit plane (m).
 
     Returns
     -------

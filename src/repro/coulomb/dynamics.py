@@ -308,11 +308,33 @@ def eom_nondimensional(x, u, lib=None):
 def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
     """Scale a dimensional state (SI) and forces (N) by Eq. 16.
 
+    Parameters
+    ----------
+    state : array_like, shape (6,) or (6, n)
+        (ψ, ψ̇, L, L̇, θ, θ̇) (rad, rad/s, m, m/s, rad, rad/s); finite, L > 0,
+        cos θ ≠ 0.
+    forces : array_like
+        Forces (N), e.g. (F_cf, F_ψ, F_θ); not checked.
+    mass : float
+        Reduced mass m (kg), > 0.
+    length_ref : float
+        Reference length L_ref (m), > 0.
+    omega : float, optional
+        Orbit rate Ω (rad/s), > 0; default :data:`repro.coulomb.parameters.OMEGA`.
+
     Returns
     -------
     tuple of numpy.ndarray
         (x, u): x = (ψ, ψ̇/Ω, L/L_ref, L̇/(Ω L_ref), θ, θ̇/Ω),
         u = F / (m Ω² L_ref).
+
+    Raises
+    ------
+    ValueError
+        If ``state`` is not finite, not of shape (6,) or (6, n), has L <= 0 or
+        cos θ = 0, or ``mass``, ``length_ref`` or ``omega`` is not > 0.
+    TypeError
+        If ``state``, ``mass``, ``length_ref`` or ``omega`` is not real.
     """
     psi, dpsi, L, dL, th, dth = _state(state)
     mass, length_ref, omega = positive("mass", mass), positive("length_ref", length_ref), positive("omega", omega)

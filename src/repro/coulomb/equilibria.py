@@ -84,7 +84,21 @@ def equilibrium_charge(separation, kind="radial", mass1=MASS1, mass2=MASS2, omeg
 
     The craft carry +q and -q when the product is negative (radial) and equal
     charges when it is positive (orbit-normal); 0 for along-track.
-    Parameters as :func:`equilibrium_charge_product`.
+
+    Parameters
+    ----------
+    separation : float or array
+        Separation L (m), > 0.
+    kind : {"radial", "along-track", "orbit-normal"}
+        Equilibrium direction.
+    mass1, mass2 : float
+        Craft masses (kg); Eq. 18 uses the reduced mass.
+    omega : float
+        Orbit rate Ω (rad/s).
+    debye_length : float
+        λ_d (m); ``math.inf`` for no shielding.
+    coulomb_constant : float
+        k_c (N m²/C²).
 
     Returns
     -------

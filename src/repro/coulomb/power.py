@@ -50,7 +50,12 @@ from repro.coulomb.parameters import (COULOMB_CONSTANT, DEBYE_LENGTH, EFFICIENCY
 
 
 def exhaust_velocity(specific_impulse=SPECIFIC_IMPULSE):
-    """v_e = g I_sp (m/s); ``specific_impulse`` in s, > 0.
+    """v_e = g I_sp (m/s).
+
+    Parameters
+    ----------
+    specific_impulse : float, optional
+        I_sp (s), > 0; default :data:`repro.coulomb.parameters.SPECIFIC_IMPULSE`.
 
     Returns
     -------
@@ -61,6 +66,8 @@ def exhaust_velocity(specific_impulse=SPECIFIC_IMPULSE):
     ------
     ValueError
         If ``specific_impulse`` is not > 0.
+    TypeError
+        If ``specific_impulse`` is not a single real number.
     """
     return STANDARD_GRAVITY * positive_scalar("specific_impulse", specific_impulse)
 
@@ -141,9 +148,19 @@ def ep_power(force_magnitude, specific_impulse=SPECIFIC_IMPULSE):
 def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     """|F| L² e^{L/λ} λ/(L+λ) (N m²): the Eq. 29 dependence of V_sc² (times r_sc²/k_c).
 
-    ``force`` F_cf (N), ``separation`` L (m, > 0), ``debye_length`` λ_d (m, > 0; ``math.inf``:
-    no shielding). With ``lib`` (``casadi``, symbolic) ``force`` must already be |F| and nothing
+    With ``lib`` (``casadi``, symbolic) ``force`` must already be |F| and nothing
     is checked; with numpy the inputs are.
+
+    Parameters
+    ----------
+    force : float, numpy.ndarray or casadi.SX
+        Coulomb force F_cf (N); |F_cf| with ``lib``.
+    separation : float, numpy.ndarray or casadi.SX
+        Separation L (m), > 0.
+    debye_length : float
+        Debye length λ_d (m), > 0; ``math.inf``: no shielding.
+    lib : module, optional
+        ``casadi`` for a symbolic expression; None (default): numpy.
 
     Returns
     -------
@@ -155,6 +172,8 @@ def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     ValueError
         Numeric inputs only: ``force`` not finite, ``separation`` not > 0 or
         ``debye_length`` not > 0.
+    TypeError
+        Numeric inputs only: ``force`` or ``separation`` not real.
     """
     if lib is not None:
         return force * separation**2 * lib.exp(separation / debye_length) * debye_length / (separation + debye_length)
@@ -221,7 +240,14 @@ def electron_saturation_current_density(electron_density, electron_temperature):
 def power_constant_from_plasma(electron_density, electron_temperature, coulomb_constant=COULOMB_CONSTANT):
     """C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²): the high-voltage limit of Eqs. 28-31 (module notes).
 
-    ``electron_density`` in m⁻³, ``electron_temperature`` in K, ``coulomb_constant`` k_c in N m²/C².
+    Parameters
+    ----------
+    electron_density : float
+        n_e (m⁻³), > 0.
+    electron_temperature : float
+        T_e (K), > 0.
+    coulomb_constant : float, optional
+        k_c (N m²/C²), > 0; default :data:`repro.coulomb.parameters.COULOMB_CONSTANT`.
 
     Returns
     -------

@@ -239,8 +239,60 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
                debye_length, specific_impulse, power_constant, max_separation, min_separation,
                max_separation_acceleration, knot_guess, segment_ratio, guess, final_time_guess, hessian, tol,
                acceptable_tol, max_iter, verbose):
-    """The LGL pseudospectral NLP of one reconfiguration (arguments as :func:`repro.coulomb.solve.reconfigure`,
-    already type-checked there; ``knot_guess`` the checked knots).
+    """The LGL pseudospectral NLP of one reconfiguration.
+
+    The arguments are those of :func:`repro.coulomb.solve.reconfigure`, already
+    type-checked there, with ``knot_guess`` its checked ``knots``.
+
+    Parameters
+    ----------
+    initial, final : dict
+        End states: ``separation`` (m), ``psi`` (rad), ``theta`` (rad); rates zero.
+        Missing keys: 25 m, 0 rad, 0 rad.
+    cost : {"time", "acceleration", "fuel", "power"}
+        Eqs. 23, 24, 26, 27.
+    nodes : int
+        Total number of LGL nodes (count).
+    coulomb_limit : float or None
+        Largest |F_cf| (N); None: the larger of the two end states' equilibrium forces.
+    ep_limit : float
+        Largest |F_ψ|, |F_θ| (N).
+    final_time : float or None
+        Fixed final time (s); None = free.
+    mass1, mass2 : float
+        Craft masses (kg).
+    omega : float
+        Orbit rate Ω (rad/s).
+    debye_length : float
+        λ_d (m).
+    specific_impulse : float
+        EP I_sp (s), for the power cost.
+    power_constant : float
+        Coulomb power constant C_p (W N⁻¹ m⁻²) of the ``power`` cost.
+    max_separation, min_separation : float or None
+        Bounds on the separation along the maneuver (m); None: 20 and 0.1
+        initial separations.
+    max_separation_acceleration : float or None
+        Bound on |L''| at the nodes (m/s²); None: none.
+    knot_guess : sequence of float
+        Interior knots, ascending in (0, 1) (fractions of t_f, dimensionless);
+        empty for one segment.
+    segment_ratio : float or None
+        With knots: bound on each segment's duration as a factor (> 1,
+        dimensionless) of its initial guess; None: durations free (>= 10⁻³).
+    guess : Reconfiguration or None
+        Warm start, interpolated onto the new nodes.
+    final_time_guess : float or None
+        Initial guess of a free final time (s), used without ``guess``; None: τ_f = 5
+        (dimensionless).
+    hessian : {"exact", "limited-memory"}
+        IPOPT Hessian approximation.
+    tol, acceptable_tol : float
+        IPOPT's convergence and "acceptable" tolerances (dimensionless).
+    max_iter : int
+        IPOPT iteration limit (count).
+    verbose : bool
+        Print IPOPT's iteration log.
 
     Returns
     -------
@@ -249,9 +301,9 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
     Raises
     ------
     ValueError
-        If an end state lies outside the NLP's box or violates a control bound, a separation bound does
-        not contain both end separations, or the knots leave fewer than :data:`MIN_SEGMENT_NODES` nodes
-        a segment.
+        If an end state has unknown keys, lies outside the NLP's box or violates a control bound, a
+        separation bound does not contain both end separations, the knots leave fewer than
+        :data:`MIN_SEGMENT_NODES` nodes a segment, or ``coulomb_limit`` is not a positive number.
     TypeError
         If an end state or a separation bound is not a number.
     """

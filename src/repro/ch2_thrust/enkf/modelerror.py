@@ -190,12 +190,26 @@ def squared_exponential(lag, scale, length):
 def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 120.0) -> tuple[float, float]:
     """Fit Eq. 2.8 to the sample autocovariance for lags <= ``fit_lag`` (s).
 
+    Parameters
+    ----------
+    lags : ndarray
+        Lags (s), increasing from 0, as from :func:`sample_autocovariance`.
+    autocovariance : ndarray
+        Sample autocovariance at ``lags`` (data unit²).
+    fit_lag : float, optional
+        Largest lag fitted (s); default 120 s.
+
     Returns
     -------
     scale : float
         tau, the standard deviation of the process (data unit).
     length : float
         L (s).
+
+    Raises
+    ------
+    ValueError
+        If fewer than three lags are <= ``fit_lag``.
 
     Notes
     -----
@@ -298,6 +312,11 @@ def _planet_gm(body) -> float:
 def order_of_magnitude(acceleration: float) -> float:
     """log10 of an acceleration (m/s², > 0) in km/hr^2 (the unit of Table 2.1).
 
+    Parameters
+    ----------
+    acceleration : float
+        Acceleration (m/s²), > 0.
+
     Returns
     -------
     float
@@ -307,5 +326,7 @@ def order_of_magnitude(acceleration: float) -> float:
     ------
     ValueError
         If ``acceleration`` is not finite or not > 0.
+    TypeError
+        If ``acceleration`` is not a single real number.
     """
     return float(np.log10(positive_scalar("acceleration", acceleration) / KM_PER_HR2))

@@ -349,7 +349,21 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
     the analytical column is given (:func:`matched_prior`), and its process
     noise is the modeling-error GP fitted at that altitude, the same GP whose
     white-noise limit gives the analytical column's ``R_modeling error``.
-    ``progress`` reports the ensemble propagation's progress (:class:`repro.progress.Progress`).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI).
+    linear_cfg : dict
+        ``ch2_linear`` configuration section (SI; uses ``table2_4`` and ``map_prior``).
+    members : int
+        Ensemble size (count).
+    seed : int
+        Base seed of the run's random generator.
+    index : int
+        Case of ``linear_cfg["table2_4"]["cases"]`` (row of Table 2.4), from 0.
+    progress : bool, optional
+        Report the ensemble propagation's progress (:class:`repro.progress.Progress`).
 
     Returns
     -------
@@ -357,6 +371,12 @@ def table2_4_point(cfg: dict, linear_cfg: dict, members: int, seed: int, index: 
         The case (``firing_time_s``, ``interval_s``, ``sensor_noise_3sigma_m``),
         ``members``, and the posterior ``acceleration_mean_m_s2`` /
         ``acceleration_sd_m_s2`` of F/m, with ``acceleration_true_m_s2``.
+
+    Raises
+    ------
+    ValueError
+        If ``index`` is not a case of ``linear_cfg["table2_4"]["cases"]``, or
+        ``linear_cfg["map_prior"]["acceleration_sd"]`` is not > 0 (:func:`matched_prior`).
     """
     from repro.ch2_thrust.linear.maps import EARTH_RADIUS, truncation_gp
 
@@ -398,7 +418,18 @@ def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
     thrust prior is centred on the true thrust with sd ``m σ_a``, and the
     drag coefficient's sd gives a drag acceleration sd of ``σ_a`` at the
     circular speed (``κ v² / 2m``, Eq. 2.6), so the EnKF's a₁ (thrust) and
-    a₂ (drag, always on) carry the analytical model's prior. ``radius`` in m.
+    a₂ (drag, always on) carry the analytical model's prior.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI; uses ``sweep_acceleration`` (m/s²),
+        ``prior`` and ``spacecraft``).
+    map_prior : dict
+        ``ch2_linear`` prior: ``position_sd`` (m), ``velocity_sd`` (m/s) and
+        ``acceleration_sd`` σ_a (m/s²), > 0.
+    radius : float
+        Circular orbit radius (m), > 0.
 
     Returns
     -------
@@ -411,6 +442,8 @@ def matched_prior(cfg: dict, map_prior: dict, radius: float) -> dict:
     ------
     ValueError
         If ``map_prior["acceleration_sd"]`` or ``radius`` is not > 0.
+    TypeError
+        If ``map_prior["acceleration_sd"]`` or ``radius`` is not a real number.
     """
     sigma_a = float(_checks.positive("map_prior['acceleration_sd']", map_prior["acceleration_sd"]))
     speed_squared = MU_JGM3 / float(_checks.positive("radius", radius))

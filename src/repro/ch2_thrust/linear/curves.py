@@ -179,6 +179,11 @@ def map_prior(cfg):
 def model_error_gp(altitude):
     """Modeling-error GP ``{"radial": (sd, L), "along": ...}`` fitted at ``altitude`` (m), cached.
 
+    Parameters
+    ----------
+    altitude : float
+        Circular orbit altitude above the equatorial radius (m).
+
     Returns
     -------
     dict

@@ -88,6 +88,15 @@ def fig19_enkf_vs_analytical(cfg, members, rng):
     (always) -- the dynamics the linear model linearises, with no modeling
     error -- and the data are one noisy realisation of it.
 
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_linear`` configuration section (SI; uses ``fig19``, ``prior`` and ``mu``).
+    members : int
+        Ensemble size (count).
+    rng : numpy.random.Generator
+        Draws of the prior ensemble, the measurement noise and the EnKF's perturbations.
+
     Returns
     -------
     dict
@@ -130,6 +139,14 @@ def enkf_equivalent_prior(thrust_cfg, radius):
     sd at the circular speed of ``radius`` (m). Returns keyword arguments of
     :func:`repro.ch2_thrust.linear.maps.predict_thrust_uncertainty`.
 
+    Parameters
+    ----------
+    thrust_cfg : dict
+        ``ch2_thrust`` configuration section (SI; uses ``prior``, ``spacecraft``
+        and ``sweep_acceleration``).
+    radius : float
+        Circular orbit radius (m), > 0.
+
     Returns
     -------
     dict
@@ -139,7 +156,9 @@ def enkf_equivalent_prior(thrust_cfg, radius):
     Raises
     ------
     ValueError
-        If ``radius`` is not > 0.
+        If ``radius`` is not finite or not > 0.
+    TypeError
+        If ``radius`` is not a real number.
     """
     p = thrust_cfg["prior"]
     mass = thrust_cfg["spacecraft"]["mass"]

@@ -137,6 +137,11 @@ def truncation_gp(altitude):
     :func:`repro.ch2_thrust.linear.pce.gravity_truncation_gp` (satkit 70×70 − 30×30
     along a circular orbit), cached per altitude.
 
+    Parameters
+    ----------
+    altitude : float
+        Circular orbit altitude above the equatorial radius (m).
+
     Returns
     -------
     dict

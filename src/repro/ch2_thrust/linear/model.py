@@ -168,13 +168,31 @@ def posterior_covariance(H, prior_cov, noise_cov):
 def kalman_gain(H, prior_cov, noise_cov):
     """Kalman gain ``K = P Hᵀ (H P Hᵀ + R)⁻¹`` (parameter units per m), Eq. 2.95.
 
-    Parameters as :func:`posterior_covariance`; returns ``p × k``. Computed as
-    ``P_post Hᵀ R⁻¹`` (the same matrix, better conditioned).
+    Computed as ``P_post Hᵀ R⁻¹`` (the same matrix, better conditioned).
+
+    Parameters
+    ----------
+    H : array_like
+        Sensitivity matrix (measurement units per parameter unit), ``k × p``.
+    prior_cov : array_like
+        Prior parameter covariance ``P`` (parameter units²), ``p × p``,
+        symmetric positive definite.
+    noise_cov : array_like
+        Measurement-noise covariance ``R`` (m²), ``k × k``, symmetric
+        positive definite.
 
     Returns
     -------
     numpy.ndarray, shape (p, k)
         K (parameter units per m).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not finite, ``prior_cov`` or ``noise_cov`` is not a
+        square, symmetric, positive-definite matrix, or the shapes disagree.
+    TypeError
+        If an argument is not an array of real numbers.
     """
     H = np.atleast_2d(_checks.finite("H", H))
     post = posterior_covariance(H, prior_cov, noise_cov)

@@ -28,6 +28,11 @@ def write_verification(path, data):
 def read_verification(path):
     """The verification samples written by :func:`write_verification`.
 
+    Parameters
+    ----------
+    path : str or Path
+        ``.npz`` file written by :func:`write_verification`.
+
     Returns
     -------
     dict
@@ -69,6 +74,11 @@ def write_timing(path, results):
 
 def read_timing(path):
     """The plans written by :func:`write_timing`.
+
+    Parameters
+    ----------
+    path : str or Path
+        ``.npz`` file written by :func:`write_timing`.
 
     Returns
     -------
