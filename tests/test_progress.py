@@ -52,6 +52,12 @@ def test_bad_arguments_are_named(total, every):
         Progress("x", total, every=every)
 
 
+@pytest.mark.parametrize("done", [-1, 4])
+def test_a_count_outside_the_loop_is_refused(done):
+    with pytest.raises(ValueError, match="done must be between 0 and total=3"):
+        Progress("x", 3, clock=FakeClock()).update(done)
+
+
 def test_logged_names_the_job_times_its_start_up_and_its_work(tmp_path, monkeypatch):
     """A job's log: the package folder, the start-up time, progress lines with the job's label, the work time."""
     from types import SimpleNamespace

@@ -101,7 +101,14 @@ class Progress:
         -------
         str or None
             The line printed, or None when none was due.
+
+        Raises
+        ------
+        ValueError
+            If ``done`` is outside 0 to ``total``.
         """
+        if not 0 <= done <= self.total:
+            raise ValueError(f"done must be between 0 and total={self.total}, got {done!r}")
         now = self.clock()
         if done < self.total and self.last is not None and now - self.last < self.every:
             return None

@@ -114,6 +114,7 @@ def _uncertainty_comparison(inputs: dict, params: dict) -> TableOutput:
 def _timing_summary(inputs: dict, params: dict) -> TableOutput:
     """§2.9: the measurement-timing optimisation per start, best first, against uniform timing."""
     from repro.ch2_thrust.linear.store import read_timing
+    from repro.published import load_registry
 
     ng0 = 9.80665e-9  # m/s², one nano standard gravity (the thesis's unit)
     results = read_timing(inputs["timing"])
@@ -124,8 +125,12 @@ def _timing_summary(inputs: dict, params: dict) -> TableOutput:
         "reduction_percent": [100 * (1 - r.sd / r.uniform_sd) for r in results],
         "converged": [r.success for r in results],
     })
+    # the printed values beside the title come from the registry, where every published number lives
+    registry = load_registry(inputs["registry"]).set_index("id")["value"]
+    printed = {key: float(registry[f"thesis.s2_9.{key}"]) for key in ("uniform_sd", "optimised_sd", "reduction")}
     title = ("§2.9 -- measurement-timing optimisation (400 km, 10 h, 50 measurements >= 5 min apart, no modeling "
-             "error), best first; published: uniform 1.63 ng, optimised 1.31 ng (-20 %), ng = nano standard gravity.")
+             f"error), best first; published: uniform {printed['uniform_sd']:g} ng, optimised "
+             f"{printed['optimised_sd']:g} ng (-{printed['reduction']:g} %), ng = nano standard gravity.")
     return TableOutput(data, title)
 
 
