@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy import linalg
 
 from repro.ch2_thrust.linear import model as lm
 from repro.ch2_thrust.linear import pce
@@ -82,3 +83,21 @@ def test_bad_input():
         pce.fit_pce(np.zeros((3, 4)), np.zeros((3, 1)), 1)
     with pytest.raises(TypeError, match="rng"):
         pce.model_error_pce([0.0, 600.0], R0, GP_R, GP_S, 2, 1, 10, 20.0, rng=1)
+
+
+@pytest.mark.parametrize("duration, length", [(3600.0, 25.0), (20000.0, 19.7), (2000.0, 400.0)])
+def test_kl_matches_the_dense_eigensolver(duration, length):
+    """The banded KL returns the dense covariance's largest eigenpairs (LAPACK's dense solver)."""
+    step, modes = 19.0, 30
+    kl = pce.karhunen_loeve(duration, step, 5e-6, length, modes)
+    count = int(round(duration / step))
+    dense = linalg.toeplitz(pce.squared_exponential(np.arange(count) * step, 5e-6, length))
+    values, vectors = linalg.eigh(dense, subset_by_index=[count - modes, count - 1])
+    values, vectors = values[::-1], vectors[:, ::-1]
+    np.testing.assert_allclose(kl.eigenvalues, values, rtol=1e-9, atol=1e-12 * values[0])
+    # each mode well separated from the next resolves to the same vector up to its sign
+    gaps = np.abs(np.diff(values)) / values[0]
+    for k in range(modes - 1):
+        if gaps[k] > 1e-6 and (k == 0 or gaps[k - 1] > 1e-6):
+            assert abs(abs(kl.eigenvectors[:, k] @ vectors[:, k]) - 1.0) < 1e-6
+    assert kl.captured == pytest.approx(values.sum() / np.trace(dense), rel=1e-12)

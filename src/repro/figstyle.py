@@ -12,13 +12,13 @@ import os
 from pathlib import Path
 
 import matplotlib
+from matplotlib.figure import Figure
 
-# Headless by default: the workflow and CI have no screen. A notebook kernel names its
-# inline backend in MPLBACKEND; forcing Agg there would keep every figure out of the
-# notebook's outputs (and so out of its rendered page).
-if not os.environ.get("MPLBACKEND"):
-    matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+# A notebook kernel (or a user's session) names a displaying backend in MPLBACKEND, and its
+# figures must go through pyplot to be shown. Headless (no backend named, or Agg: the
+# workflow, CI), a figure is a bare Figure: pyplot and its backend machinery are a tenth
+# of a second of every figure job's start-up, and saving needs neither.
+_PYPLOT = os.environ.get("MPLBACKEND", "").lower() not in ("", "agg")
 
 #: Figure widths (inches).
 THESIS_WIDTH = 6.0
@@ -57,13 +57,32 @@ RC = {
 
 
 def new_figure(width: float = THESIS_WIDTH, aspect: float = ASPECT, **subplots_kw):
-    """A figure and axes in the package style (``plt.subplots`` arguments pass through).
+    """A figure and axes in the package style (``Figure.subplots`` arguments pass through).
 
     The style is applied globally, since legends and labels read the
-    parameters when they are created, after this call.
+    parameters when they are created, after this call. The figure is pyplot's
+    when ``MPLBACKEND`` names a displaying backend (a notebook), else a bare
+    ``matplotlib.figure.Figure``.
+
+    Parameters
+    ----------
+    width : float
+        Figure width (inches).
+    aspect : float
+        Height over width.
+
+    Returns
+    -------
+    (matplotlib.figure.Figure, matplotlib.axes.Axes or numpy.ndarray of Axes)
     """
     apply_style()
-    fig, ax = plt.subplots(figsize=(width, width * aspect), **subplots_kw)
+    figsize = (width, width * aspect)
+    if _PYPLOT:
+        import matplotlib.pyplot as plt
+
+        return plt.subplots(figsize=figsize, **subplots_kw)
+    fig = Figure(figsize=figsize)
+    ax = fig.subplots(**subplots_kw)
     # no layout engine: savefig's tight bounding box is enough for one-panel figures, and the
     # constrained engine doubles the (log-axis) tick computation
     return fig, ax
@@ -71,7 +90,7 @@ def new_figure(width: float = THESIS_WIDTH, aspect: float = ASPECT, **subplots_k
 
 def apply_style() -> None:
     """Apply the package style globally (for notebooks)."""
-    plt.rcParams.update(RC)
+    matplotlib.rcParams.update(RC)
 
 
 def save_figure(fig, pdf_path: str | Path, png_path: str | Path | None = None) -> None:
@@ -90,4 +109,7 @@ def save_figure(fig, pdf_path: str | Path, png_path: str | Path | None = None) -
     # no creation date in the PDF, so the same config gives the same file
     fig.savefig(pdf_path, metadata={"CreationDate": None, "Creator": "repro"})
     fig.savefig(png_path, metadata={"Software": "repro"})
-    plt.close(fig)
+    if _PYPLOT:
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)

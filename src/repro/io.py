@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
-import pandas as pd
+if TYPE_CHECKING:  # pandas is a third of a second of every job that imports an area's outputs
+    import pandas as pd
 
 
 class TableOutput(NamedTuple):

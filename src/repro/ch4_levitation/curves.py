@@ -11,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 
 from repro.ch4_levitation import anchoring, charging, experiment, levitation
-from repro.ch4_levitation.measurements import load_quoted_measurements
 
 
 def _logspace(bounds, n):
@@ -230,6 +229,9 @@ MEASURED_FIGURES = ("ch4_fig12_attractive_run", "ch4_fig13_repulsive_run", "ch4_
 
 
 def _measured(run, measurements):
+    # imported here: pandas is most of every other Ch. 4 figure job's start-up
+    from repro.ch4_levitation.measurements import load_quoted_measurements
+
     table = load_quoted_measurements(measurements).set_index("run")
     return float(table.loc[run, "value_si"]), float(table.loc[run, "potential_V"])
 

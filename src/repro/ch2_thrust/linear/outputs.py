@@ -9,7 +9,6 @@ computed from the configuration and the Table 2.4 EnKF cases.
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 
 from repro.io import TableOutput
 
@@ -53,11 +52,15 @@ def _kalman_gain_figure(inputs: dict, params: dict):
 
 def _map_heatmap_figure(inputs: dict, params: dict):
     """Tables 2.5 and 2.6 as heat maps, from the tables' CSV."""
+    import pandas as pd  # here: the figures that read no table need no pandas
+
     return (pd.read_csv(inputs["table"]),), {}
 
 
 def _ratio_figure(inputs: dict, params: dict):
     """computed/printed of a table's cells, with the one scale factor fitted to them (the scorecard's shape)."""
+    import pandas as pd
+
     from repro.scorecard import scale_fit
 
     table = pd.read_csv(inputs["table"])
@@ -113,6 +116,8 @@ def _uncertainty_comparison(inputs: dict, params: dict) -> TableOutput:
 
 def _timing_summary(inputs: dict, params: dict) -> TableOutput:
     """§2.9: the measurement-timing optimisation per start, best first, against uniform timing."""
+    import pandas as pd
+
     from repro.ch2_thrust.linear.store import read_timing
     from repro.published import load_registry
 

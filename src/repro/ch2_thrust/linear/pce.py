@@ -25,7 +25,8 @@ from math import factorial
 
 import numpy as np
 from numpy.polynomial import hermite_e
-from scipy import linalg
+from scipy import linalg, sparse
+from scipy.sparse import linalg as sparse_linalg
 
 from repro import _checks
 from repro.ch2_thrust.linear.sensitivities import MU_EARTH
@@ -114,8 +115,10 @@ def karhunen_loeve(duration, step, sd, length, modes):
 
     Notes
     -----
-    Thesis Eq. 2.99 with ``μ(t) = 0``; the eigenpairs are those of the
-    covariance matrix on the grid (``scipy.linalg.eigh``, largest ``P``).
+    Thesis Eq. 2.99 with ``μ(t) = 0``; the eigenpairs are the largest ``P`` of
+    the covariance matrix on the grid (``scipy.sparse.linalg.eigsh``,
+    shift-invert, on its band above a rounding unit of the peak), each
+    eigenvector signed to a positive projection on a fixed seeded vector.
     """
     duration = float(_checks.positive("duration", duration))
     step = float(_checks.positive("step", step))
@@ -126,12 +129,39 @@ def karhunen_loeve(duration, step, sd, length, modes):
         raise ValueError("duration must span at least two grid steps")
     if not isinstance(modes, (int, np.integer)) or not 1 <= modes <= count:
         raise ValueError(f"modes must be an integer in [1, {count}], got {modes!r}")
-    lags = np.arange(count) * step
-    cov = linalg.toeplitz(squared_exponential(lags, sd, length))
-    values, vectors = linalg.eigh(cov, subset_by_index=[count - modes, count - 1])
-    values, vectors = values[::-1], vectors[:, ::-1]
+    column = squared_exponential(np.arange(count) * step, sd, length)
+    values, vectors = _largest_eigenpairs(column, modes)
+    # An eigenvector's sign is the solver's choice; fix it (a positive projection on a fixed
+    # generic vector) so the realisations, and the PCE fitted to them, do not hang on it.
+    reference = np.random.default_rng(0).standard_normal(count)
+    vectors = vectors * np.where(reference @ vectors < 0.0, -1.0, 1.0)
     values = np.clip(values, 0.0, None)
-    return KarhunenLoeve(step, values, vectors, float(values.sum() / np.trace(cov)))
+    return KarhunenLoeve(step, values, vectors, float(values.sum() / (count * column[0])))
+
+
+def _largest_eigenpairs(column, modes):
+    """The ``modes`` largest eigenpairs of the symmetric Toeplitz matrix of ``column``, largest first.
+
+    The squared-exponential kernel falls below a rounding unit of its peak
+    beyond about 8.6 lengths, so the matrix is banded to rounding. The largest
+    eigenvalues of a long span crowd together (relative gaps of 1e-5 at a day
+    and a 20 s length), where plain Lanczos stalls; shift-invert Lanczos about
+    a Gershgorin bound (ARPACK on a sparse LU of the band) separates them and
+    costs O(n b²) instead of the dense solver's O(n³) (a minute of a Fig. 2-20
+    job). A request for (nearly) every mode goes to the dense solver.
+    """
+    count = column.size
+    if modes >= count - 1:
+        values, vectors = linalg.eigh(linalg.toeplitz(column), subset_by_index=[count - modes, count - 1])
+        return values[::-1], vectors[:, ::-1]
+    band = int(np.count_nonzero(column > np.finfo(float).eps * column[0]))
+    offsets = list(range(-band + 1, band))
+    matrix = sparse.diags([np.full(count - abs(k), column[abs(k)]) for k in offsets], offsets, format="csc")
+    upper = column[0] + 2.0 * column[1:band].sum()  # Gershgorin: no eigenvalue above it
+    values, vectors = sparse_linalg.eigsh(matrix, k=modes, sigma=upper * (1.0 + 1e-6), which="LM",
+                                          v0=np.ones(count), tol=0.0)
+    order = np.argsort(values)[::-1]
+    return values[order], vectors[:, order]
 
 
 def multi_indices(dimension, degree):
