@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from repro.airbearing import curves, timing
-from repro.airbearing.claims import escape_claims
+from repro.airbearing.claims import LARGEST_FILTERED_SPIKE, escape_claims, registry_holds
 from repro.airbearing.platform import (
     PlatformParameters,
     allocate_thrust,
@@ -15,6 +16,7 @@ from repro.airbearing.platform import (
     simulate_escape_tracking,
     tracking_summary,
 )
+from repro.published import load_registry
 
 
 def test_timing_model_reconciles_the_printed_numbers():
@@ -138,6 +140,31 @@ def test_claims_table_rows(config, escape_run, default_build):
     assert len(exceptions) == 2
     failing = [c for c, row in claims.items() if not row["holds"] and c not in exceptions]
     assert not failing, failing
+
+
+def test_registry_holds_reads_the_rows_value_tolerance_and_bound():
+    registry = pd.DataFrame({"id": ["two_sided", "upper"], "value": [4.0, 0.4], "unit": ["cm/s", "m/s"],
+                             "rel_tol": [0.0, 0.0], "abs_tol": [0.5, 0.0], "bound": ["", "upper"]})
+    assert registry_holds(registry, "two_sided", 0.0404)
+    assert not registry_holds(registry, "two_sided", 0.03)
+    assert registry_holds(registry, "upper", 0.4) and not registry_holds(registry, "upper", 0.41)
+    with pytest.raises(KeyError, match="missing"):
+        registry_holds(registry, "missing", 1.0)
+
+
+def test_claims_table_judges_the_largest_filtered_spike_by_its_registry_row(config, escape_run):
+    cfg = config["airbearing"]
+    occlusion = curves.occlusion_runs(cfg, config["seed"])
+    claim = "largest filtered spike (m/s)"
+    registry = load_registry()
+    rows = {row["claim"]: row for row in escape_claims(cfg, escape_run, occlusion, registry=registry)}
+    assert rows[claim]["holds"] == registry_holds(registry, LARGEST_FILTERED_SPIKE, rows[claim]["computed"])
+    # move the row's printed value two tolerances away: the table's verdict follows the registry
+    moved = registry.copy()
+    at = moved["id"] == LARGEST_FILTERED_SPIKE
+    moved.loc[at, "value"] = 100.0 * rows[claim]["computed"] + 2.0 * moved.loc[at, "abs_tol"]
+    rows = {row["claim"]: row for row in escape_claims(cfg, escape_run, occlusion, registry=moved)}
+    assert not rows[claim]["holds"]
 
 
 def test_no_end_spike_because_the_masked_force_is_under_the_minimum_thrust(config, escape_run):

@@ -126,3 +126,26 @@ def test_eq_3_93_time_is_longer_than_eq_3_97_and_meets_its_bound():
         1e-3, 1.000001e-3) == pytest.approx(1.0, abs=1e-5)
     with pytest.raises(ValueError, match="omega_start"):
         lib.conservative_frequency_change_time(0.0, 1e-3)
+
+
+def test_outward_shaded_fraction_counts_shaded_cells_beyond_the_largest_radius():
+    edges = np.linspace(-4.0, 4.0, 9)  # 8 x 8 unit cells, centres at ±0.5 ... ±3.5
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    radius = np.hypot(*np.meshgrid(centres, centres))
+    dwell = np.where(radius > 1.0, 2.0, 0.0)
+    dwell[3, 3] = 1.0  # one shaded cell inside the trajectory's 1 m circle
+    circle = np.column_stack([np.cos(np.linspace(0, 2 * np.pi, 50)), np.sin(np.linspace(0, 2 * np.pi, 50))])
+    outward = (radius > 1.0).sum()
+    assert ex.outward_shaded_fraction(edges, edges, dwell, circle) == pytest.approx(outward / (outward + 1))
+    # a trajectory reaching past every cell leaves nothing outward of it
+    assert ex.outward_shaded_fraction(edges, edges, dwell, 10.0 * circle) == 0.0
+
+
+def test_outward_shaded_fraction_rejects_bad_maps():
+    edges = np.linspace(-1.0, 1.0, 5)
+    with pytest.raises(ValueError, match="no shaded cell"):
+        ex.outward_shaded_fraction(edges, edges, np.zeros((4, 4)), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="shape"):
+        ex.outward_shaded_fraction(edges, edges, np.ones((3, 4)), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match="evenly spaced"):
+        ex.outward_shaded_fraction([0.0, 1.0, 3.0], edges, np.ones((4, 2)), np.zeros((2, 2)))

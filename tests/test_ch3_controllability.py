@@ -11,11 +11,13 @@ from repro.ch3_proxops import (
     controllability_matrix,
     controllability_rank,
     inertial_linear_model,
+    inertial_linear_model_3d,
     max_orbit_frequency,
     orbit_period,
     orbits_per_propellant_mass,
     propellant_per_orbit,
     rotating_linear_model,
+    rotating_linear_model_3d,
 )
 
 RNG = np.random.default_rng(20220520)
@@ -90,3 +92,40 @@ def test_models_bad_input():
         propellant_per_orbit(1e-4, 4.0, 10.0, 0.0)
     with pytest.raises(TypeError, match="heading"):
         inertial_linear_model("north", 4.0, 1.0)
+
+
+def test_section_3_2_three_dimensional_models_keep_the_planar_ranks():
+    # §3.2: "the same results will occur in three dimensions": uncontrollable at rest, controllable
+    # on the baseline orbit, for any heading, radius, frequency, mass and inertia
+    for _ in range(30):
+        phi0, r = RNG.uniform(-math.pi, math.pi), 10 ** RNG.uniform(0, 2)
+        m, inertia = 10 ** RNG.uniform(-1, 3), 10 ** RNG.uniform(-4, 2)
+        w = max_orbit_frequency(10 ** RNG.uniform(-5, -2), m, r)
+        assert controllability_rank(*inertial_linear_model_3d(phi0, m, inertia)) == 8
+        assert controllability_rank(*rotating_linear_model_3d(r, w, m, inertia)) == 12
+
+
+def test_three_dimensional_rotating_model_restricted_to_the_plane_is_eq_3_16():
+    r, w, m, inertia = 10.0, 1.5e-3, 4.0, 0.02
+    a3, b3 = rotating_linear_model_3d(r, w, m, inertia)
+    a2, b2 = rotating_linear_model(r, w, m, inertia)
+    plane = [0, 1, 3, 4, 8, 11]  # x, y, v_x, v_y, δ_z (the heading φ), ω_z
+    np.testing.assert_array_equal(a3[np.ix_(plane, plane)], a2)
+    np.testing.assert_array_equal(b3[np.ix_(plane, [0, 3])], b2)
+    # the in-plane block is closed: nothing in the plane responds to the out-of-plane states
+    out = [k for k in range(12) if k not in plane]
+    assert not a3[np.ix_(plane, out)].any()
+    # without thrust to tilt (Ω = 0) the 3-D orbit model loses the same directions as the rest model
+    assert controllability_rank(*rotating_linear_model_3d(r, 0.0, m, inertia)) == 8
+
+
+@pytest.mark.parametrize("call", [
+    lambda: inertial_linear_model_3d(0.0, 0.0, 1.0),
+    lambda: inertial_linear_model_3d(math.nan, 1.0, 1.0),
+    lambda: rotating_linear_model_3d(-1.0, 1e-3, 1.0, 1.0),
+    lambda: rotating_linear_model_3d(1.0, -1e-3, 1.0, 1.0),
+    lambda: rotating_linear_model_3d(1.0, 1e-3, 1.0, 0.0),
+])
+def test_three_dimensional_models_reject_bad_input(call):
+    with pytest.raises(ValueError):
+        call()

@@ -12,10 +12,13 @@ import pytest
 from registry_cases import area_rows, assert_row_reproduced, check_coverage, registry_cases
 
 from repro.ch3_proxops.computed import computed_values
-from repro.config import load_config
+from repro.ch3_proxops.curves import ch3_plume_point_to_point
+from repro.config import load_config, run_sizes
 
 PREFIX = "thesis.ch3."
-COMPUTED = computed_values(load_config())
+_CONFIG = load_config()
+# the Fig. 3-9 plume map at the default profile's size, as the workflow's compute rule makes it
+COMPUTED = computed_values(_CONFIG, ch3_plume_point_to_point(_CONFIG["ch3_proxops"], run_sizes(_CONFIG, "ch3_proxops")))
 
 #: Rows the text gives no inputs for (none).
 NOT_COMPUTABLE: dict[str, str] = {}

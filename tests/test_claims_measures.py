@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from repro.ch2_thrust.enkf.claims import envelope_period, short_duration_plateau
+from repro.ch2_thrust.enkf.claims import envelope_period, interval_knee, short_duration_plateau
 from repro.coulomb import claims
 
 
@@ -81,3 +81,28 @@ def test_plateau_ratio_rejects_unordered_durations(config):
     with pytest.raises(ValueError, match="durations"):
         short_duration_plateau(config["ch2_thrust"], durations=(100.0, 50.0))
     assert 0 < short_duration_plateau(config["ch2_thrust"]) < 1
+
+
+#: A model-error GP of the Fig. 2-2/2-3 size (radial, along-track, cross-track sd in m/s² and length in s).
+_GP = {"kernel_scale_m_s2": np.array([7e-6, 5e-6, 6e-6]), "kernel_length_s": np.array([27.0, 20.0, 45.0])}
+
+
+def test_interval_knee_needs_intervals_on_both_sides_of_five_minutes(config):
+    cfg = config["ch2_thrust"]
+    edge = cfg["interval_fit_min"]
+    for grid in [(edge, 6 * edge, 8), (edge / 10, edge, 8), (edge / 10, 6 * edge, 3), (6 * edge, edge / 10, 8)]:
+        with pytest.raises(ValueError, match="grid"):
+            interval_knee(cfg, _GP, grid)
+    assert math.isfinite(interval_knee(cfg, _GP, (edge / 4, 4 * edge, 6)))
+
+
+def test_natural_min_time_separation_reads_only_the_natural_min_time_members():
+    metrics = {"family": {"time_25m": {"cost": "time"}, "time_75m": {"cost": "time"}, "fuel_25m": {"cost": "fuel"}}}
+    arrays = {"family": {"time_25m": {"separation_m": np.array([25.0, 19.0, 25.0])},
+                         "time_75m": {"separation_m": np.array([25.0, 50.0, 75.0])},
+                         "fuel_25m": {"separation_m": np.array([25.0, 3.0, 25.0])}}}
+    assert claims.natural_min_time_separation(metrics, arrays) == {
+        "coulomb.s5_c.natural_min_time_min_separation": 19.0}
+    assert claims.natural_min_time_separation(metrics, {}) == {}
+    assert claims.natural_min_time_separation({}, arrays) == {}
+

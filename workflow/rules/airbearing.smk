@@ -114,6 +114,7 @@ for _name in [n for n in AB_TABLES if n != "airbearing_tab03_claims"]:
 
 rule airbearing_tab03_claims:
     input:
+        registry="data/published.csv",
         run="results/airbearing/escape_run.npz",
         run_no_delay="results/airbearing/escape_run_no_delay.npz",
     output:

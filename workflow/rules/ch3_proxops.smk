@@ -56,6 +56,9 @@ for _name, _data in CH3_FIGURES.items():
 
 
 rule ch3_computed_values:
+    input:
+        # Fig. 3-9's "most of the shading is radially outward" is measured on the map itself
+        plume="results/ch3/ch3_plume_point_to_point.npz",
     output:
         "results/computed/ch3_proxops.csv",
     log:

@@ -181,6 +181,8 @@ rule coulomb_computed_values:
         family="results/coulomb/family_summary.csv",
         expansion_npz="results/coulomb/expansion.npz",
         along_track_npz="results/coulomb/along_track.npz",
+        # Fig. 8's "collisionless": the natural family's separations at the nodes
+        family_npz="results/coulomb/family.npz",
     output:
         "results/computed/coulomb.csv",
     log:

@@ -14,7 +14,10 @@ import numpy as np
 from repro.airbearing import spiral, timing
 from repro.airbearing.curves import hispeed_params, platform_parameters
 from repro.airbearing.platform import tracking_summary
+from repro.published import load_registry, to_registry_unit, within_tolerance
 
+#: The registry row whose value and tolerance decide the claims table's "to almost 4 cm/s" row.
+LARGEST_FILTERED_SPIKE = "airbearing.s5c.largest_filtered_spike"
 #: Length (s) of the windows at the start of the run and around the 180° step the claims look at.
 WINDOW = 5.0
 
@@ -160,11 +163,45 @@ def corner_turn_speed(plan, waypoint) -> float:
     return float(np.dot([plan.vx[k], plan.vy[k]], leg / np.linalg.norm(leg)))
 
 
-def escape_claims(cfg, run, occlusion, run_no_delay=None):
+def registry_holds(registry, row_id: str, value_si: float) -> bool:
+    """Whether ``value_si`` meets registry row ``row_id`` (its value, tolerance and bound).
+
+    Parameters
+    ----------
+    registry : pandas.DataFrame
+        The registry (:func:`repro.published.load_registry`).
+    row_id : str
+        Registry id.
+    value_si : float
+        The measured value (SI).
+
+    Returns
+    -------
+    bool
+        :func:`repro.published.within_tolerance` of the value in the row's printed unit.
+
+    Raises
+    ------
+    KeyError
+        If no row has id ``row_id``.
+    """
+    rows = registry.loc[registry["id"] == row_id]
+    if rows.empty:
+        raise KeyError(f"no registry row with id {row_id!r}")
+    row = rows.iloc[0]
+    bound = row["bound"] if isinstance(row["bound"], str) else ""
+    return within_tolerance(to_registry_unit(value_si, row["unit"]), float(row["value"]), float(row["rel_tol"]),
+                            float(row["abs_tol"]), bound)
+
+
+def escape_claims(cfg, run, occlusion, run_no_delay=None, registry=None):
     """The qualitative findings of §V.B, §V.C and §VI.B, checked against the simulations.
 
     ``run_no_delay`` is the same run with the Emerald delay removed (10 ms
-    minimum open time); without it that row is left out.
+    minimum open time); without it that row is left out. The "to almost 4
+    cm/s" row holds when the registry row :data:`LARGEST_FILTERED_SPIKE` does
+    (its printed value and tolerance), so the table and the scorecard judge
+    the spike alike.
 
     Parameters
     ----------
@@ -176,6 +213,8 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
         :func:`repro.airbearing.curves.occlusion_runs` output.
     run_no_delay : dict, optional
         As above.
+    registry : pandas.DataFrame, optional
+        The registry (:func:`repro.published.load_registry`); default the package's.
 
     Returns
     -------
@@ -183,6 +222,7 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
         ``claim`` (str), ``paper`` (str), ``computed`` (float, the unit named in
         the claim) and ``holds`` (bool), one per finding.
     """
+    registry = load_registry() if registry is None else registry
     m = claim_measurements(cfg, run, occlusion, run_no_delay)
     p = platform_parameters(cfg)
     rows = [
@@ -210,7 +250,7 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None):
          m["max_raw_spike_cameras"] <= 0.4 + 0.05),
         ("smallest filtered spike (m/s)", "from 0.5 cm/s", m["min_filtered_spike"], m["min_filtered_spike"] >= 0.003),
         ("largest filtered spike (m/s)", "to almost 4 cm/s", m["max_filtered_spike"],
-         0.02 <= m["max_filtered_spike"] <= 0.045),
+         registry_holds(registry, LARGEST_FILTERED_SPIKE, m["max_filtered_spike"])),
         ("no filtered spike over the theoretical 0.4 m/s", "none observed", m["max_filtered_spike"],
          m["max_filtered_spike"] < 0.4),
     ]

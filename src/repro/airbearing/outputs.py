@@ -46,10 +46,13 @@ def _spiral_designs(inputs: dict, params: dict) -> TableOutput:
 def _paper_claims(inputs: dict, params: dict) -> TableOutput:
     """The paper's findings against the simulated platform and Vicon (§V.B, §V.C, §VI.B)."""
     from repro.airbearing import tables
+    from repro.published import load_registry
 
     cfg = params["cfg"]
     run, run_no_delay = curves.load_run(inputs["run"]), curves.load_run(inputs["run_no_delay"])
-    table = tables.claims_table(cfg, run, curves.occlusion_runs(cfg, params["seed"]), run_no_delay)
+    # a finding the registry holds is judged by its row (value, tolerance), as on the scorecard
+    table = tables.claims_table(cfg, run, curves.occlusion_runs(cfg, params["seed"]), run_no_delay,
+                                load_registry(inputs["registry"]))
     return TableOutput(table, "§V.B, §V.C, §VI.B -- findings of the paper against the simulated platform and Vicon")
 
 

@@ -66,14 +66,14 @@ def spiral_designs_table(cfg, n=400) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def claims_table(cfg, run, occlusion, run_no_delay=None) -> pd.DataFrame:
+def claims_table(cfg, run, occlusion, run_no_delay=None, registry=None) -> pd.DataFrame:
     """The §V.B/§V.C/§VI.B findings against the simulations (``holds`` True/False).
 
     Parameters
     ----------
     cfg : dict
         ``airbearing`` configuration section (SI).
-    run, occlusion, run_no_delay
+    run, occlusion, run_no_delay, registry
         As :func:`repro.airbearing.claims.escape_claims`.
 
     Returns
@@ -81,4 +81,4 @@ def claims_table(cfg, run, occlusion, run_no_delay=None) -> pd.DataFrame:
     pandas.DataFrame
         Columns ``claim``, ``paper``, ``computed``, ``holds``.
     """
-    return pd.DataFrame(claims.escape_claims(cfg, run, occlusion, run_no_delay))
+    return pd.DataFrame(claims.escape_claims(cfg, run, occlusion, run_no_delay, registry))

@@ -13,7 +13,8 @@ from repro._lazy import lazy_exports
 __getattr__, __dir__ = lazy_exports(__name__, {
     "baseline": ["max_orbit_frequency", "orbit_period", "orbits_per_propellant_mass", "propellant_per_orbit"],
     "coasting": ["coast"],
-    "controllability": ["controllability_matrix", "controllability_rank", "inertial_linear_model", "rotating_linear_model"],
+    "controllability": ["controllability_matrix", "controllability_rank", "inertial_linear_model",
+                        "inertial_linear_model_3d", "rotating_linear_model", "rotating_linear_model_3d"],
     "frequency_change": ["change_frequency", "frequency_change_profile_time"],
     "joining": ["join_orbit", "join_profile_time", "leave_orbit"],
     "maneuver": ["Maneuver", "ManeuverSample"],
@@ -36,6 +37,7 @@ __all__ = [
     "frequency_change_profile_time",
     "height_change_profile_time",
     "inertial_linear_model",
+    "inertial_linear_model_3d",
     "join_orbit",
     "join_profile_time",
     "leave_orbit",
@@ -48,5 +50,6 @@ __all__ = [
     "propellant_per_orbit",
     "radius_change_profile_times",
     "rotating_linear_model",
+    "rotating_linear_model_3d",
     "stitch",
 ]

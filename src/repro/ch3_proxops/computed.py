@@ -37,6 +37,11 @@ def _controllability_and_orbit(cfg: dict) -> dict[str, float]:
         # "the first six columns ... are independent": B, AB, A²B (two inputs)
         "eq3_17.first_six_columns_rank": float(
             controllability.column_rank(controllability.controllability_matrix(*rotating)[:, :6])),
+        # "the same results will occur in three dimensions": the 3-D forms of Eqs. 3.5 and 3.16
+        "s3_2.inertial_controllability_rank_3d": float(
+            controllability.controllability_rank(*controllability.inertial_linear_model_3d(0.0, m, sc["inertia"]))),
+        "s3_2.rotating_controllability_rank_3d": float(
+            controllability.controllability_rank(*controllability.rotating_linear_model_3d(r, w_max, m, sc["inertia"]))),
         "s3_3.max_orbit_frequency": w_max,
         "s3_3.orbit_period": baseline.orbit_period(w_max),
         "s3_3.orbit_period_below_leo": baseline.orbit_period(w_max),
@@ -151,13 +156,17 @@ def _examples(cfg: dict) -> dict[str, float]:
     }
 
 
-def computed_values(config: dict) -> dict[str, float]:
+def computed_values(config: dict, plume_map: dict | None = None) -> dict[str, float]:
     """Registry id -> computed SI value for the ``ch3_proxops`` section of ``config``.
 
     Parameters
     ----------
     config : dict
         A validated configuration.
+    plume_map : dict, optional
+        The Fig. 3-9 plume map (:func:`repro.ch3_proxops.curves.ch3_plume_point_to_point`,
+        the workflow's ``results/ch3/ch3_plume_point_to_point.npz``); without it
+        the row measured on the map is left out.
 
     Returns
     -------
@@ -170,4 +179,7 @@ def computed_values(config: dict) -> dict[str, float]:
     """
     cfg = config["ch3_proxops"]
     values = {**_controllability_and_orbit(cfg), **_maneuver_library(cfg), **_examples(cfg)}
+    if plume_map is not None:
+        values["fig3_9.outward_shaded_fraction"] = ex.outward_shaded_fraction(
+            plume_map["x_edges_m"], plume_map["y_edges_m"], plume_map["time_in_plume_s"], plume_map["trajectory_m"])
     return {ID + key: float(value) for key, value in values.items()}

@@ -2,7 +2,11 @@
 
 State ``[x, y, v_x, v_y, φ, ω]``, input ``[F, τ]``: thrust along the body
 +y_b axis (the heading φ measured anti-clockwise from -y) and a reaction-wheel
-torque about z.
+torque about z. Beside them, the three-dimensional forms of the same two
+linearisations (§3.2: "the same results will occur in three dimensions"),
+state ``[x, y, z, v_x, v_y, v_z, δ_x, δ_y, δ_z, ω_x, ω_y, ω_z]`` (small
+rotation angles of the body from its equilibrium attitude and their rates),
+input ``[F, τ_x, τ_y, τ_z]``.
 """
 
 from __future__ import annotations
@@ -88,6 +92,94 @@ def rotating_linear_model(radius: float, omega: float, mass: float, inertia: flo
     b = np.zeros((6, 2))
     b[3, 0] = -1.0 / m
     b[5, 1] = 1.0 / i_z
+    return a, b
+
+
+def inertial_linear_model_3d(heading: float, mass: float, inertia: float):
+    """Three-dimensional linearisation about rest in the inertial frame (§3.2, Eq. 3.5 in 3-D).
+
+    At rest the thrust is zero, so a small rotation δ does not turn any thrust:
+    position responds to F alone, along the equilibrium thrust axis
+    ``b₀ = (sin φ₀, -cos φ₀, 0)``; the reaction wheels drive δ on all three axes.
+
+    Parameters
+    ----------
+    heading : float
+        Heading φ₀ of the thrust axis in the x-y plane (rad).
+    mass : float
+        Spacecraft mass m (kg).
+    inertia : float
+        Moment of inertia I about every body axis (kg m²), isotropic.
+
+    Returns
+    -------
+    A : ndarray, shape (12, 12)
+    B : ndarray, shape (12, 4)
+
+    Raises
+    ------
+    ValueError
+        If ``mass`` or ``inertia`` is not > 0 or ``heading`` is not finite.
+    """
+    phi0 = finite_scalar("heading", heading)
+    m = positive_scalar("mass", mass)
+    i_b = positive_scalar("inertia", inertia)
+    a = np.zeros((12, 12))
+    a[0:3, 3:6] = a[6:9, 9:12] = np.eye(3)
+    b = np.zeros((12, 4))
+    b[3:6, 0] = np.array([np.sin(phi0), -np.cos(phi0), 0.0]) / m
+    b[9:12, 1:4] = np.eye(3) / i_b
+    return a, b
+
+
+def rotating_linear_model_3d(radius: float, omega: float, mass: float, inertia: float):
+    """Three-dimensional linearisation about the baseline orbit in the frame rotating at Ω about z (§3.2).
+
+    Equilibrium ``(0, r_d, 0)``, thrust ``F* = m r_d Ω²`` along ``b₀ = (0, -1, 0)``
+    (Eqs. 3.14, 3.15). Translation: ``p̈ = -2 Ω ẑ × ṗ + Ω² (x, y, 0) + (F/m) b``
+    with ``b = b₀ + δ × b₀ = (δ_z, -1, -δ_x)`` to first order, so a rotation about
+    z tilts the thrust in the plane (Eq. 3.16's φ column, r_d Ω²) and one about x
+    tilts it out of the plane. Attitude of an isotropic body relative to the
+    rotating frame: ``δ̇ = ω``, ``ω̇ = τ/I - Ω ẑ × ω``. Restricted to
+    ``[x, y, v_x, v_y, δ_z, ω_z]`` it is Eq. 3.16.
+
+    Parameters
+    ----------
+    radius : float
+        Orbit radius r_d (m), > 0.
+    omega : float
+        Frame (orbit) frequency Ω (rad/s), >= 0.
+    mass : float
+        Spacecraft mass m (kg), > 0.
+    inertia : float
+        Moment of inertia I about every body axis (kg m²), isotropic, > 0.
+
+    Returns
+    -------
+    A : ndarray, shape (12, 12)
+    B : ndarray, shape (12, 4)
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its range.
+    """
+    r = positive_scalar("radius", radius)
+    w = nonnegative_scalar("omega", omega)
+    m = positive_scalar("mass", mass)
+    i_b = positive_scalar("inertia", inertia)
+    a = np.zeros((12, 12))
+    a[0:3, 3:6] = a[6:9, 9:12] = np.eye(3)
+    a[3, 0] = a[4, 1] = w**2          # centrifugal, in the plane only
+    a[3, 4] = 2.0 * w                 # Coriolis -2 Ω ẑ × v
+    a[4, 3] = -2.0 * w
+    a[3, 8] = r * w**2                # F*/m times the in-plane tilt δ_z (Eq. 3.16)
+    a[5, 6] = -r * w**2               # F*/m times the out-of-plane tilt δ_x
+    a[9, 10] = w                      # -Ω ẑ × ω of the body's rates relative to the frame
+    a[10, 9] = -w
+    b = np.zeros((12, 4))
+    b[4, 0] = -1.0 / m
+    b[9:12, 1:4] = np.eye(3) / i_b
     return a, b
 
 

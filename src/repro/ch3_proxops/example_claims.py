@@ -219,3 +219,50 @@ def hover_state(segment, index: int, frame_rate: float) -> dict[str, float]:
     return {"phase_gained": float(s.angle[0] - (segment.start_angle or 0.0) - frame_rate * t),
             "relative_rate": float(s.omega[0] - frame_rate),
             "end_radius": float(s.radius[1]), "end_radial_rate": float(s.radius_rate[1])}
+
+
+def outward_shaded_fraction(x_edges, y_edges, time_in_plume, trajectory) -> float:
+    """Fraction of a plume map's shaded area lying radially outward of the whole trajectory (Fig. 3-9).
+
+    §3.6.1: "most of the shading is on regions that are radially outward from
+    the spacecraft's trajectory". A cell is shaded when it spends any time in
+    the plume, and outward when its centre is farther from the target's centre
+    than the trajectory's largest radius: outward of every point flown,
+    whichever point one compares with (the strict reading). The cells are equal,
+    so the count fraction is the area fraction.
+
+    Parameters
+    ----------
+    x_edges, y_edges : array_like
+        Cell edges of the map (m), evenly spaced, increasing.
+    time_in_plume : array_like, shape (len(y_edges) - 1, len(x_edges) - 1)
+        Time each cell spends in the plume (s), rows along y.
+    trajectory : array_like, shape (N, 2)
+        In-plane positions flown (m), target at the origin.
+
+    Returns
+    -------
+    float
+        Outward shaded cells over all shaded cells (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If the map's shape does not match its edges, the edges are not evenly
+        spaced and increasing, or no cell is shaded.
+    """
+    xe, ye = np.asarray(x_edges, float), np.asarray(y_edges, float)
+    dwell = np.asarray(time_in_plume, float)
+    if dwell.shape != (ye.size - 1, xe.size - 1):
+        raise ValueError(f"time_in_plume must have shape {(ye.size - 1, xe.size - 1)}, got {dwell.shape}")
+    for name, e in (("x_edges", xe), ("y_edges", ye)):
+        d = np.diff(e)
+        if e.size < 2 or not (d > 0).all() or not np.allclose(d, d[0], rtol=1e-9):
+            raise ValueError(f"{name} must be evenly spaced and increasing")
+    shaded = dwell > 0
+    if not shaded.any():
+        raise ValueError("time_in_plume has no shaded cell")
+    xc, yc = 0.5 * (xe[1:] + xe[:-1]), 0.5 * (ye[1:] + ye[:-1])
+    radius = np.hypot(*np.meshgrid(xc, yc))
+    largest = float(np.hypot(*np.asarray(trajectory, float).T).max())
+    return float((shaded & (radius > largest)).sum() / shaded.sum())

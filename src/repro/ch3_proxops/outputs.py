@@ -27,10 +27,18 @@ def _figure(name: str):
 
 
 def _computed(inputs: dict, params: dict) -> dict[str, float]:
-    """Every Chapter 3 registry number (:func:`repro.ch3_proxops.computed.computed_values`)."""
+    """Every Chapter 3 registry number (:func:`repro.ch3_proxops.computed.computed_values`).
+
+    The input ``plume`` is the Fig. 3-9 plume map, which one row measures.
+    """
     from repro.ch3_proxops.computed import computed_values
 
-    return computed_values({"ch3_proxops": params["cfg"]})
+    plume = inputs.get("plume")
+    plume_map = None
+    if plume is not None:
+        with np.load(plume) as d:
+            plume_map = {key: d[key] for key in d.files}
+    return computed_values({"ch3_proxops": params["cfg"]}, plume_map)
 
 
 FIGURES = {name: _figure(name) for name in curves.FIGURE_RESULTS}

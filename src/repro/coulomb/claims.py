@@ -310,6 +310,34 @@ def family_values(metrics: dict) -> dict[str, float]:
     return out
 
 
+def natural_min_time_separation(metrics: dict, arrays: dict) -> dict[str, float]:
+    """§V.C about Fig. 8: "collisionless trajectories" of the natural minimum-time family, as a separation.
+
+    The smallest separation L over the nodes of every minimum-time member of
+    the natural family (``family`` study, cost ``time``: 25 m to its final
+    separations, Fig. 8(a)).
+
+    Parameters
+    ----------
+    metrics : dict
+        study -> problem -> metrics; uses ``family`` (``cost``).
+    arrays : dict
+        study -> problem -> node arrays; uses ``family`` (``separation_m``).
+
+    Returns
+    -------
+    dict[str, float]
+        ``coulomb.s5_c.natural_min_time_min_separation`` (m), when the family's
+        min-time members are present.
+    """
+    family, nodes = metrics.get("family", {}), arrays.get("family", {})
+    members = [p for p, row in family.items() if str(row["cost"]) == "time" and p in nodes]
+    if not members:
+        return {}
+    return {"coulomb.s5_c.natural_min_time_min_separation":
+            float(min(np.min(nodes[p]["separation_m"]) for p in members))}
+
+
 def claim_values(cfg: dict, metrics: dict, arrays: dict | None = None) -> dict[str, float]:
     """Every §V claim value of this module (SI), for the studies present.
 
@@ -326,7 +354,7 @@ def claim_values(cfg: dict, metrics: dict, arrays: dict | None = None) -> dict[s
     Returns
     -------
     dict[str, float]
-        Registry id to value (s, N, C, rad, or dimensionless).
+        Registry id to value (s, N, C, rad, m, or dimensionless).
     """
     arrays = arrays or {}
     out = day_values(metrics)
@@ -336,4 +364,5 @@ def claim_values(cfg: dict, metrics: dict, arrays: dict | None = None) -> dict[s
     out.update(expansion_array_values(cfg, arrays))
     out.update(bang_bang_fraction(metrics, arrays))
     out.update(family_values(metrics))
+    out.update(natural_min_time_separation(metrics, arrays))
     return out

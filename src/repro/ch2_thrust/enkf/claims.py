@@ -1,10 +1,11 @@
 """§2.4-2.7.1 and Ch. 5 sentences about the EnKF results, as measured quantities (SI), keyed by registry id.
 
 The percentages of §2.6, the density behind Fig. 2-7's κ, the interval
-endpoints of §2.7.1, the shape claims of Figs. 2-1, 2-6 and 2-8, Ch. 5's
-"multiple orders of magnitude" and Fig. 2-13's short-duration plateau. Each
-is read from the workflow's result files (or, for the plateau, Eq. 2.96 from
-the configuration); no published number enters.
+endpoints of §2.7.1, the shape claims of Figs. 2-1, 2-2, 2-6 and 2-8, Ch. 5's
+"multiple orders of magnitude", Fig. 2-12's knee and Fig. 2-13's
+short-duration plateau. Each is read from the workflow's result files (or, for
+the knee and the plateau, Eq. 2.96 from the configuration and the fitted
+model-error GP); no published number enters.
 """
 
 from __future__ import annotations
@@ -23,6 +24,9 @@ ENVELOPE_WINDOW = 600.0
 PERIOD_SEARCH = (2700.0, 10800.0)
 #: Fig. 2-13: the plateau is measured from a decade below the printed 0.3 h edge up to it (s).
 PLATEAU = (108.0, 1080.0)
+#: Fig. 2-12: the dense measurement-interval grid (s) of the linear model's sweep, from half a
+#: minute (a decade below the printed five-minute knee) to the paper profile's longest 30 min.
+KNEE_GRID = (30.0, 1800.0, 25)
 
 
 def envelope_period(time_s, error, window: float = ENVELOPE_WINDOW, search=PERIOD_SEARCH) -> float:
@@ -113,6 +117,63 @@ def short_duration_plateau(cfg: dict, durations=PLATEAU) -> float:
     return float(sd(long_) / sd(short))
 
 
+def interval_knee(cfg: dict, model_error: dict, grid=KNEE_GRID) -> float:
+    """Fig. 2-12's knee "below approximately five minutes": the change of the interval exponent there.
+
+    Eq. 2.96 with modeling error (:func:`repro.ch2_thrust.linear.maps.predict_thrust_uncertainty`,
+    the white-noise limit of the GP) for the Fig. 2-12 design: ``duration`` with
+    the powered first half, positions every Δt from t = 0, 1σ =
+    ``measurement_sigma``, the circular radius of Table 2.2's semi-major axis,
+    the EnKF's prior (:func:`repro.ch2_thrust.linear.enkf_comparison.enkf_equivalent_prior`)
+    and the model-error GP the EnKF's process noise uses (``model_error``). On
+    the geometric grid of intervals, the log-log slope of the posterior sd
+    fitted below ``interval_fit_min`` minus the one fitted from it up: a knee
+    below five minutes, where the sd falls faster with shorter intervals, makes
+    it positive; one power law gives 0.
+
+    Parameters
+    ----------
+    cfg : dict
+        ``ch2_thrust`` configuration section (SI).
+    model_error : dict
+        Part-1 model-error results (``kernel_scale_m_s2``, ``kernel_length_s``: radial, along-track, ...).
+    grid : tuple
+        (shortest interval (s), longest interval (s), count), 0 < shortest <
+        ``interval_fit_min`` < longest, count >= 4.
+
+    Returns
+    -------
+    float
+        Exponent below minus exponent above (dimensionless).
+
+    Raises
+    ------
+    ValueError
+        If the grid does not straddle ``interval_fit_min`` with two intervals on each side.
+    """
+    short, long_, count = float(grid[0]), float(grid[1]), int(grid[2])
+    edge = float(cfg["interval_fit_min"])
+    intervals = np.geomspace(short, long_, count) if 0 < short < long_ and count >= 4 else np.array([])
+    below, above = intervals < edge, intervals >= edge
+    if below.sum() < 2 or above.sum() < 2:
+        raise ValueError(f"grid must hold at least two intervals (s) on each side of interval_fit_min = {edge:g} s, "
+                         f"got {grid!r}")
+    radius = cfg["orbit"]["semi_major_axis"]
+    duration = cfg["duration"]
+    scale, length = model_error["kernel_scale_m_s2"], model_error["kernel_length_s"]
+    gp = dict(gp_radial=(float(scale[0]), float(length[0])), gp_along=(float(scale[1]), float(length[1])))
+    prior = enkf_equivalent_prior(cfg, radius)
+    sd = np.array([
+        maps.predict_thrust_uncertainty(np.arange(int(duration // dt) + 1) * dt, radius,
+                                        cfg["powered_fraction"] * duration, cfg["measurement_sigma"], **gp, **prior)
+        for dt in intervals])
+
+    def slope(mask):
+        return float(np.polyfit(np.log(intervals[mask]), np.log(sd[mask]), 1)[0])
+
+    return slope(below) - slope(above)
+
+
 def claim_values(cfg: dict, results: dict) -> dict[str, float]:
     """Registry id -> value (SI or dimensionless) of the sentences this module measures.
 
@@ -128,7 +189,7 @@ def claim_values(cfg: dict, results: dict) -> dict[str, float]:
     -------
     dict[str, float]
         Percentages as fractions, density in kg/m³, thrusts in N, the period in s,
-        skewness, correlation and ratios dimensionless.
+        skewness, kurtosis, correlation, exponent change and ratios dimensionless.
     """
     main = results["main"]
     thrust, kappa = main["posterior"][:, 6], main["posterior"][:, 7]
@@ -149,5 +210,8 @@ def claim_values(cfg: dict, results: dict) -> dict[str, float]:
         PREFIX + "fig2_15.thrust_ci_high": q_high,
         PREFIX + "ch5.uncertainty_reduction": (fit_high - fit_low) / (q_high - q_low),
         PREFIX + "fig2_1.error_period": envelope_period(me["time_s"], me["error_rtn_m_s2"][:, 1]),
+        # Fig. 2-2's "near-Gaussian": the along-track error's tails, as its excess kurtosis (0 for a Gaussian)
+        PREFIX + "fig2_2.along_track_excess_kurtosis": abs(float(stats.kurtosis(me["error_rtn_m_s2"][:, 1]))),
+        PREFIX + "fig2_12.knee_exponent_change": interval_knee(cfg, me),
         PREFIX + "fig2_13.short_duration_plateau": short_duration_plateau(cfg),
     }
