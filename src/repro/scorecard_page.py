@@ -191,20 +191,25 @@ def _row_table_lines(rows: list, references: dict[str, int]) -> list[str]:
         "| id | location | quantity | published | computed | unit | tolerance | rel error | status | category | note |",
         "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    previous, previous_problem = None, None
+    previous, previous_expected, previous_problem, previous_location = None, None, None, None
     for row in rows:
         rel = "" if math.isnan(row.rel_error) else f"{100 * row.rel_error:+.1f}%"
         note = _cell(row.note)
         # consecutive rows with one note and one section link and explain once
         repeated = (note, row.see) == previous
-        previous = (note, row.see)
         category = row.expected if repeated else _docs_reference(row.see, row.expected, references)
+        if repeated and row.expected == previous_expected:
+            category = "〃"  # the category of the row above, and its link
+        previous, previous_expected = (note, row.see), row.expected
         # consecutive rows of one problem ("Table 3 (contraction 25 -> 15 m), min time: ...") name it once
         problem, _, measured = str(row.quantity).rpartition(": ")
         quantity = f"〃 {measured}" if problem and problem == previous_problem else str(row.quantity)
         previous_problem = problem or None
+        # and consecutive rows of one location ("§2.8, Table 2.4") name it once
+        location = "〃" if row.location == previous_location else _cell(row.location)
+        previous_location = row.location
         lines.append(
-            f"| `{row.id}` | {_cell(row.location)} | {_cell(quantity)} | "
+            f"| `{row.id}` | {location} | {_cell(quantity)} | "
             f"{LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
             f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | **{row.status}** | "
             f"{category} | {'as above' if repeated else note} |"
@@ -266,7 +271,8 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     Each row's category links to the docs/ section of its ``see`` pointer
     (numbered references, defined once at the end); consecutive rows with the
     same note and section show the note and the link once, and the rows below
-    say "as above". A run of at least :data:`GRID_MIN_CELLS` cells of one
+    say "as above" (and 〃 for a category that is also the same); a location or
+    a problem's name repeated on consecutive rows is shown once, with 〃 below. A run of at least :data:`GRID_MIN_CELLS` cells of one
     printed table (ids ``<prefix>.<row>.<column>``, one location, unit,
     tolerance, category, section and note: the Table 2.5 and 2.6 maps) is one
     grid of "published / computed status" cells under a caption that states
