@@ -214,3 +214,15 @@ def test_a_printed_tables_cells_are_one_grid_with_their_shared_tolerance_and_not
     assert "| firing2h | 21 / 22.05 pass | 22 / 33 fail | 23 / 34.5 fail | 24 / 36 fail |" in text
     # the registry's own rows are still one line each, with their tolerance
     assert "| `thesis.ch4.pass` |" in text and "| ±3% |" in text
+
+
+def test_a_location_and_category_repeated_on_consecutive_rows_print_as_ditto(registry):
+    rows = registry.assign(location="Table 4.2", note="one shared note", see=SEE, expected="missing-input")
+    rows.loc[rows["id"] == "thesis.ch4.pass", "expected"] = "reproduced"
+    lines = scorecard_markdown(build_scorecard(rows, {})).splitlines()
+    line = {i: next(x for x in lines if x.startswith(f"| `{i}`")) for i in rows["id"]}
+    # Chapter 4: pass, then fail with the same location, note and section but another category
+    assert "| Table 4.2 |" in line["thesis.ch4.pass"] and "| 〃 |" in line["thesis.ch4.fail"]
+    assert "| missing-input | as above |" in line["thesis.ch4.fail"]
+    # the first row of each table (the Coulomb paper's) names its location and links its section
+    assert "| Table 4.2 |" in line["coulomb.pass"] and "[missing-input][" in line["coulomb.pass"]
