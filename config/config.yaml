@@ -20,7 +20,8 @@ profiles:
       pce_samples: 240        # training samples of the PCE (>= 2 kl_modes + 1)
       enkf_members: 500       # ensemble members of the Fig. 2-19 EnKF comparison
       # members of each Table 2.4 EnKF case: its posterior sd carries 1/sqrt(2N) sampling noise
-      # (1.4 % at 2500) and sits 2-3 % low (finite-ensemble bias; the paper profile uses 10000); ~20 s a case
+      # (1.4 % at 2500) and sits 2-3 % low (finite-ensemble bias; the paper profile uses 10000); ~20 s a case.
+      # Not fewer: at 1000 the case-6 difference changes status (its sampling noise spans the bound)
       table2_4_members: 2500
     ch4_levitation:
       curve_points: 200       # points per model curve in the Ch. 4 figures
@@ -36,7 +37,8 @@ profiles:
     ch2_thrust:                # Ch. 2 part 1 (EnKF); sizes are counts, times in s
       members: 500            # EnKF ensemble of Figs. 2-6 to 2-9 and 2-15
       # ensemble of each sweep point (Figs. 2-10 to 2-13): with 50 x 3 measurements and GP process
-      # noise, 200 members underestimate the posterior sd by ~20 % at 16 h (sample C_yy too noisy)
+      # noise, 200 members underestimate the posterior sd by ~20 % at 16 h (sample C_yy too noisy).
+      # Not fewer: 500 keeps every status but moves the Fig. 2-13 interval exponent by 0.10 of its 0.15 tolerance
       sweep_members: 1000
       error_duration: 43200.0 # s, length of the 410 km truncation-error record (Figs. 2-1 to 2-4)
       sweep_accelerations: [1.0e-5, 2.5e-5, 1.0e-4]   # m/s^2, Fig. 2-10
