@@ -58,6 +58,11 @@ def test_bad_truth_input():
         noisy_measurements(np.zeros((2, 3)), -1.0, np.random.default_rng(0))
     with pytest.raises(ValueError, match="e must"):
         keplerian_to_state(7e6, 1.2, 0, 0, 0, 0)
+    lags = np.arange(6) * 10.0
+    with pytest.raises(ValueError, match="start at 0"):
+        modelerror.fit_kernel(lags + 10.0, np.exp(-lags / 30.0))
+    with pytest.raises(ValueError, match="one length"):
+        modelerror.fit_kernel(lags, np.ones(5))
 
 
 def test_truncation_error_is_gaussian_with_a_short_kernel():

@@ -209,13 +209,20 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     Raises
     ------
     ValueError
-        If fewer than three lags are <= ``fit_lag``.
+        If ``lags`` and ``autocovariance`` differ in length, ``lags`` does not
+        start at 0 and increase, or fewer than three lags are <= ``fit_lag``.
 
     Notes
     -----
     Thesis §2.4: the exponentiated quadratic represents the autocorrelation
     only for lags below about two minutes, so only those lags are fitted.
     """
+    lags, autocovariance = np.asarray(lags, dtype=float), np.asarray(autocovariance, dtype=float)
+    if lags.shape != autocovariance.shape or lags.ndim != 1:
+        raise ValueError("lags and autocovariance must be 1-D arrays of one length")
+    # the start value is the zero-lag variance: a series not starting at lag 0 would fit another scale
+    if lags.size == 0 or lags[0] != 0.0 or np.any(np.diff(lags) <= 0):
+        raise ValueError("lags must start at 0 s and increase")
     keep = lags <= fit_lag
     if keep.sum() < 3:
         raise ValueError("need at least three lags below fit_lag")
