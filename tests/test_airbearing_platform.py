@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from repro.airbearing import curves, timing
-from repro.airbearing.claims import LARGEST_FILTERED_SPIKE, escape_claims, registry_holds
+from repro.airbearing.claims import CLAIM_ROWS, LARGEST_FILTERED_SPIKE, escape_claims, registry_holds
 from repro.airbearing.platform import (
     PlatformParameters,
     allocate_thrust,
@@ -16,7 +16,7 @@ from repro.airbearing.platform import (
     simulate_escape_tracking,
     tracking_summary,
 )
-from repro.published import load_registry
+from repro.published import load_registry, to_registry_unit
 
 
 def test_timing_model_reconciles_the_printed_numbers():
@@ -131,15 +131,49 @@ def test_tracking_summary_windows(config, escape_run):
 def test_claims_table_rows(config, escape_run, default_build):
     cfg = config["airbearing"]
     no_delay = curves.load_run(default_build / "results" / "airbearing" / "escape_run_no_delay.npz")
-    rows = escape_claims(cfg, escape_run, curves.occlusion_runs(cfg, config["seed"]), no_delay)
+    registry = load_registry()
+    rows = escape_claims(cfg, escape_run, curves.occlusion_runs(cfg, config["seed"]), no_delay, registry)
     claims = {row["claim"]: row for row in rows}
     assert any(c.startswith("rms position error with the delay removed") for c in claims)
-    # every claim the model reproduces holds; the exceedances at the end (the spike after the
-    # 180-degree step) and at the start are the documented exceptions (registry notes)
-    exceptions = [c for c in claims if c.startswith(("largest position error 5 s after", "initial transient: largest per-axis position"))]
-    assert len(exceptions) == 2
-    failing = [c for c, row in claims.items() if not row["holds"] and c not in exceptions]
-    assert not failing, failing
+    assert set(CLAIM_ROWS) <= set(claims)
+    # a finding with a registry row holds exactly when the row is expected to pass (its category);
+    # of the two without one, the spike after the 180-degree step is the documented exception
+    category = registry.set_index("id")["expected"]
+    for claim, (row_id, _) in CLAIM_ROWS.items():
+        assert claims[claim]["holds"] == (category[row_id] == "reproduced"), claim
+    unmapped = {c: row["holds"] for c, row in claims.items() if c not in CLAIM_ROWS}
+    assert unmapped == {
+        "allocation saturated (force/torque scaled) in the 5 s after the 180° step (fraction of steps)": True,
+        "largest position error 5 s after the 180° step / 5 s before (ratio)": False,
+    }
+
+
+def test_every_mapped_claim_follows_its_registry_row(config, escape_run, default_build):
+    # move each row's printed value to the far side of the measured value: the verdict flips
+    cfg = config["airbearing"]
+    no_delay = curves.load_run(default_build / "results" / "airbearing" / "escape_run_no_delay.npz")
+    occlusion = curves.occlusion_runs(cfg, config["seed"])
+    registry = load_registry()
+    table = {r["claim"]: r for r in escape_claims(cfg, escape_run, occlusion, no_delay, registry)}
+    before = {claim: r["holds"] for claim, r in table.items()}
+    moved = registry.copy()
+    for claim, (row_id, bound) in CLAIM_ROWS.items():
+        at = moved["id"] == row_id
+        row = moved.loc[at].iloc[0]
+        kind = bound if bound is not None else (row["bound"] if isinstance(row["bound"], str) else "")
+        value = float(row["value"])
+        far = 10.0 * (abs(value) + float(row["abs_tol"]) + 1.0)
+        if kind == "upper":
+            moved.loc[at, "value"] = value + far if not before[claim] else value - far
+        elif kind == "lower":
+            moved.loc[at, "value"] = value - far if not before[claim] else value + far
+        elif before[claim]:
+            moved.loc[at, "value"] = value + far
+        else:  # a number to match that fails: put the printed value on the measured one (SI shown)
+            moved.loc[at, "value"] = to_registry_unit(table[claim]["computed"], row["unit"])
+    after = {r["claim"]: r["holds"] for r in escape_claims(cfg, escape_run, occlusion, no_delay, moved)}
+    for claim in CLAIM_ROWS:
+        assert after[claim] != before[claim], claim
 
 
 def test_registry_holds_reads_the_rows_value_tolerance_and_bound():
@@ -148,6 +182,11 @@ def test_registry_holds_reads_the_rows_value_tolerance_and_bound():
     assert registry_holds(registry, "two_sided", 0.0404)
     assert not registry_holds(registry, "two_sided", 0.03)
     assert registry_holds(registry, "upper", 0.4) and not registry_holds(registry, "upper", 0.41)
+    # a bound named by the caller replaces the row's own
+    assert registry_holds(registry, "two_sided", 0.02, "upper") and not registry_holds(registry, "two_sided", 0.02)
+    assert registry_holds(registry, "upper", 0.41, "lower")
+    with pytest.raises(ValueError, match="bound"):
+        registry_holds(registry, "upper", 0.4, "below")
     with pytest.raises(KeyError, match="missing"):
         registry_holds(registry, "missing", 1.0)
 

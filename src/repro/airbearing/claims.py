@@ -9,6 +9,8 @@ computed twice. :func:`corner_turn_speed` measures the Fig. 4 corners.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from repro.airbearing import spiral, timing
@@ -18,6 +20,29 @@ from repro.published import load_registry, to_registry_unit, within_tolerance
 
 #: The registry row whose value and tolerance decide the claims table's "to almost 4 cm/s" row.
 LARGEST_FILTERED_SPIKE = "airbearing.s5c.largest_filtered_spike"
+#: Claims-table row -> (registry id, comparison): the row's value, unit and tolerance decide its
+#: ``holds``, with the row's own bound (None) or the one named. The raw spikes are judged as upper
+#: limits ("up to 3 mm") at the row's printed spike of the largest jump, which the row itself matches;
+#: the fraction after the transient by the whole run's row (the same "most of the run").
+CLAIM_ROWS = {
+    "position error within ±4 cm for most of the run (fraction of time, per axis)":
+        ("airbearing.s5b.fraction_within_band", None),
+    "... after the initial transient": ("airbearing.s5b.fraction_within_band", None),
+    "largest feed-forward thrust (N)": ("airbearing.s5b.max_feedforward_force", None),
+    "initial transient from rest: largest velocity error in the first 5 s (m/s)":
+        ("airbearing.s5b.initial_velocity_error", None),
+    "initial transient: largest per-axis position error before transient_time (m)":
+        ("airbearing.s5b.initial_error_exceedance", None),
+    "radial distance between GEO spiral revolutions (km)": ("airbearing.s3.revolution_spacing_bound_exponent", None),
+    "revolutions spanned by 1 mm of Vicon error at 10^7 km scale": ("airbearing.s3.vicon_noise_revolutions", None),
+    "largest raw spike, objects covered (m/s)": ("airbearing.s5c.raw_spike_objects", "upper"),
+    "largest raw spike, cameras covered (m/s)": ("airbearing.s5c.raw_spike_cameras", "upper"),
+    "smallest filtered spike (m/s)": ("airbearing.s5c.smallest_filtered_spike", None),
+    "largest filtered spike (m/s)": (LARGEST_FILTERED_SPIKE, None),
+    "no filtered spike over the theoretical 0.4 m/s": ("airbearing.s5c.filtered_spike_bound", None),
+    "rms position error with the delay removed (10 ms open time) / with it (ratio)":
+        ("airbearing.s6b.min_impulse_tracking_ratio", None),
+}
 #: Length (s) of the windows at the start of the run and around the 180° step the claims look at.
 WINDOW = 5.0
 
@@ -27,7 +52,9 @@ def _scaling(cfg):
     spacing = spiral.revolution_spacing(r0, accel, mu)
     sc = cfg["scaling"]
     per_mm = timing.scaled_error(sc["vicon_accuracy"], sc["max_distance"], sc["floor_size"])
-    return {"revolution_spacing": spacing, "vicon_noise_revolutions": per_mm / spacing}
+    return {"revolution_spacing": spacing, "vicon_noise_revolutions": per_mm / spacing,
+            # 'less than 10^3 km' as the exponent of the smallest power of ten (km) at or above the spacing
+            "revolution_spacing_bound_exponent": float(math.ceil(math.log10(spacing / 1e3)))}
 
 
 def _occlusion(occlusion):
@@ -95,10 +122,11 @@ def claim_measurements(cfg, run=None, occlusion=None, run_no_delay=None) -> dict
     Returns
     -------
     dict[str, float]
-        Always ``revolution_spacing`` (m, Eq. 1 between GEO revolutions) and
-        ``vicon_noise_revolutions`` (revolutions 1 mm of Vicon error spans at
-        the 10^7 km scale). With ``occlusion``: ``max_raw_spike_objects``,
-        ``max_raw_spike_cameras``, ``min_filtered_spike``,
+        Always ``revolution_spacing`` (m, Eq. 1 between GEO revolutions),
+        ``revolution_spacing_bound_exponent`` (dimensionless, ceil(log10) of
+        the spacing in km) and ``vicon_noise_revolutions`` (revolutions 1 mm
+        of Vicon error spans at the 10^7 km scale). With ``occlusion``:
+        ``max_raw_spike_objects``, ``max_raw_spike_cameras``, ``min_filtered_spike``,
         ``max_filtered_spike`` (m/s). With ``run``: ``fraction_within`` and
         ``fraction_within_after_transient`` (per axis within the ±4 cm band),
         ``max_ff_force`` (N), ``max_error_transient`` and ``max_error`` (m,
@@ -163,7 +191,7 @@ def corner_turn_speed(plan, waypoint) -> float:
     return float(np.dot([plan.vx[k], plan.vy[k]], leg / np.linalg.norm(leg)))
 
 
-def registry_holds(registry, row_id: str, value_si: float) -> bool:
+def registry_holds(registry, row_id: str, value_si: float, bound: str | None = None) -> bool:
     """Whether ``value_si`` meets registry row ``row_id`` (its value, tolerance and bound).
 
     Parameters
@@ -174,6 +202,8 @@ def registry_holds(registry, row_id: str, value_si: float) -> bool:
         Registry id.
     value_si : float
         The measured value (SI).
+    bound : {"", "upper", "lower", "decade"}, optional
+        The comparison; by default the row's own ``bound``.
 
     Returns
     -------
@@ -184,12 +214,15 @@ def registry_holds(registry, row_id: str, value_si: float) -> bool:
     ------
     KeyError
         If no row has id ``row_id``.
+    ValueError
+        If ``bound`` is not one of :data:`repro.published.BOUNDS`.
     """
     rows = registry.loc[registry["id"] == row_id]
     if rows.empty:
         raise KeyError(f"no registry row with id {row_id!r}")
     row = rows.iloc[0]
-    bound = row["bound"] if isinstance(row["bound"], str) else ""
+    if bound is None:
+        bound = row["bound"] if isinstance(row["bound"], str) else ""
     return within_tolerance(to_registry_unit(value_si, row["unit"]), float(row["value"]), float(row["rel_tol"]),
                             float(row["abs_tol"]), bound)
 
@@ -198,10 +231,13 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None, registry=None):
     """The qualitative findings of §V.B, §V.C and §VI.B, checked against the simulations.
 
     ``run_no_delay`` is the same run with the Emerald delay removed (10 ms
-    minimum open time); without it that row is left out. The "to almost 4
-    cm/s" row holds when the registry row :data:`LARGEST_FILTERED_SPIKE` does
-    (its printed value and tolerance), so the table and the scorecard judge
-    the spike alike.
+    minimum open time); without it that row is left out. A finding the
+    registry holds (:data:`CLAIM_ROWS`) holds when its registry row does (the
+    row's printed value, unit, tolerance and bound, :func:`registry_holds`),
+    so the table and the scorecard judge it alike. The two findings after the
+    180° step have no row: "saturation" holds for any saturated step, and
+    "error spike at the end" when the error after the step is over 1.5 times
+    the error before it (the table's own reading of a spike).
 
     Parameters
     ----------
@@ -224,38 +260,36 @@ def escape_claims(cfg, run, occlusion, run_no_delay=None, registry=None):
     """
     registry = load_registry() if registry is None else registry
     m = claim_measurements(cfg, run, occlusion, run_no_delay)
-    p = platform_parameters(cfg)
+
+    def by_row(claim, paper, shown, judged=None):
+        # judged: the value in the registry row's quantity when it differs from the one shown
+        row_id, bound = CLAIM_ROWS[claim]
+        return claim, paper, shown, registry_holds(registry, row_id, shown if judged is None else judged, bound)
+
     rows = [
-        ("position error within ±4 cm for most of the run (fraction of time, per axis)", "most of the run",
-         m["fraction_within"], m["fraction_within"] >= 0.5),
-        ("... after the initial transient", "most of the run", m["fraction_within_after_transient"],
-         m["fraction_within_after_transient"] >= 0.5),
-        ("largest feed-forward thrust (N)", "never exceeded 0.2 N", m["max_ff_force"], m["max_ff_force"] <= 0.2),
-        ("initial transient from rest: largest velocity error in the first 5 s (m/s)", "higher velocity errors",
-         m["max_velocity_error_start"], m["max_velocity_error_start"] > 2 * p.min_thrust / p.kd),
-        ("initial transient: largest per-axis position error before transient_time (m)",
-         "a major exceedance of the 2.5 cm lines at the beginning", m["max_error_transient"],
-         m["max_error_transient"] > p.min_thrust / p.kp),
+        by_row("position error within ±4 cm for most of the run (fraction of time, per axis)", "most of the run",
+               m["fraction_within"]),
+        by_row("... after the initial transient", "most of the run", m["fraction_within_after_transient"]),
+        by_row("largest feed-forward thrust (N)", "never exceeded 0.2 N", m["max_ff_force"]),
+        by_row("initial transient from rest: largest velocity error in the first 5 s (m/s)", "higher velocity errors",
+               m["max_velocity_error_start"]),
+        by_row("initial transient: largest per-axis position error before transient_time (m)",
+               "a major exceedance of the 2.5 cm lines at the beginning", m["max_error_transient"]),
         ("allocation saturated (force/torque scaled) in the 5 s after the 180° step (fraction of steps)",
          "saturation", m["saturated_fraction_after_rotation"], m["saturated_fraction_after_rotation"] > 0),
         ("largest position error 5 s after the 180° step / 5 s before (ratio)", "error spike at the end",
          m["rotation_spike_ratio"], m["rotation_spike_ratio"] > 1.5),
-        ("radial distance between GEO spiral revolutions (km)", "less than 10^3 km", m["revolution_spacing"] / 1e3,
-         m["revolution_spacing"] < 1e6),
-        ("revolutions spanned by 1 mm of Vicon error at 10^7 km scale", "at least 10",
-         m["vicon_noise_revolutions"], m["vicon_noise_revolutions"] >= 10),
-        ("largest raw spike, objects covered (m/s)", "3 mm -> 0.3 m/s", m["max_raw_spike_objects"],
-         m["max_raw_spike_objects"] <= 0.3 + 0.05),
-        ("largest raw spike, cameras covered (m/s)", "4 mm -> 0.4 m/s", m["max_raw_spike_cameras"],
-         m["max_raw_spike_cameras"] <= 0.4 + 0.05),
-        ("smallest filtered spike (m/s)", "from 0.5 cm/s", m["min_filtered_spike"], m["min_filtered_spike"] >= 0.003),
-        ("largest filtered spike (m/s)", "to almost 4 cm/s", m["max_filtered_spike"],
-         registry_holds(registry, LARGEST_FILTERED_SPIKE, m["max_filtered_spike"])),
-        ("no filtered spike over the theoretical 0.4 m/s", "none observed", m["max_filtered_spike"],
-         m["max_filtered_spike"] < 0.4),
+        by_row("radial distance between GEO spiral revolutions (km)", "less than 10^3 km", m["revolution_spacing"] / 1e3,
+               m["revolution_spacing_bound_exponent"]),
+        by_row("revolutions spanned by 1 mm of Vicon error at 10^7 km scale", "at least 10",
+               m["vicon_noise_revolutions"]),
+        by_row("largest raw spike, objects covered (m/s)", "3 mm -> 0.3 m/s", m["max_raw_spike_objects"]),
+        by_row("largest raw spike, cameras covered (m/s)", "4 mm -> 0.4 m/s", m["max_raw_spike_cameras"]),
+        by_row("smallest filtered spike (m/s)", "from 0.5 cm/s", m["min_filtered_spike"]),
+        by_row("largest filtered spike (m/s)", "to almost 4 cm/s", m["max_filtered_spike"]),
+        by_row("no filtered spike over the theoretical 0.4 m/s", "none observed", m["max_filtered_spike"]),
     ]
     if run_no_delay is not None:
-        rows.append(("rms position error with the delay removed (10 ms open time) / with it (ratio)",
-                     "lower minimum impulse -> more precise movement (§VI.B)", m["rms_ratio_no_delay"],
-                     m["rms_ratio_no_delay"] < 1))
+        rows.append(by_row("rms position error with the delay removed (10 ms open time) / with it (ratio)",
+                           "lower minimum impulse -> more precise movement (§VI.B)", m["rms_ratio_no_delay"]))
     return [{"claim": c, "paper": paper, "computed": float(v), "holds": bool(h)} for c, paper, v, h in rows]

@@ -119,8 +119,7 @@ def computed_values(config: dict, run: dict | None = None, run_no_delay: dict | 
         "airbearing.s3c.scaled_update_period": timing.scaled_update_period(
             sc["update_period"], sc["mission_time_per_run"], ff["total_time"]),
         "airbearing.s3.vicon_error_at_mission_scale": per_mm,
-        "airbearing.s3.revolution_spacing_bound_exponent": float(math.ceil(math.log10(
-            found["revolution_spacing"] / 1e3))),
+        "airbearing.s3.revolution_spacing_bound_exponent": found["revolution_spacing_bound_exponent"],
         "airbearing.s3.vicon_noise_revolutions": found["vicon_noise_revolutions"],
         "airbearing.s6a.band_error_order_of_magnitude": float(math.floor(math.log10(band / 1e3))),
         "airbearing.s5c.raw_spike_objects": timing.spike_speed(oc["object_max_jump"], rate),
