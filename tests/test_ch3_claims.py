@@ -149,3 +149,71 @@ def test_outward_shaded_fraction_rejects_bad_maps():
         ex.outward_shaded_fraction(edges, edges, np.ones((3, 4)), np.zeros((2, 2)))
     with pytest.raises(ValueError, match="evenly spaced"):
         ex.outward_shaded_fraction([0.0, 1.0, 3.0], edges, np.ones((4, 2)), np.zeros((2, 2)))
+
+
+def test_cylinder_signed_distance_outside_on_and_inside():
+    d = ex.cylinder_signed_distance([[5.0, 0.0, 0.0], [3.0, 0.0, 4.0], [0.0, 0.0, 13.0], [6.0, 0.0, 14.0],
+                                     [1.0, 0.0, 0.0], [0.0, 0.0, 9.5]], 3.0, 20.0)
+    np.testing.assert_allclose(d, [2.0, 0.0, 3.0, 5.0, -2.0, -0.5])
+    with pytest.raises(ValueError, match="length"):
+        ex.cylinder_signed_distance([[1.0, 0.0, 0.0]], 3.0, 0.0)
+    with pytest.raises(ValueError, match="points"):
+        ex.cylinder_signed_distance([[1.0, 0.0]], 3.0, 20.0)
+
+
+def test_circle_clearance_of_the_configured_waypoints_is_the_enclosing_sphere_gap():
+    # antipodal waypoints 10 m from the axis at -6 and +6 m: the family's circles lie on the sphere of
+    # radius |start|, which encloses the 3 m x 20 m cylinder; the gap is |start| - |corner ring|
+    c = CFG["cylinder"]
+    start = [c["radius"], 0.0, c["start_height"]]
+    end = [-c["radius"], 0.0, c["start_height"] + c["delta_height"]]
+    gap = ex.circle_clearance(start, end, c["target_radius"], c["target_length"])
+    expected = math.hypot(c["radius"], c["start_height"]) - math.hypot(c["target_radius"], 0.5 * c["target_length"])
+    assert gap > 0
+    assert gap == pytest.approx(expected, abs=1e-9)
+
+
+def _kink_depth(rho, radius, half):
+    # the deepest point of the sphere of radius rho inside the cylinder's end, where the side and the
+    # end are equally near: s - R = sqrt(rho^2 - s^2) - H, s the distance from the axis
+    c = half - radius
+    s = (-c + math.sqrt(2 * rho**2 - c**2)) / 2
+    return s - radius
+
+
+@pytest.mark.parametrize("height, length, expected", [
+    # the sphere of the waypoints (10.2 m) cuts the cylinder's ends (corner ring at 10.44 m)
+    (2.0, 20.0, _kink_depth(math.hypot(10.0, 2.0), 3.0, 10.0)),
+    # a cylinder longer than the sphere's diameter: the circle in the axis's plane crosses the axis inside it
+    (6.0, 30.0, -3.0),
+])
+def test_circle_clearance_turns_negative_where_a_circle_meets_the_cylinder(height, length, expected):
+    # every point of the sphere lies on a circle of the family through antipodal waypoints,
+    # so the family's smallest clearance is the sphere's
+    gap = ex.circle_clearance([10.0, 0.0, -height], [-10.0, 0.0, height], 3.0, length)
+    assert gap <= 0
+    assert gap == pytest.approx(expected, abs=1e-9)
+
+
+def test_circle_clearance_of_a_unique_circle_is_its_sampled_minimum():
+    # waypoints 90 degrees apart: one plane, one circle; a dense scan of it gives the same minimum
+    start, end = np.array([10.0, 0.0, -2.0]), np.array([0.0, 10.0, 2.0])
+    u = start / np.linalg.norm(start)
+    v = end - np.dot(end, u) * u
+    v /= np.linalg.norm(v)
+    t = np.linspace(0.0, 2 * np.pi, 400_001)
+    ring = np.linalg.norm(start) * (np.cos(t)[:, None] * u + np.sin(t)[:, None] * v)
+    for length in (20.0, 40.0):
+        scanned = float(ex.cylinder_signed_distance(ring, 3.0, length).min())
+        assert ex.circle_clearance(start, end, 3.0, length) == pytest.approx(scanned, abs=1e-6)
+
+
+def test_circle_clearance_rejects_waypoints_no_circle_about_the_centre_joins():
+    with pytest.raises(ValueError, match="equally far"):
+        ex.circle_clearance([10.0, 0.0, -6.0], [-10.0, 0.0, 5.0], 3.0, 20.0)
+    with pytest.raises(ValueError, match="start"):
+        ex.circle_clearance([0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 3.0, 20.0)
+    with pytest.raises(ValueError, match="end"):
+        ex.circle_clearance([10.0, 0.0, -6.0], [10.0, 0.0], 3.0, 20.0)
+    with pytest.raises(ValueError, match="cylinder_radius"):
+        ex.circle_clearance([10.0, 0.0, -6.0], [-10.0, 0.0, 6.0], -3.0, 20.0)

@@ -2,8 +2,8 @@
 
 Each test recomputes the row from the default configuration and checks it
 against the published value with the row's own tolerance. Rows whose registry
-category (``expected``) is not ``reproduced`` would be strict xfails (none
-today).
+category (``expected``) is not ``reproduced`` are strict xfails (Fig. 3-10's
+circle, whose geometry is not printed).
 """
 
 from __future__ import annotations

@@ -15,6 +15,7 @@ import numpy as np
 from repro.ch3_proxops import baseline, controllability, examples
 from repro.ch3_proxops import example_claims as ex
 from repro.ch3_proxops import library_claims as lib
+from repro.ch3_proxops.dynamics import inertial_position
 from repro.ch3_proxops.frequency_change import change_frequency, frequency_change_profile_time
 from repro.ch3_proxops.joining import join_orbit, leave_orbit
 from repro.ch3_proxops.plane_translation import change_height
@@ -134,6 +135,8 @@ def _examples(cfg: dict) -> dict[str, float]:
     # §3.6.3: the descent flown with the Eqs. 3.76/3.79 time itself, not the configured longer one
     closed_form = examples.docking({**cfg, "docking": {**cfg["docking"], "landing_time_factor": 1.0}})
     hover = ex.hover_state(dock, -1, spin)
+    # §3.6.2: the circles about the target's centre through the cylinder example's start and end waypoints
+    waypoints = inertial_position(cyl.sample([0.0, cyl.duration]))
     return {
         "s3_5.max_radial_acceleration": max(ex.max_radial_acceleration(seg) for seg in (p2p, cyl, dock)),
         "s3_6_1.protected_radius": protected,
@@ -144,6 +147,8 @@ def _examples(cfg: dict) -> dict[str, float]:
         "fig3_8.boundary_heading_rate": p2p_rate,
         "fig3_9.plume_margin": ex.plume_margin(p2p, protected, psi),
         "fig3_10.drift_clearance_ratio": ex.drift_clearance_ratio(cyl, cfg["cylinder"]["target_radius"]),
+        "fig3_10.circle_clearance": ex.circle_clearance(*waypoints, cfg["cylinder"]["target_radius"],
+                                                        cfg["cylinder"]["target_length"]),
         "fig3_11.descent_line_deviation": ex.line_deviation(dock, -1, spin),
         "fig3_12.peak_normalized_acceleration": ex.peak_normalized_acceleration(dock, a),
         "fig3_13.boundary_heading": dock_heading,
@@ -174,8 +179,8 @@ def computed_values(config: dict, plume_map: dict | None = None) -> dict[str, fl
         Registry id to value in SI: frequency (rad/s), period (s), propellant per
         orbit (kg), orbits per propellant mass (1/kg), protected radius (m),
         heading (rad), heading rate (rad/s), radial acceleration (m/s²), radial
-        rate (m/s), plume margins (rad), controllability ranks, counts and
-        dimensionless ratios.
+        rate (m/s), plume margins (rad), the circle's clearance of the cylinder
+        (m), controllability ranks, counts and dimensionless ratios.
     """
     cfg = config["ch3_proxops"]
     values = {**_controllability_and_orbit(cfg), **_maneuver_library(cfg), **_examples(cfg)}

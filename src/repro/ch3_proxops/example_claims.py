@@ -3,19 +3,26 @@
 Each function samples a stitched segment (the one the figures draw, built
 from the configuration by :mod:`repro.ch3_proxops.examples`) and returns the
 quantity a registry row bounds: a largest heading, a plume margin, a drift
-distance, a deviation from a straight line. SI in, SI out.
+distance, a deviation from a straight line, the clearance of the circle the
+cylinder example avoids. SI in, SI out.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import minimize_scalar
 
-from repro._checks import positive_scalar
+from repro._checks import finite, positive_scalar
 from repro.ch3_proxops.dynamics import inertial_acceleration, inertial_position, inertial_velocity, rotating_position
 from repro.ch3_proxops.plume import plume_clearance_angle
 
 #: Time samples over a whole example segment.
 SEGMENT_SAMPLES = 6001
+#: Points sampled on a circle, and circles of a one-parameter family, before the local refinement.
+CIRCLE_SAMPLES = 3600
+FAMILY_SAMPLES = 180
+#: Relative size of |start × end| below which the waypoints are collinear with the centre.
+COLLINEAR_TOL = 1e-9
 
 
 def _sample(segment, n: int = SEGMENT_SAMPLES, start: float = 0.0):
@@ -266,3 +273,129 @@ def outward_shaded_fraction(x_edges, y_edges, time_in_plume, trajectory) -> floa
     radius = np.hypot(*np.meshgrid(xc, yc))
     largest = float(np.hypot(*np.asarray(trajectory, float).T).max())
     return float((shaded & (radius > largest)).sum() / shaded.sum())
+
+
+def cylinder_signed_distance(points, radius: float, length: float) -> np.ndarray:
+    """Signed distance (m) from points to a solid cylinder of axis z, centred on the origin.
+
+    With q_r = ρ - R (ρ the distance from the axis) and q_z = |z| - L/2, the
+    distance is |(max(q_r, 0), max(q_z, 0))| + min(max(q_r, q_z), 0):
+    positive outside, zero on the surface, minus the depth to the surface inside.
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3) or (3,)
+        Positions (m), the cylinder's axis along z.
+    radius : float
+        Cylinder radius R (m), > 0.
+    length : float
+        Cylinder length L (m), > 0.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        Signed distance (m).
+
+    Raises
+    ------
+    ValueError
+        If ``radius`` or ``length`` is not > 0, or ``points`` is not finite with 3 columns.
+    """
+    r, half = positive_scalar("radius", radius), 0.5 * positive_scalar("length", length)
+    p = np.atleast_2d(finite("points", points))
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise ValueError(f"points must have shape (N, 3), got {np.shape(points)}")
+    q_r, q_z = np.hypot(p[:, 0], p[:, 1]) - r, np.abs(p[:, 2]) - half
+    return np.hypot(np.maximum(q_r, 0.0), np.maximum(q_z, 0.0)) + np.minimum(np.maximum(q_r, q_z), 0.0)
+
+
+def _circle_min(u, v, rho, radius, length) -> float:
+    """Smallest signed distance over the circle ρ(cos t u + sin t v): a grid in t, refined around its best."""
+
+    def distance(t):
+        t = np.atleast_1d(t)
+        return cylinder_signed_distance(rho * (np.cos(t)[:, None] * u + np.sin(t)[:, None] * v), radius, length)
+
+    t = np.linspace(0.0, 2.0 * np.pi, CIRCLE_SAMPLES, endpoint=False)
+    d = distance(t)
+    k, h = int(np.argmin(d)), 2.0 * np.pi / CIRCLE_SAMPLES
+    # refined in the offset from the grid point: the bounded method's tolerance grows with |x|
+    best = minimize_scalar(lambda x: float(distance(t[k] + x)[0]), bounds=(-h, h), method="bounded",
+                           options={"xatol": 1e-12})
+    return min(float(d[k]), float(best.fun))
+
+
+def circle_clearance(start, end, cylinder_radius: float, cylinder_length: float) -> float:
+    """Smallest clearance (m) between the target cylinder and the circles about its centre through two waypoints.
+
+    §3.6.2 (Fig. 3-10): "it is possible to connect the start and end waypoints
+    with a circular trajectory, [but] the circle will end up intersecting the
+    target". The target is a solid cylinder (axis z, centred on the origin,
+    the target's centre); a circle about the centre through both waypoints has
+    radius ρ = |start| = |end| and lies in a plane through the centre. When
+    the waypoints and the centre are not collinear that plane, and the circle,
+    is unique; when they are (antipodal or coincident waypoints, as in the
+    configured example) every plane containing their line holds one, a
+    one-parameter family. Computed:
+
+        min over the circles C, min over p in C, of d(p),
+
+    d the signed distance to the cylinder (:func:`cylinder_signed_distance`),
+    over the whole circle (an orbit through the waypoints flies all of it; in
+    the family both arcs between the waypoints are halves of its circles).
+    Positive: every such circle clears the target by that much; zero or
+    negative: one meets it (minus its depth inside). A grid of
+    :data:`CIRCLE_SAMPLES` points per circle and :data:`FAMILY_SAMPLES`
+    circles, each best point refined by a bounded scalar minimisation.
+
+    Parameters
+    ----------
+    start, end : array_like, shape (3,)
+        Waypoint positions (m) relative to the target's centre, the cylinder's axis along z.
+    cylinder_radius : float
+        Radius of the target cylinder (m), > 0.
+    cylinder_length : float
+        Length of the target cylinder (m), > 0, centred on the target's centre.
+
+    Returns
+    -------
+    float
+        The smallest clearance (m).
+
+    Raises
+    ------
+    ValueError
+        If a waypoint is not a finite 3-vector, the start is at the centre, the
+        waypoints are not equally far from the centre (relative difference over
+        :data:`COLLINEAR_TOL`: no circle about it passes through both), or the
+        cylinder's radius or length is not > 0.
+    """
+    positive_scalar("cylinder_radius", cylinder_radius)
+    positive_scalar("cylinder_length", cylinder_length)
+    p1, p2 = finite("start", start), finite("end", end)
+    for name, p in (("start", p1), ("end", p2)):
+        if p.shape != (3,):
+            raise ValueError(f"{name} must be a 3-vector (m), got shape {p.shape}")
+    rho, rho2 = float(np.linalg.norm(p1)), float(np.linalg.norm(p2))
+    if rho == 0.0:
+        raise ValueError("start must not be at the target's centre (no circle about it passes through it)")
+    if abs(rho2 - rho) > COLLINEAR_TOL * rho:
+        raise ValueError(f"start and end must be equally far from the target's centre for a circle about it to "
+                         f"pass through both, got |start| = {rho!r} m and |end| = {rho2!r} m")
+    u = p1 / rho
+    off = p2 / rho - np.dot(p2 / rho, u) * u
+    if np.linalg.norm(off) > COLLINEAR_TOL:
+        return _circle_min(u, off / np.linalg.norm(off), rho, cylinder_radius, cylinder_length)
+    # collinear with the centre: the in-plane direction v(β) ⊥ u sweeps the family's planes over β in [0, π)
+    e1 = np.cross(u, np.eye(3)[int(np.argmin(np.abs(u)))])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(u, e1)
+
+    def family(beta: float) -> float:
+        return _circle_min(u, np.cos(beta) * e1 + np.sin(beta) * e2, rho, cylinder_radius, cylinder_length)
+
+    beta = np.linspace(0.0, np.pi, FAMILY_SAMPLES, endpoint=False)
+    g = np.array([family(b) for b in beta])
+    k, h = int(np.argmin(g)), np.pi / FAMILY_SAMPLES
+    best = minimize_scalar(lambda x: family(beta[k] + x), bounds=(-h, h), method="bounded", options={"xatol": 1e-12})
+    return min(float(g[k]), float(best.fun))
