@@ -1,9 +1,10 @@
-"""Benchmark: start-up cost of a figure job, the import of each area's figure module.
+"""Benchmark: start-up cost of a figure job, the imports of each area's figure job.
 
 Run:  python benchmarks/figure_import_times.py [--against REV] [--repeat N]
 
-Each import runs in a fresh interpreter (``python -c "import <module>"``), as
-a Snakemake figure job does, and the median wall time of ``--repeat`` runs is
+Each import runs in a fresh interpreter (``python -c "import <modules>"``:
+the glue, the area's outputs registry and its plotting module), as a Snakemake
+figure job does, and the median wall time of ``--repeat`` runs is
 printed; a bare interpreter is the floor. With ``--against REV`` the same is
 measured, interleaved in the same run, on a temporary worktree of that git
 revision, and the ratio is printed.
@@ -21,14 +22,9 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
-MODULES = [
-    "repro.ch2_thrust.enkf.figures",
-    "repro.ch2_thrust.linear.figures",
-    "repro.ch3_proxops.figures",
-    "repro.ch4_levitation.figures",
-    "repro.airbearing.figures",
-    "repro.coulomb.figures",
-]
+AREAS = ["ch2_thrust.enkf", "ch2_thrust.linear", "ch3_proxops", "ch4_levitation", "airbearing", "coulomb"]
+#: What a figure job imports before it draws: the glue, the area's outputs registry and its plotting module.
+MODULES = [f"repro.workflow, repro.{area}.outputs, repro.{area}.figures" for area in AREAS]
 
 
 def import_time(module: str | None, src: Path) -> float:
@@ -54,7 +50,7 @@ def main() -> None:
             for src in trees.values():  # warm the bytecode and numba caches once
                 for module in MODULES:
                     import_time(module, src)
-            print("| module | " + " | ".join(f"{name} (s)" for name in trees) + (" | ratio |" if len(trees) > 1 else " |"))
+            print("| area | " + " | ".join(f"{name} (s)" for name in trees) + (" | ratio |" if len(trees) > 1 else " |"))
             print("| --- " * (len(trees) + 1 + (len(trees) > 1)) + "|")
             for module in [None, *MODULES]:
                 times = {name: [] for name in trees}
@@ -63,7 +59,8 @@ def main() -> None:
                         times[name].append(import_time(module, src))
                 medians = [statistics.median(t) for t in times.values()]
                 ratio = f" | {medians[1] / medians[0]:.1f}x" if len(medians) > 1 else ""
-                print(f"| {module or '(bare interpreter)'} | " + " | ".join(f"{m:.2f}" for m in medians) + ratio + " |")
+                label = module.split(", ")[-1].removesuffix(".figures") if module else "(bare interpreter)"
+                print(f"| {label} | " + " | ".join(f"{m:.2f}" for m in medians) + ratio + " |")
         finally:
             if args.against:
                 subprocess.run(["git", "-C", str(REPO), "worktree", "remove", "--force", tmp], check=False)
