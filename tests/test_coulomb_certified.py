@@ -7,8 +7,8 @@ import math
 import pytest
 
 from repro.coulomb import ReconfigurationError, ReconfigurationNotCertified, reconfigure, solve_reconfiguration
-from repro.coulomb.certified import (DEFAULT_LIMIT_MARGIN, HAMILTONIAN_TOL, PROPAGATION_BOUND, certificate_failure,
-                                     default_coulomb_limit)
+from repro.coulomb.certified import (DEFAULT_LIMIT_MARGIN, HAMILTONIAN_TOL, PROPAGATION_BOUND, START_HESSIAN,
+                                     certificate_failure, default_coulomb_limit)
 from repro.coulomb.problems import random_problems
 from repro.coulomb.transcription import holding_force
 
@@ -87,6 +87,51 @@ def test_coulomb_raw_solve_raises_on_non_convergence_by_default():
     assert certificate_failure(failed)[0] == "ipopt"
 
 
+@pytest.mark.solver
+def test_coulomb_trace_records_every_solve():
+    # the trace lists each NLP solve; the returned solve's iterations and IPOPT time sum them (or the error's count)
+    trace = []
+    try:
+        r = solve_reconfiguration({"separation": 30.0}, {"separation": 20.0}, "power", trace=trace)
+    except ReconfigurationNotCertified as err:
+        assert err.solves == len(trace)
+        return
+    _assert_certified(r)
+    stages = {"cold", "start", "warm", "continuation", "knotted", "remesh", "carried", "refined"}
+    assert trace and all(e["stage"] in stages for e in trace)
+    assert r.iterations == sum(e["iterations"] for e in trace)
+    assert r.solve_time == pytest.approx(sum(e["solve_time"] for e in trace), rel=1e-12)
+    assert trace[-1]["failure"] is None or any(e["failure"] is None for e in trace)
+    assert all(e["failure"] is None or e["failure"][0] in ("ipopt", "propagation", "hamiltonian") for e in trace)
+
+
+@pytest.mark.solver
+def test_coulomb_start_hessian_reaches_the_exact_hessians_minimum_time():
+    # the cold minimum time with the limited-memory Hessian converges to the final time the exact one gives
+    a, b = {"separation": 30.0}, {"separation": 20.0}
+    limit = default_coulomb_limit(a, b)
+    exact = reconfigure(a, b, "time", 40, coulomb_limit=limit)
+    start = reconfigure(a, b, "time", 40, coulomb_limit=limit, hessian=START_HESSIAN)
+    assert START_HESSIAN != "exact" and start.success and exact.success
+    assert start.final_time == pytest.approx(exact.final_time, rel=1e-6)
+
+
+@pytest.mark.solver
+def test_coulomb_along_track_min_time_stall_is_certified_or_raised():
+    # along-track 27.0 m (ψ -π/2) -> 54.6 m (ψ -π) min time: the exact Hessian stalls at 300 iterations on every grid
+    problem = random_problems(40, seed=7)[12]
+    a, b = problem["initial"], problem["final"]
+    assert problem["cost"] == "time" and problem["kind"] == "along-track"
+    try:
+        r = solve_reconfiguration(a, b, "time")
+    except ReconfigurationNotCertified as err:
+        assert err.certificate in ("ipopt", "propagation", "hamiltonian")
+        return
+    _assert_certified(r)
+    assert r.separation[-1] == pytest.approx(b["separation"])
+    assert r.psi[-1] == pytest.approx(b["psi"])
+
+
 @pytest.mark.parametrize("kwargs, error, match", [
     ({"cost": "speed"}, ValueError, "cost"),
     ({"propagation_bound": 0.0}, ValueError, "propagation_bound"),
@@ -99,6 +144,7 @@ def test_coulomb_raw_solve_raises_on_non_convergence_by_default():
     ({"final": {"separation": "35"}}, TypeError, "separation"),
     ({"final": {"separation": 35.0, "psi": 5 * math.pi}}, ValueError, "psi"),
     ({"coulomb_limit": -1e-6}, ValueError, "coulomb_limit"),
+    ({"trace": ()}, TypeError, "trace"),
 ])
 def test_coulomb_solve_reconfiguration_bad_input(kwargs, error, match):
     args = {"initial": {"separation": 25.0}, "final": {"separation": 35.0}, "cost": "time"}

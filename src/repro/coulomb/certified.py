@@ -5,9 +5,11 @@ runs the strategy of the paper's studies on any problem:
 
 1. a cold start: the straight line between the two equilibria, each held by
    its own controls (Eq. 17 at rest), over Ω t_f = 5 (the radial minimum
-   times of §V are 0.5-0.8 orbits) unless a final time is given;
-   minimum power and fuel are warm started from the minimum time, as the
-   studies do (cold again where that start does not converge);
+   times of §V are 0.5-0.8 orbits) unless a final time is given; minimum
+   time with IPOPT's limited-memory Hessian (:data:`START_HESSIAN`; the
+   exact one where that does not converge); minimum power and fuel are warm
+   started from that minimum time, as the studies do (cold again where that
+   start does not converge);
 2. continuation in the Coulomb limit where the limit is degenerate (no
    larger than an end state's holding force: the control must then sit on
    its bound at that end): the limit lowered from 10 % (at least 1 µN)
@@ -15,12 +17,16 @@ runs the strategy of the paper's studies on any problem:
    last;
 3. knotting at the switches of a bang-bang solution
    (:func:`repro.coulomb.mesh.switching_knots`, both verdicts; the segments
-   held within a factor 2 of their guess);
+   held within a factor 2 of their guess), of a converged one polynomial
+   that misses a certificate and of one that did not converge (from its
+   last iterate);
 4. re-meshing a knotted solution whose Hamiltonian misses by at most ten
    tolerances on its solved segments (:func:`repro.coulomb.mesh.remesh`, two
    passes at most, each kept at a cost no higher), and, where that still
    misses, the whole sequence again on a finer grid (``nodes`` × 1.5, twice
-   by default), starting from the last grid's knotted solution on its knots.
+   by default), starting from the last grid's knotted solution on its knots
+   where that one is near an extremal (its Hamiltonian within ten
+   tolerances).
 
 A solution is returned only when IPOPT converged and both certificates
 pass (:func:`certificate_failure`): the re-propagation of the interpolated
@@ -59,6 +65,12 @@ KNOT_MAX_ITER = 150
 REMESH_WITHIN = 10.0
 #: re-mesh passes a grid at most
 REMESH_PASSES = 2
+#: IPOPT's Hessian of the cold minimum-time solve (the problem's own, and the start of minimum power and fuel): the
+#: exact Hessian of a cost linear in the control is singular along a bang-bang arc, and IPOPT stalls near the
+#: acceptable level (along-track 70-300 iterations); limited-memory BFGS converges to the same final time in
+#: 17-36. The warm, knotted and finer-grid solves keep the exact Hessian: limited-memory takes more iterations
+#: there, each dearer.
+START_HESSIAN = "limited-memory"
 
 
 def default_coulomb_limit(initial, final, mass1=MASS1, mass2=MASS2, omega=OMEGA):
@@ -128,7 +140,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
                           ep_limit=EP_LIMIT, mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                           specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None,
                           min_separation=None, propagation_bound=PROPAGATION_BOUND, hamiltonian_tol=HAMILTONIAN_TOL,
-                          refinements=2, tol=1e-8, max_iter=300, name=None):
+                          refinements=2, tol=1e-8, max_iter=300, name=None, trace=None):
     """A certified optimal reconfiguration between two equilibria (§IV-V), or an error.
 
     Runs the module's strategy (cold start, continuation in the Coulomb
@@ -175,6 +187,11 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         IPOPT iterations per NLP solve (≥ 1); a knotted re-solve gets at most 150.
     name : str, optional
         Problem name for messages.
+    trace : list, optional
+        Where each NLP solve made is appended, in order, as a dict: ``stage`` (``"cold"``, ``"start"``,
+        ``"warm"``, ``"continuation"``, ``"knotted"``, ``"remesh"``, ``"carried"``, ``"refined"``),
+        ``nodes``, ``segments``, ``iterations``, ``solve_time`` (s, IPOPT's), ``status`` and ``failure``
+        (:func:`certificate_failure`'s verdict). A diagnostic: where the time goes.
 
     Returns
     -------
@@ -187,7 +204,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         If no solve converged and met both certificates; the message names the IPOPT status, the
         iterations and the certificate that failed, with its value (attributes alike).
     ValueError, TypeError
-        For bad input (naming the parameter and its accepted range).
+        For bad input (naming the parameter and its accepted range; ``trace`` not a list: TypeError).
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
@@ -195,6 +212,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     _check_positive("hamiltonian_tol", hamiltonian_tol)
     if isinstance(refinements, bool) or not isinstance(refinements, int) or refinements < 0:
         raise ValueError(f"refinements must be a non-negative integer, got {refinements!r}")
+    if trace is not None and not isinstance(trace, list):
+        raise TypeError(f"trace must be a list (each solve is appended to it) or None, got {trace!r}")
     if coulomb_limit is not None and (isinstance(coulomb_limit, bool) or not isinstance(coulomb_limit, (int, float))
                                       or not coulomb_limit > 0):
         raise ValueError(f"coulomb_limit must be a positive number (N) or None, got {coulomb_limit!r}")
@@ -207,29 +226,34 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     spent = {"time": 0.0, "iterations": 0, "solves": 0}
     started = _time.perf_counter()
 
-    def solve(n, cost=cost, **kwargs):
-        r = reconfigure(initial, final, cost, n, **{**settings, **kwargs})
+    def record(stage, r):
         spent["time"] += r.solve_time
         spent["iterations"] += r.iterations
         spent["solves"] += 1
+        if trace is not None:
+            trace.append({"stage": stage, "nodes": r.nodes, "segments": len(r.segment_nodes),
+                          "iterations": r.iterations, "solve_time": r.solve_time, "status": r.status,
+                          "failure": failure(r)})
         return r
+
+    def solve(stage, n, cost=cost, **kwargs):
+        return record(stage, reconfigure(initial, final, cost, n, **{**settings, **kwargs}))
 
     def failure(r):
         return certificate_failure(r, propagation_bound, hamiltonian_tol)
 
-    # 1-2. the cold start (minimum power and fuel warm started from the minimum time, as the studies do),
-    # and continuation in the limit where the limit is degenerate
+    def certified(r):
+        return replace(r, solve_time=spent["time"], iterations=spent["iterations"])
+
+    # 1-2. the cold start, and continuation in the limit where the limit is degenerate
     degenerate = math.isfinite(limit) and limit <= holding_force(initial, final, mass1, mass2, omega) * (1 + 1e-9)
     if degenerate:
-        r = _continuation(solve, nodes, limit)
+        r = _continuation(solve, nodes, limit, cost)
         if not r.success:
             # finer grids do not lift a degenerate limit: the control still has to sit on its bound
             raise ReconfigurationNotCertified(name, r, *failure(r), spent["solves"], _time.perf_counter() - started)
     else:
-        start = solve(nodes, cost="time", final_time=None) if cost in ("power", "fuel") else None
-        r = solve(nodes, guess=start if start is not None and start.success else None)
-        if not r.success and start is not None and start.success:
-            r = solve(nodes)  # the warm start's basin did not hold: cold
+        r = _cold_start(solve, nodes, cost)
     best, reported = r, []  # the attempts the error may report
     knotted = None  # the last grid's best knotted solve, carried to the next grid on its solved knots
     for level in range(refinements + 1):
@@ -237,54 +261,75 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         candidates = []
         if level:
             if knotted is not None:
-                carried = solve(n, knots=knotted.knots, segment_ratio=2.0, guess=knotted,
+                carried = solve("carried", n, knots=knotted.knots, segment_ratio=2.0, guess=knotted,
                                 max_iter=min(max_iter, KNOT_MAX_ITER))
                 if failure(carried) is None:
-                    return replace(carried, solve_time=spent["time"], iterations=spent["iterations"])
+                    return certified(carried)
                 candidates.append(carried)
-            r = solve(n, guess=best) if best.success else solve(n)
+            r = solve("refined", n, guess=best) if best.success else solve("refined", n)
         if r.success:
             best = r
             candidates.append(r)
-            # 3. knotted at the switches (both verdicts' knot sets) where the one polynomial misses
-            knot_sets = []
-            for verdict in ("pontryagin", "solution") if failure(r) is not None else ():
-                knots = switching_knots(r, verdict=verdict)
-                if knots and knots not in knot_sets and n >= MIN_SEGMENT_NODES * (len(knots) + 1):
-                    knot_sets.append(knots)
-            for knots in knot_sets:
-                if any(failure(c) is None for c in candidates):
-                    break
-                candidates.append(solve(n, knots=knots, segment_ratio=2.0, guess=r,
-                                        max_iter=min(max_iter, KNOT_MAX_ITER)))
+        # 3. knotted at the switches (both verdicts' knot sets) where the one polynomial misses; one that did not
+        # converge is knotted too, from its last iterate: a bang-bang stall on one polynomial is where knots help
+        knot_sets = []
+        for verdict in ("pontryagin", "solution") if failure(r) is not None else ():
+            knots = switching_knots(r, verdict=verdict)
+            if knots and knots not in knot_sets and n >= MIN_SEGMENT_NODES * (len(knots) + 1):
+                knot_sets.append(knots)
+        for knots in knot_sets:
+            if any(failure(c) is None for c in candidates):
+                break
+            candidates.append(solve("knotted", n, knots=knots, segment_ratio=2.0, guess=r,
+                                    max_iter=min(max_iter, KNOT_MAX_ITER)))
         converged = [c for c in candidates if c.success and c.knots]
         if converged:
             knotted = min(converged, key=lambda c: c.hamiltonian_check if c.hamiltonian_check == c.hamiltonian_check
                           else math.inf)
-            # 4. re-meshed on its solved segments where only the Hamiltonian misses, and not by much;
-            # a pass is kept while IPOPT converges at a cost no higher
+            # 4. re-meshed on its solved segments where only the Hamiltonian misses, and not by much; a pass is
+            # kept while IPOPT converges at a cost no higher
             for _ in range(REMESH_PASSES):
-                miss = failure(knotted)
-                if miss is None or miss[0] != "hamiltonian" or not miss[1] <= REMESH_WITHIN * hamiltonian_tol:
+                if not _near(failure(knotted), hamiltonian_tol):
                     break
-                again = remesh(knotted, max_iter=min(max_iter, KNOT_MAX_ITER))
-                spent["time"] += again.solve_time
-                spent["iterations"] += again.iterations
-                spent["solves"] += 1
+                again = record("remesh", remesh(knotted, max_iter=min(max_iter, KNOT_MAX_ITER)))
                 candidates.append(again)
                 if not (again.success and again.objective <= knotted.objective):
                     break
                 knotted = again
+            if knotted.hamiltonian_check > REMESH_WITHIN * hamiltonian_tol:
+                knotted = None  # far from an extremal: its knots are no mesh to carry to a finer grid
         reported.extend(c for c in candidates if c.success)
-        certified = [c for c in candidates if failure(c) is None]
-        if certified:
-            chosen = min(certified, key=lambda c: c.objective)
-            return replace(chosen, solve_time=spent["time"], iterations=spent["iterations"])
+        passed = [c for c in candidates if failure(c) is None]
+        if passed:
+            return certified(min(passed, key=lambda c: c.objective))
     # the error reports the converged attempt closest to both certificates, else the last attempt
     if reported:
         best = min(reported, key=lambda c: _miss(c, propagation_bound, hamiltonian_tol))
     what, value, bound = failure(best)
     raise ReconfigurationNotCertified(name, best, what, value, bound, spent["solves"], _time.perf_counter() - started)
+
+
+def _cold_start(solve, nodes, cost):
+    """The first grid's one-polynomial solve: minimum time cold with :data:`START_HESSIAN` (exact where that does not
+    converge); minimum power and fuel warm started from that minimum time with a free final time (cold where the
+    warm start does not converge); minimum acceleration cold (its cost is quadratic: the exact Hessian converges)."""
+    if cost == "acceleration":
+        return solve("cold", nodes)
+    stage, start_kw = ("cold", {}) if cost == "time" else ("start", {"cost": "time", "final_time": None})
+    start = solve(stage, nodes, hessian=START_HESSIAN, **start_kw)
+    if not start.success:
+        start = solve(stage, nodes, **start_kw)
+    if cost == "time":
+        return start
+    r = solve("warm", nodes, guess=start if start.success else None)
+    if not r.success and start.success:
+        r = solve("cold", nodes)  # the warm start's basin did not hold: cold
+    return r
+
+
+def _near(miss, hamiltonian_tol):
+    """Whether a certificate verdict is a Hamiltonian miss of at most :data:`REMESH_WITHIN` tolerances."""
+    return miss is not None and miss[0] == "hamiltonian" and miss[1] <= REMESH_WITHIN * hamiltonian_tol
 
 
 def _miss(result, propagation_bound, hamiltonian_tol):
@@ -293,15 +338,19 @@ def _miss(result, propagation_bound, hamiltonian_tol):
     return max(math.inf if v != v else v for v in ratios)
 
 
-def _continuation(solve, nodes, limit):
+def _continuation(solve, nodes, limit, cost):
     """Lower the Coulomb limit from a larger one to ``limit`` in :data:`CONTINUATION_STEPS`, each solve warm
-    started from the last; the solve at ``limit``, or the first step that did not converge."""
+    started from the last (the first, cold, with :data:`START_HESSIAN` for minimum time); the solve at ``limit``,
+    or the first step that did not converge."""
     start = limit + max(DEFAULT_LIMIT_MARGIN, 0.1 * limit)
-    result = solve(nodes, coulomb_limit=start)
+    first = {"hessian": START_HESSIAN} if cost == "time" else {}
+    result = solve("continuation", nodes, coulomb_limit=start, **first)
+    if first and not result.success:
+        result = solve("continuation", nodes, coulomb_limit=start)
     for frac in CONTINUATION_STEPS:
         if not result.success:
             break
-        result = solve(nodes, coulomb_limit=limit + frac * (start - limit), guess=result)
+        result = solve("continuation", nodes, coulomb_limit=limit + frac * (start - limit), guess=result)
     return result
 
 
