@@ -7,9 +7,13 @@ import math
 import pytest
 
 from repro.coulomb import ReconfigurationError, ReconfigurationNotCertified, reconfigure, solve_reconfiguration
-from repro.coulomb.certified import (DEFAULT_LIMIT_MARGIN, HAMILTONIAN_TOL, PROPAGATION_BOUND, START_HESSIAN,
+from repro.coulomb.certified import (DEFAULT_LIMIT_MARGIN, HAMILTONIAN_TOL, PROPAGATION_BOUND, MIN_TIME_HESSIAN,
                                      certificate_failure, default_coulomb_limit)
+from repro.coulomb.certified import CONTINUATION_STEPS, lower_coulomb_limit
+from repro.coulomb.mesh import switch_knot_sets
 from repro.coulomb.problems import random_problems
+from repro.coulomb.studies import STATED_LIMIT_STEPS
+from repro.coulomb.transcription import MIN_SEGMENT_NODES
 from repro.coulomb.transcription import holding_force
 
 
@@ -111,8 +115,8 @@ def test_coulomb_start_hessian_reaches_the_exact_hessians_minimum_time():
     a, b = {"separation": 30.0}, {"separation": 20.0}
     limit = default_coulomb_limit(a, b)
     exact = reconfigure(a, b, "time", 40, coulomb_limit=limit)
-    start = reconfigure(a, b, "time", 40, coulomb_limit=limit, hessian=START_HESSIAN)
-    assert START_HESSIAN != "exact" and start.success and exact.success
+    start = reconfigure(a, b, "time", 40, coulomb_limit=limit, hessian=MIN_TIME_HESSIAN)
+    assert MIN_TIME_HESSIAN != "exact" and start.success and exact.success
     assert start.final_time == pytest.approx(exact.final_time, rel=1e-6)
 
 
@@ -130,6 +134,36 @@ def test_coulomb_along_track_min_time_stall_is_certified_or_raised():
     _assert_certified(r)
     assert r.separation[-1] == pytest.approx(b["separation"])
     assert r.psi[-1] == pytest.approx(b["psi"])
+
+
+class _Step:
+    def __init__(self, coulomb_limit, success=True):
+        self.coulomb_limit, self.success = coulomb_limit, success
+
+
+def test_coulomb_lower_coulomb_limit_steps_down_and_stops_at_a_failure():
+    # the continuation stage shared by the certified path and the stated-limit expansion
+    asked = []
+
+    def solve(coulomb_limit, guess):
+        asked.append((coulomb_limit, guess.coulomb_limit))
+        return _Step(coulomb_limit, success=len(asked) < 3)
+
+    last = lower_coulomb_limit(solve, _Step(2.0), 1.0, (0.5, 0.25, 0.1, 0.0))
+    assert [a for a, _ in asked] == [1.5, 1.25, 1.1]  # the third did not converge: no fourth step
+    assert [g for _, g in asked] == [2.0, 1.5, 1.25]  # each warm started from the one before
+    assert not last.success and last.coulomb_limit == 1.1
+    assert CONTINUATION_STEPS[-1] == 0.0 and STATED_LIMIT_STEPS == CONTINUATION_STEPS[:-1]
+
+
+@pytest.mark.solver
+def test_coulomb_switch_knot_sets_fit_the_nodes():
+    r = reconfigure({"separation": 25.0}, {"separation": 35.0}, "time", 40, coulomb_limit=42.08e-6)
+    sets = switch_knot_sets(r)
+    assert sets and len(set(sets)) == len(sets)
+    for knots in sets:
+        assert 0 < knots[0] and knots[-1] < 1 and all(a < b for a, b in zip(knots, knots[1:]))
+        assert r.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1)
 
 
 @pytest.mark.parametrize("kwargs, error, match", [

@@ -6,8 +6,9 @@ runs the strategy of the paper's studies on any problem:
 1. a cold start: the straight line between the two equilibria, each held by
    its own controls (Eq. 17 at rest), over Ω t_f = 5 (the radial minimum
    times of §V are 0.5-0.8 orbits) unless a final time is given; minimum
-   time with IPOPT's limited-memory Hessian (:data:`START_HESSIAN`; the
-   exact one where that does not converge); minimum power and fuel are warm
+   time with IPOPT's limited-memory Hessian (:data:`MIN_TIME_HESSIAN`, as
+   every one-polynomial minimum-time solve; the exact one where that does
+   not converge); minimum power and fuel are warm
    started from that minimum time, as the studies do (cold again where that
    start does not converge);
 2. continuation in the Coulomb limit where the limit is degenerate (no
@@ -24,9 +25,7 @@ runs the strategy of the paper's studies on any problem:
    tolerances on its solved segments (:func:`repro.coulomb.mesh.remesh`, two
    passes at most, each kept at a cost no higher), and, where that still
    misses, the whole sequence again on a finer grid (``nodes`` × 1.5, twice
-   by default), starting from the last grid's knotted solution on its knots
-   where that one is near an extremal (its Hamiltonian within ten
-   tolerances).
+   by default), starting from the last grid's knotted solution on its knots.
 
 A solution is returned only when IPOPT converged and both certificates
 pass (:func:`certificate_failure`): the re-propagation of the interpolated
@@ -44,11 +43,11 @@ import math
 import time as _time
 from dataclasses import replace
 
-from repro.coulomb.mesh import remesh, switching_knots
+from repro.coulomb.mesh import remesh, switch_knot_sets
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
 from repro.coulomb.solution import COSTS, ReconfigurationNotCertified
 from repro.coulomb.solve import reconfigure
-from repro.coulomb.transcription import MIN_SEGMENT_NODES, holding_force
+from repro.coulomb.transcription import holding_force
 
 #: Margin (N) of the default Coulomb limit above the larger holding force: §V's rule for the
 #: contraction ("1 µN greater than the radial equilibrium value", §V.A).
@@ -65,12 +64,12 @@ KNOT_MAX_ITER = 150
 REMESH_WITHIN = 10.0
 #: re-mesh passes a grid at most
 REMESH_PASSES = 2
-#: IPOPT's Hessian of the cold minimum-time solve (the problem's own, and the start of minimum power and fuel): the
-#: exact Hessian of a cost linear in the control is singular along a bang-bang arc, and IPOPT stalls near the
-#: acceptable level (along-track 70-300 iterations); limited-memory BFGS converges to the same final time in
-#: 17-36. The warm, knotted and finer-grid solves keep the exact Hessian: limited-memory takes more iterations
-#: there, each dearer.
-START_HESSIAN = "limited-memory"
+#: IPOPT's Hessian of the one-polynomial minimum-time solves (cold, the start of minimum power and fuel, and on the
+#: finer grids): the exact Hessian of a cost linear in the control is singular along a bang-bang arc, and IPOPT
+#: stalls near its acceptable level (along-track 70-300 iterations); limited-memory BFGS converges to the same final
+#: time in 17-36. The other costs' and the knotted solves keep the exact Hessian: limited-memory takes more
+#: iterations there, each dearer.
+MIN_TIME_HESSIAN = "limited-memory"
 
 
 def default_coulomb_limit(initial, final, mass1=MASS1, mass2=MASS2, omega=OMEGA):
@@ -266,18 +265,13 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
                 if failure(carried) is None:
                     return certified(carried)
                 candidates.append(carried)
-            r = solve("refined", n, guess=best) if best.success else solve("refined", n)
+            r = _refined(solve, n, best, cost)
         if r.success:
             best = r
             candidates.append(r)
         # 3. knotted at the switches (both verdicts' knot sets) where the one polynomial misses; one that did not
         # converge is knotted too, from its last iterate: a bang-bang stall on one polynomial is where knots help
-        knot_sets = []
-        for verdict in ("pontryagin", "solution") if failure(r) is not None else ():
-            knots = switching_knots(r, verdict=verdict)
-            if knots and knots not in knot_sets and n >= MIN_SEGMENT_NODES * (len(knots) + 1):
-                knot_sets.append(knots)
-        for knots in knot_sets:
+        for knots in switch_knot_sets(r) if failure(r) is not None else ():
             if any(failure(c) is None for c in candidates):
                 break
             candidates.append(solve("knotted", n, knots=knots, segment_ratio=2.0, guess=r,
@@ -296,8 +290,6 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
                 if not (again.success and again.objective <= knotted.objective):
                     break
                 knotted = again
-            if knotted.hamiltonian_check > REMESH_WITHIN * hamiltonian_tol:
-                knotted = None  # far from an extremal: its knots are no mesh to carry to a finer grid
         reported.extend(c for c in candidates if c.success)
         passed = [c for c in candidates if failure(c) is None]
         if passed:
@@ -310,13 +302,13 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
 
 
 def _cold_start(solve, nodes, cost):
-    """The first grid's one-polynomial solve: minimum time cold with :data:`START_HESSIAN` (exact where that does not
+    """The first grid's one-polynomial solve: minimum time cold with :data:`MIN_TIME_HESSIAN` (exact where that does not
     converge); minimum power and fuel warm started from that minimum time with a free final time (cold where the
     warm start does not converge); minimum acceleration cold (its cost is quadratic: the exact Hessian converges)."""
     if cost == "acceleration":
         return solve("cold", nodes)
     stage, start_kw = ("cold", {}) if cost == "time" else ("start", {"cost": "time", "final_time": None})
-    start = solve(stage, nodes, hessian=START_HESSIAN, **start_kw)
+    start = solve(stage, nodes, hessian=MIN_TIME_HESSIAN, **start_kw)
     if not start.success:
         start = solve(stage, nodes, **start_kw)
     if cost == "time":
@@ -338,21 +330,62 @@ def _miss(result, propagation_bound, hamiltonian_tol):
     return max(math.inf if v != v else v for v in ratios)
 
 
+def _refined(solve, n, best, cost):
+    """The one polynomial on a finer grid, warm started from the last grid's (cold where that did not converge);
+    minimum time with :data:`MIN_TIME_HESSIAN` (exact where that does not converge)."""
+    guess = {"guess": best} if best.success else {}
+    if cost == "time":
+        r = solve("refined", n, hessian=MIN_TIME_HESSIAN, **guess)
+        if r.success:
+            return r
+    return solve("refined", n, **guess)
+
+
 def _continuation(solve, nodes, limit, cost):
     """Lower the Coulomb limit from a larger one to ``limit`` in :data:`CONTINUATION_STEPS`, each solve warm
-    started from the last (the first, cold, with :data:`START_HESSIAN` for minimum time); the solve at ``limit``,
+    started from the last (the first, cold, with :data:`MIN_TIME_HESSIAN` for minimum time); the solve at ``limit``,
     or the first step that did not converge."""
     start = limit + max(DEFAULT_LIMIT_MARGIN, 0.1 * limit)
-    first = {"hessian": START_HESSIAN} if cost == "time" else {}
+    first = {"hessian": MIN_TIME_HESSIAN} if cost == "time" else {}
     result = solve("continuation", nodes, coulomb_limit=start, **first)
     if first and not result.success:
         result = solve("continuation", nodes, coulomb_limit=start)
-    for frac in CONTINUATION_STEPS:
+    return lower_coulomb_limit(lambda **kwargs: solve("continuation", nodes, **kwargs), result, limit,
+                               CONTINUATION_STEPS)
+
+
+def lower_coulomb_limit(solve, result, limit, steps=CONTINUATION_STEPS):
+    """Continuation in the Coulomb limit: from ``result``'s limit down toward ``limit``, each step warm started.
+
+    The stage of the certified path (:func:`solve_reconfiguration`, where
+    the limit is degenerate) and of the stated-limit expansion
+    (:func:`repro.coulomb.studies.continuation`): the solve at
+    ``limit + frac (L0 - limit)`` for each ``frac`` of ``steps``, L0 being
+    ``result.coulomb_limit``, warm started from the step before.
+
+    Parameters
+    ----------
+    solve : callable
+        ``solve(coulomb_limit=..., guess=...)`` -> Reconfiguration: one NLP solve of the problem.
+    result : Reconfiguration
+        The solve at the larger limit L0 (N).
+    limit : float
+        The target limit (N).
+    steps : sequence of float
+        Fractions of the excess L0 - limit, falling (dimensionless); a last 0 ends at ``limit``.
+
+    Returns
+    -------
+    Reconfiguration
+        The last step's solve, or the first that did not converge (``success`` False).
+    """
+    start = result.coulomb_limit
+    for frac in steps:
         if not result.success:
             break
-        result = solve("continuation", nodes, coulomb_limit=limit + frac * (start - limit), guess=result)
+        result = solve(coulomb_limit=limit + frac * (start - limit), guess=result)
     return result
 
 
-__all__ = ["ReconfigurationNotCertified", "certificate_failure", "default_coulomb_limit",
+__all__ = ["ReconfigurationNotCertified", "certificate_failure", "default_coulomb_limit", "lower_coulomb_limit",
            "solve_reconfiguration"]

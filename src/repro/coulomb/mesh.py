@@ -154,6 +154,34 @@ def approach_knots(result, fraction=0.5, pieces=3):
     return tuple(float(v) for v in frac[lo] + (frac[hi] - frac[lo]) * np.arange(pieces + 1) / pieces)
 
 
+def switch_knot_sets(result):
+    """The distinct knot sets of both verdicts of :func:`switching_knots` that the nodes can cut.
+
+    The knotting stage of the studies (:func:`refine_at_switches`) and of
+    the certified path (:func:`repro.coulomb.certified.solve_reconfiguration`):
+    the Pontryagin verdict's knots, then the NLP control's where they differ
+    (on a singular arc), each kept where ``result``'s nodes leave
+    :data:`MIN_SEGMENT_NODES` a segment.
+
+    Parameters
+    ----------
+    result : Reconfiguration
+        A solve (converged or its last iterate).
+
+    Returns
+    -------
+    list of tuple of float
+        Knot sets (fractions of t_f, ascending in (0, 1)), in that order; empty when neither verdict
+        finds a switch the nodes can cut.
+    """
+    knot_sets = []
+    for verdict in ("pontryagin", "solution"):
+        knots = switching_knots(result, verdict=verdict)
+        if knots and knots not in knot_sets and result.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1):
+            knot_sets.append(knots)
+    return knot_sets
+
+
 def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     """Re-solve with knots at the solution's switching times; the best converged solution.
 
@@ -200,12 +228,7 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     _check_segment_ratio(segment_ratio)
     _check_max_iter(max_iter)
     best = result
-    knot_sets = []
-    for verdict in ("pontryagin", "solution"):
-        knots = switching_knots(result, verdict=verdict)
-        if knots and knots not in knot_sets and result.nodes >= MIN_SEGMENT_NODES * (len(knots) + 1):
-            knot_sets.append(knots)
-    for knots in knot_sets:
+    for knots in switch_knot_sets(result):
         # an optional refinement: one that does not converge does not fail the caller (result converged)
         spec = result.spec
         kwargs = {**spec.settings(), "segment_ratio": segment_ratio, "max_iter": max_iter, "raise_on_failure": False}

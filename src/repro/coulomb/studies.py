@@ -33,11 +33,17 @@ import math
 
 import numpy as np
 
+from repro.coulomb.certified import CONTINUATION_STEPS, lower_coulomb_limit
 from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.power import coulomb_power, ep_power
 from repro.progress import Progress
+
+
+#: the stated-limit expansion's continuation steps (fractions of the calibrated excess): the certified path's,
+#: short of its last (the degenerate limit itself)
+STATED_LIMIT_STEPS = tuple(f for f in CONTINUATION_STEPS if f > 0)
 
 
 def _common(cfg):
@@ -101,11 +107,14 @@ def continuation(a, b, cost, nodes, start, name, common):
     Returns
     -------
     Reconfiguration
-        The last step's solution, 1 % of the excess above the stated limit.
+        The last step's solution, 1 % of the excess above the stated limit
+        (:func:`repro.coulomb.certified.lower_coulomb_limit` with :data:`STATED_LIMIT_STEPS`).
+
+    Raises
+    ------
+    ReconfigurationError
+        If a step does not converge (``common`` carries ``raise_on_failure=True``).
     """
-    result = start
-    lim0 = start.coulomb_limit
-    # geometric approach to the stated limit
     from repro.coulomb.equilibria import equilibrium_force
 
     stated = float(equilibrium_force(b["separation"], mass1=common["mass1"], mass2=common["mass2"],
@@ -113,9 +122,9 @@ def continuation(a, b, cost, nodes, start, name, common):
     # The exact stated limit (the final equilibrium force itself) is degenerate: the control must
     # sit on its bound at the final equilibrium and IPOPT stalls. The last step is 1 % of the
     # calibrated excess (2 nN, 5e-5 relative) above the stated limit: "the stated limit" here.
-    for frac in (0.6, 0.3, 0.1, 0.03, 0.01):
-        result = reconfigure(a, b, cost, nodes, coulomb_limit=stated + frac * (lim0 - stated), guess=result, name=name, **common)
-    return result
+    # The certified path's continuation stage, without its last step to the limit itself.
+    return lower_coulomb_limit(lambda **kw: reconfigure(a, b, cost, nodes, name=name, **common, **kw), start, stated,
+                               STATED_LIMIT_STEPS)
 
 
 def contraction(cfg, nodes):
