@@ -15,9 +15,11 @@ runs the strategy of the paper's studies on any problem:
    larger than an end state's holding force: the control must then sit on
    its bound at that end): the limit lowered from 10 % (at least 1 µN)
    above the requested one in steps to it, each step warm started from the
-   last;
+   last (:func:`lower_coulomb_limit`, the stage the stated-limit expansion
+   of :mod:`repro.coulomb.studies` runs too);
 3. knotting at the switches of a bang-bang solution
-   (:func:`repro.coulomb.mesh.switching_knots`, both verdicts; the segments
+   (:func:`repro.coulomb.mesh.switch_knot_sets`, both verdicts, as the
+   studies' :func:`repro.coulomb.mesh.refine_at_switches`; the segments
    held within a factor 2 of their guess), of a converged one polynomial
    that misses a certificate and of one that did not converge (from its
    last iterate);
