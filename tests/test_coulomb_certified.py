@@ -12,7 +12,7 @@ from repro.coulomb.certified import (DEFAULT_LIMIT_MARGIN, HAMILTONIAN_TOL, PROP
 from repro.coulomb.certified import CONTINUATION_STEPS, lower_coulomb_limit
 from repro.coulomb.mesh import switch_knot_sets
 from repro.coulomb.problems import random_problems
-from repro.coulomb.studies import STATED_LIMIT_STEPS
+from repro.coulomb.strategy import CERTIFIED, STATED_LIMIT_STEPS, STUDY_APPROACH, STUDY_SINGLE, Strategy
 from repro.coulomb.transcription import MIN_SEGMENT_NODES
 from repro.coulomb.transcription import holding_force
 
@@ -179,6 +179,10 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"final": {"separation": 35.0, "psi": 5 * math.pi}}, ValueError, "psi"),
     ({"coulomb_limit": -1e-6}, ValueError, "coulomb_limit"),
     ({"trace": ()}, TypeError, "trace"),
+    ({"on_miss": "warn"}, ValueError, "on_miss"),
+    ({"strategy": "certified"}, TypeError, "strategy"),
+    ({"guess": {"separation": 25.0}}, TypeError, "guess"),
+    ({"strategy": STUDY_APPROACH}, ValueError, "guess"),
 ])
 def test_coulomb_solve_reconfiguration_bad_input(kwargs, error, match):
     args = {"initial": {"separation": 25.0}, "final": {"separation": 35.0}, "cost": "time"}
@@ -196,3 +200,43 @@ def test_coulomb_random_problems_are_seeded_and_cover_every_cost():
         assert (p["final_time"] is not None) == (p["cost"] in ("acceleration", "fuel"))
     with pytest.raises(ValueError, match="count"):
         random_problems(0)
+
+
+# certificates no solve of 30 m -> 20 m can meet: what on_miss does is then the only question
+_UNREACHABLE = {"propagation_bound": 1e-300, "hamiltonian_tol": 1e-300}
+
+
+@pytest.mark.solver
+def test_coulomb_on_miss_raises_by_default():
+    with pytest.raises(ReconfigurationNotCertified) as caught:
+        solve_reconfiguration({"separation": 30.0}, {"separation": 20.0}, "time", nodes=16, refinements=0,
+                              **_UNREACHABLE)
+    assert caught.value.certificate in ("ipopt", "propagation", "hamiltonian")
+
+
+@pytest.mark.solver
+@pytest.mark.parametrize("strategy", [CERTIFIED, STUDY_SINGLE], ids=["certified", "study"])
+def test_coulomb_on_miss_return_records_the_failure(strategy):
+    trace = []
+    try:
+        r = solve_reconfiguration({"separation": 30.0}, {"separation": 20.0}, "time", nodes=16, refinements=0,
+                                  strategy=strategy, on_miss="return", trace=trace, **_UNREACHABLE)
+    except ReconfigurationNotCertified as err:  # "return" still raises where no attempt converged
+        assert err.certificate == "ipopt" and not any(e["result"].success for e in trace)
+        return
+    assert r.success and r.certificate_miss is not None
+    assert r.certificate_miss == certificate_failure(r, **_UNREACHABLE)
+    assert r.certificate_miss[0] in ("propagation", "hamiltonian") and r.certificate_miss[1] > 1e-300
+    assert any(e["result"].x_nd is r.x_nd for e in trace)  # one of the attempts made, not a new solve
+
+
+def test_coulomb_strategy_is_frozen_and_checks_its_fields():
+    import dataclasses
+
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        CERTIFIED.max_iter = 10
+    for field, value in [("knotting", "everywhere"), ("keep", "best"), ("max_iter", 0), ("refinements", -1),
+                         ("continuation_steps", (0.1, 0.3)), ("limit_margin", -1e-6), ("reknot_pieces", 0)]:
+        with pytest.raises(ValueError, match=field):
+            Strategy("bad", **{field: value})
+    assert CERTIFIED.refinements == 2 and CERTIFIED.max_iter == 300 and CERTIFIED.min_time_hessian == MIN_TIME_HESSIAN

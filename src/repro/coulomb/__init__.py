@@ -5,7 +5,8 @@ Formation in Circular Orbits*, AAS/AIAA Astrodynamics Specialist Conference,
 2010, AIAA 10-7953 (``003_0c21f41b546dc5ca.txt``): equations of motion
 (Eqs. 14-17), equilibria (Eq. 18), costs (Eqs. 23-33), Table 1 parameters and
 the results of Tables 2-4. Modules: parameters, dynamics, equilibria, lgl, power, transcription, solve, mesh,
-certificates, solution, ocp (the names it has always exported), studies, computed, tables, figures, store.
+certificates, solution, ocp (the names it has always exported), strategy and certified (the one solve path),
+studies, computed, tables, figures, store.
 """
 
 from repro._lazy import lazy_exports
@@ -17,12 +18,14 @@ __getattr__, __dir__ = lazy_exports(__name__, {
     "equilibria": ["equilibrium_charge", "equilibrium_force"],
     "ocp": ["Reconfiguration", "ReconfigurationError", "reconfigure", "solve_nlp"],
     "certified": ["ReconfigurationNotCertified", "solve_reconfiguration"],
+    "strategy": ["Strategy"],
 })
 
 __all__ = [
     "Reconfiguration",
     "ReconfigurationError",
     "ReconfigurationNotCertified",
+    "Strategy",
     "coulomb_force",
     "equilibrium_charge",
     "equilibrium_force",

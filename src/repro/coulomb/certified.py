@@ -1,28 +1,25 @@
-"""The certified solve of a two-craft reconfiguration: a solution that meets both certificates, or an error (§IV-V).
+"""The one solve path of a two-craft reconfiguration: a solution that meets both certificates, or an error (§IV-V).
 
-:func:`solve_reconfiguration` is the package's one solve path for users. It
-runs the strategy of the paper's studies on any problem:
+:func:`solve_reconfiguration` is the package's solve path, for users and
+for the paper's studies alike; a :class:`repro.coulomb.strategy.Strategy`
+configures its stages. With the default, :data:`repro.coulomb.strategy.CERTIFIED`:
 
 1. a cold start: the straight line between the two equilibria, each held by
    its own controls (Eq. 17 at rest), over Ω t_f = 5 (the radial minimum
    times of §V are 0.5-0.8 orbits) unless a final time is given; minimum
-   time with IPOPT's limited-memory Hessian (:data:`MIN_TIME_HESSIAN`, as
-   every one-polynomial minimum-time solve; the exact one where that does
-   not converge); minimum power and fuel are warm
-   started from that minimum time, as the studies do (cold again where that
-   start does not converge);
+   time with IPOPT's limited-memory Hessian (:data:`MIN_TIME_HESSIAN`; the
+   exact one where that does not converge); minimum power and fuel warm
+   started from that minimum time (cold again where that does not converge);
 2. continuation in the Coulomb limit where the limit is degenerate (no
    larger than an end state's holding force: the control must then sit on
    its bound at that end): the limit lowered from 10 % (at least 1 µN)
    above the requested one in steps to it, each step warm started from the
-   last (:func:`lower_coulomb_limit`, the stage the stated-limit expansion
-   of :mod:`repro.coulomb.studies` runs too);
+   last (:func:`lower_coulomb_limit`);
 3. knotting at the switches of a bang-bang solution
-   (:func:`repro.coulomb.mesh.switch_knot_sets`, both verdicts, as the
-   studies' :func:`repro.coulomb.mesh.refine_at_switches`; the segments
-   held within a factor 2 of their guess), of a converged one polynomial
-   that misses a certificate and of one that did not converge (from its
-   last iterate);
+   (:func:`repro.coulomb.mesh.switch_knot_sets`, both verdicts; the
+   segments held within a factor 2 of their guess), of a converged one
+   polynomial that misses a certificate and of one that did not converge
+   (from its last iterate);
 4. re-meshing a knotted solution whose Hamiltonian misses by at most ten
    tolerances on its solved segments (:func:`repro.coulomb.mesh.remesh`, two
    passes at most, each kept at a cost no higher), and, where that still
@@ -36,7 +33,12 @@ error / initial separation, 1e-4), and the minimised Hamiltonian is
 pointwise within ``hamiltonian_tol`` (0.05) of its constant (-1 / 0 with a
 free final time, its mean with a fixed one). Among the certified solutions
 of one grid the cheapest is kept. Otherwise
-:class:`repro.coulomb.solution.ReconfigurationNotCertified` is raised.
+:class:`repro.coulomb.solution.ReconfigurationNotCertified` is raised, or,
+with ``on_miss="return"``, the closest converged attempt is returned with
+its miss recorded (``certificate_miss``). The studies'
+strategies (:mod:`repro.coulomb.strategy`) keep the paper's chains: a given
+warm start, the exact Hessian, knots at the switches or at the close
+approach, the cheapest converged attempt, no finer grid.
 """
 
 from __future__ import annotations
@@ -45,33 +47,20 @@ import math
 import time as _time
 from dataclasses import replace
 
-from repro.coulomb.mesh import remesh, switch_knot_sets
+from repro.coulomb.mesh import approach_knots, remesh, switch_knot_sets
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
-from repro.coulomb.solution import COSTS, ReconfigurationNotCertified
+from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationNotCertified
 from repro.coulomb.solve import reconfigure
+from repro.coulomb.strategy import (CERTIFIED, CONTINUATION_STEPS, DEFAULT_LIMIT_MARGIN, KNOT_MAX_ITER,
+                                    MIN_TIME_HESSIAN, REMESH_PASSES, REMESH_WITHIN, Strategy)
 from repro.coulomb.transcription import holding_force
 
-#: Margin (N) of the default Coulomb limit above the larger holding force: §V's rule for the
-#: contraction ("1 µN greater than the radial equilibrium value", §V.A).
-DEFAULT_LIMIT_MARGIN = 1e-6
 #: The certificates' limits (the registry's certificate rows): final-state error / initial separation,
 #: and the Hamiltonian's largest node distance from its constant (dimensionless).
 PROPAGATION_BOUND, HAMILTONIAN_TOL = 1e-4, 0.05
-#: Fractions of the excess over the requested limit at which the continuation solves, ending at it.
-CONTINUATION_STEPS = (0.6, 0.3, 0.1, 0.03, 0.01, 0.0)
-#: IPOPT iterations of a knotted re-solve: one warm started from its one polynomial takes tens; one that
-#: needs hundreds has left the warm start's basin
-KNOT_MAX_ITER = 150
-#: a knotted solve is re-meshed where its Hamiltonian misses by at most this many tolerances
-REMESH_WITHIN = 10.0
-#: re-mesh passes a grid at most
-REMESH_PASSES = 2
-#: IPOPT's Hessian of the one-polynomial minimum-time solves (cold, the start of minimum power and fuel, and on the
-#: finer grids): the exact Hessian of a cost linear in the control is singular along a bang-bang arc, and IPOPT
-#: stalls near its acceptable level (along-track 70-300 iterations); limited-memory BFGS converges to the same final
-#: time in 17-36. The other costs' and the knotted solves keep the exact Hessian: limited-memory takes more
-#: iterations there, each dearer.
-MIN_TIME_HESSIAN = "limited-memory"
+#: What :func:`solve_reconfiguration` does when no attempt meets both certificates: raise (the default), or return the
+#: converged attempt closest to them with its miss in ``certificate_miss`` (a study whose registry row records a miss).
+ON_MISS = ("raise", "return")
 
 
 def default_coulomb_limit(initial, final, mass1=MASS1, mass2=MASS2, omega=OMEGA):
@@ -141,12 +130,17 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
                           ep_limit=EP_LIMIT, mass1=MASS1, mass2=MASS2, omega=OMEGA, debye_length=DEBYE_LENGTH,
                           specific_impulse=SPECIFIC_IMPULSE, power_constant=POWER_CONSTANT, max_separation=None,
                           min_separation=None, propagation_bound=PROPAGATION_BOUND, hamiltonian_tol=HAMILTONIAN_TOL,
-                          refinements=2, tol=1e-8, max_iter=300, name=None, trace=None):
+                          refinements=None, tol=1e-8, acceptable_tol=1e-5, max_iter=None, guess=None,
+                          final_time_guess=None, strategy=CERTIFIED, on_miss="raise", name=None, trace=None):
     """A certified optimal reconfiguration between two equilibria (§IV-V), or an error.
 
     Runs the module's strategy (cold start, continuation in the Coulomb
     limit, knotting at the switches, re-meshing, finer grids) and returns
     only a solution whose NLP converged and that meets both certificates.
+    ``strategy`` configures the stages (:mod:`repro.coulomb.strategy`): the
+    default :data:`repro.coulomb.strategy.CERTIFIED` is the path above; the
+    paper's studies run the same path with their own
+    (:mod:`repro.coulomb.studies`).
 
     Parameters
     ----------
@@ -159,7 +153,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         Fixed final time (s); required for ``acceleration`` (no finite optimum with it free).
     coulomb_limit : float, optional
         Largest |F_cf| (N). Default :func:`default_coulomb_limit`: the larger holding force of the
-        two end states plus 1 µN (§V's rule for the contraction), which is never degenerate.
+        two end states plus 1 µN (§V's rule for the contraction), which is never degenerate (the
+        strategy's ``limit_margin``; with None, the holding force itself).
     nodes : int
         LGL nodes of the first grid (≥ 10); the refinements use 1.5 and 2.25 times as many.
     ep_limit : float
@@ -180,50 +175,82 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         Feasibility certificate: largest final-state error of the re-propagation / initial separation.
     hamiltonian_tol : float
         Pontryagin certificate: largest node distance of the minimised Hamiltonian from its constant.
-    refinements : int
-        Finer grids tried after the first (≥ 0).
-    tol : float
-        IPOPT's convergence tolerance (dimensionless, in (0, 1)); its acceptable level stays 1e-5.
-    max_iter : int
-        IPOPT iterations per NLP solve (≥ 1); a knotted re-solve gets at most 150.
+    refinements : int, optional
+        Finer grids tried after the first (≥ 0); default the strategy's (2 for :data:`CERTIFIED`).
+    tol, acceptable_tol : float
+        IPOPT's convergence and acceptable tolerances (dimensionless, in (0, 1)).
+    max_iter : int, optional
+        IPOPT iterations per NLP solve (≥ 1); default the strategy's (300 for :data:`CERTIFIED`); a
+        knotted solve gets at most the strategy's ``knot_max_iter`` (150).
+    guess : Reconfiguration, optional
+        Warm start of the first solve (of the continuation, where the limit is degenerate: its limit is
+        the continuation's first); required for a strategy knotted at the close approach.
+    final_time_guess : float, optional
+        Initial guess of the final time of a cold first solve (s).
+    strategy : Strategy
+        The stages' settings (:class:`repro.coulomb.strategy.Strategy`).
+    on_miss : {"raise", "return"}
+        Where no attempt meets both certificates: raise :class:`ReconfigurationNotCertified`
+        (default), or return the converged attempt closest to them (the kept one for a strategy that
+        keeps the cheapest) with ``certificate_miss`` set to :func:`certificate_failure`'s verdict: for
+        a study whose registry row records the miss. Where no attempt converged it raises either way.
     name : str, optional
         Problem name for messages.
     trace : list, optional
         Where each NLP solve made is appended, in order, as a dict: ``stage`` (``"cold"``, ``"start"``,
-        ``"warm"``, ``"continuation"``, ``"knotted"``, ``"remesh"``, ``"carried"``, ``"refined"``),
-        ``nodes``, ``segments``, ``iterations``, ``solve_time`` (s, IPOPT's), ``status`` and ``failure``
-        (:func:`certificate_failure`'s verdict). A diagnostic: where the time goes.
+        ``"warm"``, ``"continuation"``, ``"approach"``, ``"knotted"``, ``"remesh"``, ``"carried"``,
+        ``"refined"``), ``nodes``, ``segments``, ``iterations``, ``solve_time`` (s, IPOPT's), ``status``,
+        ``failure`` (:func:`certificate_failure`'s verdict) and ``result`` (the solve). A diagnostic: where
+        the time goes.
 
     Returns
     -------
     Reconfiguration
-        The certified solution; ``solve_time`` and ``iterations`` sum every NLP solve made.
+        The certified solution (``certificate_miss`` None), or with ``on_miss="return"`` the closest
+        attempt; ``solve_time`` and ``iterations`` sum every NLP solve made (the kept solve's own where
+        the strategy's ``count`` is ``"kept"``).
 
     Raises
     ------
     ReconfigurationNotCertified
-        If no solve converged and met both certificates; the message names the IPOPT status, the
-        iterations and the certificate that failed, with its value (attributes alike).
+        If no solve converged and met both certificates (with ``on_miss="return"``: if none converged);
+        the message names the IPOPT status, the iterations and the certificate that failed, with its
+        value (attributes alike).
     ValueError, TypeError
-        For bad input (naming the parameter and its accepted range; ``trace`` not a list: TypeError).
+        For bad input (naming the parameter and its accepted range; ``trace`` not a list, ``strategy``
+        not a :class:`Strategy`, ``guess`` not a :class:`Reconfiguration`: TypeError).
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
+    if not isinstance(strategy, Strategy):
+        raise TypeError(f"strategy must be a repro.coulomb.strategy.Strategy, got {strategy!r}")
+    if on_miss not in ON_MISS:
+        raise ValueError(f"on_miss must be one of {ON_MISS}, got {on_miss!r}")
+    if guess is not None and not isinstance(guess, Reconfiguration):
+        raise TypeError(f"guess must be a Reconfiguration (a solve to warm start from) or None, got {type(guess)!r}")
+    if strategy.knotting == "approach" and guess is None:
+        raise ValueError("a strategy knotted at the close approach needs a guess (its approach places the knots)")
     _check_positive("propagation_bound", propagation_bound)
     _check_positive("hamiltonian_tol", hamiltonian_tol)
+    refinements = strategy.refinements if refinements is None else refinements
     if isinstance(refinements, bool) or not isinstance(refinements, int) or refinements < 0:
         raise ValueError(f"refinements must be a non-negative integer, got {refinements!r}")
+    max_iter = strategy.max_iter if max_iter is None else max_iter
     if trace is not None and not isinstance(trace, list):
         raise TypeError(f"trace must be a list (each solve is appended to it) or None, got {trace!r}")
     if coulomb_limit is not None and (isinstance(coulomb_limit, bool) or not isinstance(coulomb_limit, (int, float))
                                       or not coulomb_limit > 0):
         raise ValueError(f"coulomb_limit must be a positive number (N) or None, got {coulomb_limit!r}")
-    limit = default_coulomb_limit(initial, final, mass1, mass2, omega) if coulomb_limit is None else coulomb_limit
+    hold = holding_force(initial, final, mass1, mass2, omega)
+    limit = coulomb_limit
+    if limit is None and strategy.limit_margin is not None:
+        limit = hold + strategy.limit_margin
     name = name or f"{cost} {initial} -> {final}"
     settings = dict(coulomb_limit=limit, ep_limit=ep_limit, final_time=final_time, mass1=mass1, mass2=mass2,
                     omega=omega, debye_length=debye_length, specific_impulse=specific_impulse,
                     power_constant=power_constant, max_separation=max_separation, min_separation=min_separation,
-                    tol=tol, max_iter=max_iter, raise_on_failure=False, name=name)
+                    tol=tol, acceptable_tol=acceptable_tol, max_iter=max_iter, raise_on_failure=False, name=name)
+    knot_iter = min(max_iter, strategy.knot_max_iter)
     spent = {"time": 0.0, "iterations": 0, "solves": 0}
     started = _time.perf_counter()
 
@@ -234,7 +261,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         if trace is not None:
             trace.append({"stage": stage, "nodes": r.nodes, "segments": len(r.segment_nodes),
                           "iterations": r.iterations, "solve_time": r.solve_time, "status": r.status,
-                          "failure": failure(r)})
+                          "failure": failure(r), "result": r})
         return r
 
     def solve(stage, n, cost=cost, **kwargs):
@@ -243,18 +270,39 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     def failure(r):
         return certificate_failure(r, propagation_bound, hamiltonian_tol)
 
-    def certified(r):
-        return replace(r, solve_time=spent["time"], iterations=spent["iterations"])
+    def give_up(r):
+        raise ReconfigurationNotCertified(name, r, *failure(r), spent["solves"], _time.perf_counter() - started)
 
-    # 1-2. the cold start, and continuation in the limit where the limit is degenerate
-    degenerate = math.isfinite(limit) and limit <= holding_force(initial, final, mass1, mass2, omega) * (1 + 1e-9)
-    if degenerate:
-        r = _continuation(solve, nodes, limit, cost)
+    def kept(r, miss=None):
+        if strategy.count == "all":
+            r = replace(r, solve_time=spent["time"], iterations=spent["iterations"])
+        return r if miss is None else replace(r, certificate_miss=miss)
+
+    def finish(r):
+        """A solve kept as it is: returned where certified (or ``on_miss="return"`` and converged), else raised."""
+        miss = failure(r)
+        if miss is None or (on_miss == "return" and r.success):
+            return kept(r, miss)
+        give_up(r)
+
+    # 1-2. the cold start (or the guess), and continuation in the limit where the limit is degenerate
+    target = hold if limit is None else limit
+    if strategy.continuation_steps and math.isfinite(target) and target <= hold * (1 + 1e-9):
+        if guess is not None:
+            r = lower_coulomb_limit(lambda **kwargs: solve("continuation", nodes, **kwargs), guess, target,
+                                    strategy.continuation_steps)
+        else:
+            r = _continuation(solve, nodes, target, cost, strategy)
         if not r.success:
             # finer grids do not lift a degenerate limit: the control still has to sit on its bound
-            raise ReconfigurationNotCertified(name, r, *failure(r), spent["solves"], _time.perf_counter() - started)
+            give_up(r)
+        settings["coulomb_limit"] = r.coulomb_limit  # what follows solves at the limit the continuation reached
+    elif strategy.knotting == "approach":
+        return finish(_knotted_at_approach(solve, nodes, guess, strategy, propagation_bound, knot_iter))
     else:
-        r = _cold_start(solve, nodes, cost)
+        r = _first_solve(solve, nodes, cost, strategy, guess, final_time_guess)
+        if not (r.success or strategy.fallbacks):
+            give_up(r)
     best, reported = r, []  # the attempts the error may report
     knotted = None  # the last grid's best knotted solve, carried to the next grid on its solved knots
     for level in range(refinements + 1):
@@ -262,61 +310,115 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         candidates = []
         if level:
             if knotted is not None:
-                carried = solve("carried", n, knots=knotted.knots, segment_ratio=2.0, guess=knotted,
-                                max_iter=min(max_iter, KNOT_MAX_ITER))
+                carried = solve("carried", n, knots=knotted.knots, segment_ratio=2.0, guess=knotted, max_iter=knot_iter)
                 if failure(carried) is None:
-                    return certified(carried)
+                    return kept(carried)
                 candidates.append(carried)
-            r = _refined(solve, n, best, cost)
+            r = _refined(solve, n, best, cost, strategy)
         if r.success:
             best = r
             candidates.append(r)
-        # 3. knotted at the switches (both verdicts' knot sets) where the one polynomial misses; one that did not
-        # converge is knotted too, from its last iterate: a bang-bang stall on one polynomial is where knots help
-        for knots in switch_knot_sets(r) if failure(r) is not None else ():
-            if any(failure(c) is None for c in candidates):
+        # 3. knotted at the switches (both verdicts' knot sets) where the one polynomial misses (or as the strategy
+        # says); one that did not converge is knotted too, from its last iterate: a bang-bang stall on one polynomial
+        # is where knots help
+        for knots in switch_knot_sets(r) if _knot(strategy, r, failure(r), hamiltonian_tol) else ():
+            if strategy.keep == "certified" and any(failure(c) is None for c in candidates):
                 break
-            candidates.append(solve("knotted", n, knots=knots, segment_ratio=2.0, guess=r,
-                                    max_iter=min(max_iter, KNOT_MAX_ITER)))
+            candidates.append(solve("knotted", n, knots=knots, segment_ratio=2.0, guess=r, max_iter=knot_iter))
         converged = [c for c in candidates if c.success and c.knots]
         if converged:
             knotted = min(converged, key=lambda c: c.hamiltonian_check if c.hamiltonian_check == c.hamiltonian_check
                           else math.inf)
             # 4. re-meshed on its solved segments where only the Hamiltonian misses, and not by much; a pass is
             # kept while IPOPT converges at a cost no higher
-            for _ in range(REMESH_PASSES):
+            for _ in range(strategy.remesh_passes):
                 if not _near(failure(knotted), hamiltonian_tol):
                     break
-                again = record("remesh", remesh(knotted, max_iter=min(max_iter, KNOT_MAX_ITER)))
+                again = record("remesh", remesh(knotted, max_iter=knot_iter))
                 candidates.append(again)
                 if not (again.success and again.objective <= knotted.objective):
                     break
                 knotted = again
+        if strategy.keep == "cheapest":
+            choice = None
+            for c in candidates:  # in order: a later attempt at an equal cost replaces an earlier one
+                if c.success and (choice is None or c.objective <= choice.objective):
+                    choice = c
+            if choice is not None and failure(choice) is None:
+                return kept(choice)
+            reported.extend([choice] if choice is not None else [])
+            continue
         reported.extend(c for c in candidates if c.success)
         passed = [c for c in candidates if failure(c) is None]
         if passed:
-            return certified(min(passed, key=lambda c: c.objective))
-    # the error reports the converged attempt closest to both certificates, else the last attempt
+            return kept(min(passed, key=lambda c: c.objective))
+    # the error (or on_miss="return") reports the converged attempt closest to both certificates, else the last one
     if reported:
         best = min(reported, key=lambda c: _miss(c, propagation_bound, hamiltonian_tol))
-    what, value, bound = failure(best)
-    raise ReconfigurationNotCertified(name, best, what, value, bound, spent["solves"], _time.perf_counter() - started)
+    return finish(best)
 
 
-def _cold_start(solve, nodes, cost):
-    """The first grid's one-polynomial solve: minimum time cold with :data:`MIN_TIME_HESSIAN` (exact where that does not
-    converge); minimum power and fuel warm started from that minimum time with a free final time (cold where the
-    warm start does not converge); minimum acceleration cold (its cost is quadratic: the exact Hessian converges)."""
-    if cost == "acceleration":
-        return solve("cold", nodes)
+def _knot(strategy, result, miss, hamiltonian_tol):
+    """Whether the strategy knots ``result`` at its switches (``miss``: its certificate verdict)."""
+    if strategy.knotting != "switches":
+        return False
+    if strategy.knot_when == "always":
+        return result.success
+    if strategy.knot_when == "hamiltonian":
+        return result.success and not result.hamiltonian_check <= hamiltonian_tol
+    return miss is not None
+
+
+def _knotted_at_approach(solve, nodes, guess, strategy, propagation_bound, max_iter):
+    """Knotted at ``guess``'s close approach (three segments across it, each held within a factor 2 of its guess);
+    where the re-propagation misses ``propagation_bound``, one re-solve knotted at its own approach with the strategy's
+    ``reknot_pieces`` (the better re-propagation kept; one that does not converge is not)."""
+    knots = approach_knots(guess)
+    r = solve("approach", nodes, knots=knots or None, segment_ratio=2.0 if knots else None, guess=guess,
+              max_iter=max_iter)
+    if not r.success or strategy.reknot_pieces is None:
+        return r
+    knots = approach_knots(r, pieces=strategy.reknot_pieces)
+    if r.propagation_error < propagation_bound or not knots:
+        return r
+    again = solve("knotted", nodes, knots=knots, segment_ratio=2.0, guess=r, max_iter=max_iter)
+    return again if again.success and again.propagation_error < r.propagation_error else r
+
+
+def _min_time(solve, stage, n, strategy, **kwargs):
+    """A one-polynomial minimum-time solve with the strategy's Hessian; the exact one where that does not converge
+    (with the strategy's fallbacks)."""
+    if strategy.min_time_hessian != "exact":
+        r = solve(stage, n, hessian=strategy.min_time_hessian, **kwargs)
+        if r.success or not strategy.fallbacks:
+            return r
+    return solve(stage, n, **kwargs)
+
+
+def _first_solve(solve, nodes, cost, strategy, guess, final_time_guess):
+    """The first grid's one-polynomial solve: warm started from ``guess`` where one is given (the cold start where
+    that does not converge, with the strategy's fallbacks), else :func:`_cold_start`."""
+    if guess is None:
+        return _cold_start(solve, nodes, cost, strategy, final_time_guess)
+    r = _min_time(solve, "warm", nodes, strategy, guess=guess) if cost == "time" else solve("warm", nodes, guess=guess)
+    if not r.success and strategy.fallbacks:
+        r = _cold_start(solve, nodes, cost, strategy, final_time_guess)
+    return r
+
+
+def _cold_start(solve, nodes, cost, strategy, final_time_guess=None):
+    """The first grid's cold one-polynomial solve: minimum time with the strategy's Hessian (:func:`_min_time`);
+    minimum power and fuel warm started from that minimum time with a free final time where the strategy says so
+    (cold where the warm start does not converge), else cold; minimum acceleration cold (its cost is quadratic: the
+    exact Hessian converges)."""
+    if cost == "acceleration" or (cost != "time" and not strategy.warm_from_min_time):
+        return solve("cold", nodes, final_time_guess=final_time_guess)
     stage, start_kw = ("cold", {}) if cost == "time" else ("start", {"cost": "time", "final_time": None})
-    start = solve(stage, nodes, hessian=MIN_TIME_HESSIAN, **start_kw)
-    if not start.success:
-        start = solve(stage, nodes, **start_kw)
+    start = _min_time(solve, stage, nodes, strategy, final_time_guess=final_time_guess, **start_kw)
     if cost == "time":
         return start
     r = solve("warm", nodes, guess=start if start.success else None)
-    if not r.success and start.success:
+    if not r.success and start.success and strategy.fallbacks:
         r = solve("cold", nodes)  # the warm start's basin did not hold: cold
     return r
 
@@ -332,36 +434,34 @@ def _miss(result, propagation_bound, hamiltonian_tol):
     return max(math.inf if v != v else v for v in ratios)
 
 
-def _refined(solve, n, best, cost):
+def _refined(solve, n, best, cost, strategy):
     """The one polynomial on a finer grid, warm started from the last grid's (cold where that did not converge);
-    minimum time with :data:`MIN_TIME_HESSIAN` (exact where that does not converge)."""
+    minimum time with the strategy's Hessian (:func:`_min_time`)."""
     guess = {"guess": best} if best.success else {}
     if cost == "time":
-        r = solve("refined", n, hessian=MIN_TIME_HESSIAN, **guess)
-        if r.success:
-            return r
+        return _min_time(solve, "refined", n, strategy, **guess)
     return solve("refined", n, **guess)
 
 
-def _continuation(solve, nodes, limit, cost):
-    """Lower the Coulomb limit from a larger one to ``limit`` in :data:`CONTINUATION_STEPS`, each solve warm
-    started from the last (the first, cold, with :data:`MIN_TIME_HESSIAN` for minimum time); the solve at ``limit``,
-    or the first step that did not converge."""
+def _continuation(solve, nodes, limit, cost, strategy):
+    """Lower the Coulomb limit from a larger one to ``limit`` in the strategy's ``continuation_steps``, each solve warm
+    started from the last (the first, cold, with the strategy's Hessian for minimum time, :func:`_min_time`); the
+    solve at ``limit``, or the first step that did not converge."""
     start = limit + max(DEFAULT_LIMIT_MARGIN, 0.1 * limit)
-    first = {"hessian": MIN_TIME_HESSIAN} if cost == "time" else {}
-    result = solve("continuation", nodes, coulomb_limit=start, **first)
-    if first and not result.success:
+    if cost == "time":
+        result = _min_time(solve, "continuation", nodes, strategy, coulomb_limit=start)
+    else:
         result = solve("continuation", nodes, coulomb_limit=start)
     return lower_coulomb_limit(lambda **kwargs: solve("continuation", nodes, **kwargs), result, limit,
-                               CONTINUATION_STEPS)
+                               strategy.continuation_steps)
 
 
 def lower_coulomb_limit(solve, result, limit, steps=CONTINUATION_STEPS):
     """Continuation in the Coulomb limit: from ``result``'s limit down toward ``limit``, each step warm started.
 
-    The stage of the certified path (:func:`solve_reconfiguration`, where
-    the limit is degenerate) and of the stated-limit expansion
-    (:func:`repro.coulomb.studies.continuation`): the solve at
+    The stage of :func:`solve_reconfiguration` where the limit is
+    degenerate (for a user's problem, and for the stated-limit expansion,
+    :data:`repro.coulomb.strategy.STUDY_STATED_LIMIT`): the solve at
     ``limit + frac (L0 - limit)`` for each ``frac`` of ``steps``, L0 being
     ``result.coulomb_limit``, warm started from the step before.
 
@@ -389,5 +489,6 @@ def lower_coulomb_limit(solve, result, limit, steps=CONTINUATION_STEPS):
     return result
 
 
-__all__ = ["ReconfigurationNotCertified", "certificate_failure", "default_coulomb_limit", "lower_coulomb_limit",
-           "solve_reconfiguration"]
+__all__ = ["CERTIFIED", "CONTINUATION_STEPS", "DEFAULT_LIMIT_MARGIN", "KNOT_MAX_ITER", "MIN_TIME_HESSIAN", "ON_MISS",
+           "REMESH_PASSES", "ReconfigurationNotCertified", "Strategy", "certificate_failure", "default_coulomb_limit",
+           "lower_coulomb_limit", "solve_reconfiguration"]

@@ -148,6 +148,9 @@ class Reconfiguration:
     separation_bound_excess: float = math.nan
     #: re-mesh passes kept (:func:`remesh_until_certified`; 0: the solution as first solved)
     remesh_passes: int = 0
+    #: the certificate a solve returned by :func:`repro.coulomb.certified.solve_reconfiguration` with
+    #: ``on_miss="return"`` misses, as (name, value, limit); None: certified, or not judged by that path
+    certificate_miss: tuple | None = None
 
     def __post_init__(self):
         if not self.segment_nodes:
