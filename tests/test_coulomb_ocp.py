@@ -515,12 +515,19 @@ def test_coulomb_approach_knots_bracket_the_close_approach():
         approach_knots(dip, pieces=0)
 
 
+@pytest.mark.solver
 def test_coulomb_workflow_solves_fail_loudly(config):
-    """Every study solve (the workflow's) raises on non-convergence; only the optional knotted re-solve
-    falls back to the converged solution it refines."""
-    from repro.coulomb import studies
+    """Every study solve (the workflow's) raises on non-convergence: the studies' strategies retry nothing, and
+    ``on_miss="return"`` returns only a converged attempt; only the optional knotted re-solve falls back to the
+    converged solution it refines."""
+    from repro.coulomb import strategy, studies
 
     assert studies._common(config["coulomb"])["raise_on_failure"] is True
+    named = [v for k, v in vars(strategy).items() if k.startswith("STUDY_")]
+    assert named and not any(s.fallbacks for s in named)
+    with pytest.raises(ReconfigurationError, match="IPOPT did not converge"):
+        studies._solve(config["coulomb"], {"separation": 25.0}, {"separation": 35.0}, "time", 12,
+                       strategy.STUDY_SWITCHES, coulomb_limit=42.08e-6, max_iter=2)
 
 
 def test_coulomb_family_uses_table_4s_solves_as_its_first_members(config):

@@ -33,24 +33,30 @@ import math
 
 import numpy as np
 
-from repro.coulomb.certified import CONTINUATION_STEPS, lower_coulomb_limit
+from repro.coulomb.certified import solve_reconfiguration
 from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
 from repro.coulomb.solve import reconfigure
+from repro.coulomb.strategy import (STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
 from repro.coulomb.power import coulomb_power, ep_power
 from repro.progress import Progress
 
 
-#: the stated-limit expansion's continuation steps (fractions of the calibrated excess): the certified path's,
-#: short of its last (the degenerate limit itself)
-STATED_LIMIT_STEPS = tuple(f for f in CONTINUATION_STEPS if f > 0)
-
-
 def _common(cfg):
+    """The studies' raw-solve settings (:func:`repro.coulomb.solve.reconfigure` keyword arguments, SI)."""
     return dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
                 specific_impulse=cfg["specific_impulse"], power_constant=cfg["power_constant"],
                 ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"],
                 raise_on_failure=True)
+
+
+def _solve(cfg, initial, final, cost, nodes, strategy, **kwargs):
+    """One problem of a study: the solve path (:func:`repro.coulomb.certified.solve_reconfiguration`) with the study's
+    ``strategy`` and settings, the kept attempt returned with its certificates (``on_miss="return"``: the registry's
+    certificate rows judge it; a solve that does not converge raises)."""
+    settings = {k: v for k, v in _common(cfg).items() if k != "raise_on_failure"}
+    return solve_reconfiguration(initial, final, cost, nodes=nodes, strategy=strategy, on_miss="return",
+                                 **settings, **kwargs)
 
 
 def expansion(cfg, nodes):
@@ -68,63 +74,53 @@ def expansion(cfg, nodes):
     dict
         ``time_calibrated``, ``acceleration``, ``power_calibrated`` and
         ``time_stated`` to :class:`Reconfiguration`.
-    """
-    c, ex = _common(cfg), cfg["expansion"]
-    a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
-    tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
-    out = {}
-    out["time_calibrated"] = refine_at_switches(
-        reconfigure(a, b, "time", nodes, coulomb_limit=ex["calibrated_coulomb_limit"],
-                    name="expansion min time (calibrated limit)", **c))
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
-                                      name="expansion min acceleration", **c)
-    out["power_calibrated"] = refine_at_switches(
-        reconfigure(a, b, "power", nodes, coulomb_limit=ex["calibrated_coulomb_limit"], guess=out["time_calibrated"],
-                    name="expansion min power (calibrated limit)", **c))
-    out["time_stated"] = refine_at_switches(
-        continuation(a, b, "time", nodes, out["time_calibrated"], "expansion min time (stated limit)", c))
-    return out
-
-
-def continuation(a, b, cost, nodes, start, name, common):
-    """Lower the Coulomb limit from ``start``'s to the stated rule (None), warm starting each step.
-
-    Parameters
-    ----------
-    a, b : dict
-        Initial and final boundary conditions (``separation`` in m, ...).
-    cost : str
-        Cost of the solves.
-    nodes : int
-        LGL node count.
-    start : Reconfiguration
-        The solution at the larger Coulomb limit.
-    name : str
-        Problem name.
-    common : dict
-        Shared :func:`repro.coulomb.solve.reconfigure` keyword arguments (SI).
-
-    Returns
-    -------
-    Reconfiguration
-        The last step's solution, 1 % of the excess above the stated limit
-        (:func:`repro.coulomb.certified.lower_coulomb_limit` with :data:`STATED_LIMIT_STEPS`).
 
     Raises
     ------
-    ReconfigurationError
-        If a step does not converge (``common`` carries ``raise_on_failure=True``).
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
+    """
+    ex = cfg["expansion"]
+    a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
+    tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
+    limit = ex["calibrated_coulomb_limit"]
+    out = {"time_calibrated": _solve(cfg, a, b, "time", nodes, STUDY_SWITCHES, coulomb_limit=limit,
+                                     name="expansion min time (calibrated limit)")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE, coulomb_limit=math.inf,
+                                 final_time=tf_acc, name="expansion min acceleration")
+    out["power_calibrated"] = _solve(cfg, a, b, "power", nodes, STUDY_SWITCHES, coulomb_limit=limit,
+                                     guess=out["time_calibrated"], name="expansion min power (calibrated limit)")
+    out["time_stated"] = _solve(cfg, a, b, "time", nodes, STUDY_STATED_LIMIT, coulomb_limit=stated_limit(cfg, b),
+                                guess=out["time_calibrated"], name="expansion min time (stated limit)")
+    return out
+
+
+def stated_limit(cfg, final):
+    """The §V rule's Coulomb limit of a radial expansion (N): the equilibrium force at the final separation.
+
+    It is degenerate (the control must sit on its bound at the final
+    equilibrium and IPOPT stalls there): the study reaches it by
+    continuation in the limit from the calibrated solution
+    (:data:`repro.coulomb.strategy.STUDY_STATED_LIMIT`), whose last step is
+    1 % of the calibrated excess (2 nN, 5e-5 relative) above it: "the stated
+    limit" here (:data:`repro.coulomb.strategy.STATED_LIMIT_STEPS`).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    final : dict
+        Final end state (``separation`` in m).
+
+    Returns
+    -------
+    float
+        The limit (N).
     """
     from repro.coulomb.equilibria import equilibrium_force
 
-    stated = float(equilibrium_force(b["separation"], mass1=common["mass1"], mass2=common["mass2"],
-                                     omega=common["omega"], debye_length=common["debye_length"]))
-    # The exact stated limit (the final equilibrium force itself) is degenerate: the control must
-    # sit on its bound at the final equilibrium and IPOPT stalls. The last step is 1 % of the
-    # calibrated excess (2 nN, 5e-5 relative) above the stated limit: "the stated limit" here.
-    # The certified path's continuation stage, without its last step to the limit itself.
-    return lower_coulomb_limit(lambda **kw: reconfigure(a, b, cost, nodes, name=name, **common, **kw), start, stated,
-                               STATED_LIMIT_STEPS)
+    return float(equilibrium_force(final["separation"], mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"],
+                                   debye_length=cfg["debye_length"]))
 
 
 def contraction(cfg, nodes):

@@ -332,7 +332,7 @@ def parameters_table(cfg: dict, summaries: dict):
                           else "none")
             elif math.isclose(limit, rule, rel_tol=1e-9):
                 source = "§V rule: the maneuver's largest equilibrium force (Eqs. 15, 18a), not Table 1's 30 µN"
-            elif 0 < limit - rule <= 1e-4 * rule:  # studies.continuation's last step
+            elif 0 < limit - rule <= 1e-4 * rule:  # the stated-limit continuation's last step
                 source = (f"§V rule + {(limit - rule) * 1e9:.1f} nN: at the exact rule the solve is degenerate "
                           f"and IPOPT stalls (the stated-limit row)")
             else:
