@@ -137,18 +137,21 @@ def contraction(cfg, nodes):
     -------
     dict
         ``time``, ``acceleration`` and ``power`` to :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, co = _common(cfg), cfg["contraction"]
+    co = cfg["contraction"]
     a, b = {"separation": co["initial_separation"]}, {"separation": co["final_separation"]}
     tf_acc = co["acceleration_final_time_tau"] / cfg["omega"]
-    out = {}
-    out["time"] = refine_at_switches(
-        reconfigure(a, b, "time", nodes, coulomb_limit=co["coulomb_limit"], name="contraction min time", **c))
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
-                                      name="contraction min acceleration", **c)
-    out["power"] = refine_at_switches(
-        reconfigure(a, b, "power", nodes, coulomb_limit=co["coulomb_limit"], guess=out["time"],
-                    name="contraction min power", **c))
+    out = {"time": _solve(cfg, a, b, "time", nodes, STUDY_SWITCHES, coulomb_limit=co["coulomb_limit"],
+                          name="contraction min time")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE, coulomb_limit=math.inf,
+                                 final_time=tf_acc, name="contraction min acceleration")
+    out["power"] = _solve(cfg, a, b, "power", nodes, STUDY_SWITCHES, coulomb_limit=co["coulomb_limit"],
+                          guess=out["time"], name="contraction min power")
     return out
 
 
