@@ -172,16 +172,23 @@ def along_track(cfg, nodes, psi_key="natural_psi"):
     dict
         ``time``, ``acceleration``, ``fuel`` and ``power`` to
         :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, at = _common(cfg), cfg["along_track"]
+    at = cfg["along_track"]
     a = {"separation": at["separation"]}
     b = {"separation": at["separation"], "psi": at[psi_key]}
     tag = "natural" if psi_key == "natural_psi" else "non-natural"
-    out = {"time": reconfigure(a, b, "time", nodes, name=f"along-track ({tag}) min time", **c)}
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, final_time=at["acceleration_final_time_tau"] / cfg["omega"],
-                                      guess=out["time"], name=f"along-track ({tag}) min acceleration", **c)
-    out["fuel"] = reconfigure(a, b, "fuel", nodes, guess=out["time"], name=f"along-track ({tag}) min fuel", **c)
-    out["power"] = reconfigure(a, b, "power", nodes, guess=out["time"], name=f"along-track ({tag}) min power", **c)
+    out = {"time": _solve(cfg, a, b, "time", nodes, STUDY_SINGLE, name=f"along-track ({tag}) min time")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE,
+                                 final_time=at["acceleration_final_time_tau"] / cfg["omega"], guess=out["time"],
+                                 name=f"along-track ({tag}) min acceleration")
+    for cost in ("fuel", "power"):
+        out[cost] = _solve(cfg, a, b, cost, nodes, STUDY_SINGLE, guess=out["time"],
+                           name=f"along-track ({tag}) min {cost}")
     return out
 
 
