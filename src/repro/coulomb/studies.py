@@ -33,11 +33,11 @@ import math
 
 import numpy as np
 
-from repro.coulomb.certified import solve_reconfiguration
-from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_certified
+from repro.coulomb.certified import HAMILTONIAN_TOL, solve_reconfiguration
+from repro.coulomb.mesh import approach_knots, remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
 from repro.coulomb.solve import reconfigure
-from repro.coulomb.strategy import (STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
+from repro.coulomb.strategy import (STUDY_FUEL_FAMILY, STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
 from repro.coulomb.power import coulomb_power, ep_power
 from repro.progress import Progress
 
@@ -204,7 +204,7 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     final time, so they are fixed at Table 4's printed natural values of the
     same cost, an ASSUMPTION (as Fig. 6's non-natural ones). The min-fuel
     members, bang-off-bang L¹ controls, are knotted at their switches
-    (:func:`repro.coulomb.mesh.refine_at_switches`, kept where that lowers
+    (:data:`repro.coulomb.strategy.STUDY_FUEL_FAMILY`, kept where that lowers
     the cost) where their Hamiltonian certificate
     (``Reconfiguration.hamiltonian_check``) misses ``hamiltonian_tol``
     (every member if None): the certificate triggers the re-solve, the cost
@@ -247,6 +247,8 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     ------
     ValueError
         If ``fixed_final_time_tau`` names a cost of ``costs``.
+    ReconfigurationNotCertified
+        If a solve does not converge.
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
@@ -261,18 +263,24 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
         progress.update(0)
     for cost in (*costs, *fixed):
         kw = {**c, "final_time": fixed[cost] / cfg["omega"] if cost in fixed else None}
+        # min fuel knotted at its switches where its Hamiltonian misses (every member without a tolerance)
+        strategy = STUDY_SINGLE if cost != "fuel" else STUDY_SWITCHES if hamiltonian_tol is None else STUDY_FUEL_FAMILY
+        tol = HAMILTONIAN_TOL if hamiltonian_tol is None else hamiltonian_tol
         prev = None
         for sep in separations:
             b = {"separation": float(sep), "psi": at["natural_psi"]}
             guess = prev if prev is not None else (out.get(("time", float(sep))) if cost != "time" else None)
             given = start.get(cost) if prev is None else None
             if given is not None and _same_problem(given, a, b, cost, nodes, kw):
-                r = dataclasses.replace(given, problem={**given.problem, "name": f"family {cost} to {sep:g} m"})
+                # Table 4's solve of this problem (one polynomial; no member of it is knotted)
+                prev = dataclasses.replace(given, problem={**given.problem, "name": f"family {cost} to {sep:g} m"})
+                out[(cost, float(sep))] = prev
             else:
-                r = reconfigure(a, b, cost, nodes, guess=guess, name=f"family {cost} to {sep:g} m", **kw)
-            prev = r  # the chain warm starts from the one polynomial
-            knot = cost == "fuel" and (hamiltonian_tol is None or not r.hamiltonian_check <= hamiltonian_tol)
-            out[(cost, float(sep))] = refine_at_switches(r) if knot else r
+                trace = []
+                out[(cost, float(sep))] = _solve(cfg, a, b, cost, nodes, strategy, final_time=kw["final_time"],
+                                                 guess=guess, hamiltonian_tol=tol, name=f"family {cost} to {sep:g} m",
+                                                 trace=trace)
+                prev = trace[0]["result"]  # the chain warm starts from the one polynomial
             progress.update(len(out))  # at least one solve when the loop runs
     return out
 
