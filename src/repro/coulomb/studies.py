@@ -4,7 +4,14 @@ Each study is a list of named problems solved in order, later ones warm
 started from earlier ones (the along-track fuel/power/acceleration problems
 from the min-time solution, the stated-limit expansion by continuation in the
 Coulomb limit from the calibrated one, the family along the final
-separation). :func:`solution_metrics` gives the Tables 2-4 columns.
+separation). Each problem is one call of the package's solve path,
+:func:`repro.coulomb.certified.solve_reconfiguration`, with the study's named
+:class:`repro.coulomb.strategy.Strategy` (the exact Hessian, no retry or
+finer grid, the cheapest converged attempt kept and returned with its
+certificates, ``on_miss="return"``: the registry's certificate rows judge
+them); the knotted ones that miss are re-meshed after the study
+(:func:`remesh_uncertified`). :func:`solution_metrics` gives the Tables 2-4
+columns.
 
 Notes
 -----
@@ -17,13 +24,16 @@ Documented formulation choices (docs/deviations/coulomb.md; see also
 * contraction: Coulomb limit 30.9027 µN, the text's own maximum thrust (the
   stated rule, 29.9059 µN, cannot start the contraction from equilibrium);
 * radial minimum time and power are refined once with knots at their
-  switching times (:func:`repro.coulomb.mesh.refine_at_switches`: two knot
-  sets, segments held near their guess; kept where that lowers the cost);
-  the along-track solves are not (it does not lower their cost);
+  switching times (:data:`repro.coulomb.strategy.STUDY_SWITCHES`, as
+  :func:`repro.coulomb.mesh.refine_at_switches`: two knot sets, segments
+  held near their guess; kept where that lowers the cost); the along-track
+  solves are not (it does not lower their cost;
+  :data:`repro.coulomb.strategy.STUDY_SINGLE`);
 * expansion: with the stated limit (41.87 µN, the 35 m equilibrium force)
   the problem is degenerate -- it is solved by continuation in the limit
   down to 2 nN above it, then knotted at its switches as the other radial
-  solves; the calibrated limit 42.08 µN gives the printed final time.
+  solves (:data:`repro.coulomb.strategy.STUDY_STATED_LIMIT`); the
+  calibrated limit 42.08 µN gives the printed final time.
 """
 
 from __future__ import annotations
@@ -34,10 +44,10 @@ import math
 import numpy as np
 
 from repro.coulomb.certified import HAMILTONIAN_TOL, solve_reconfiguration
-from repro.coulomb.mesh import approach_knots, remesh_until_certified
+from repro.coulomb.mesh import remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
-from repro.coulomb.solve import reconfigure
-from repro.coulomb.strategy import (STUDY_FUEL_FAMILY, STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
+from repro.coulomb.strategy import (STUDY_APPROACH, STUDY_APPROACH_FIXED, STUDY_APPROACH_START,
+                                    STUDY_FUEL_FAMILY, STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
 from repro.coulomb.power import coulomb_power, ep_power
 from repro.progress import Progress
 
@@ -438,25 +448,29 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     dict
         ``time``, ``acceleration``, ``fuel``, ``power`` and
         ``family_time_<L>m`` to :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, at = _common(cfg), cfg["along_track"]
+    at = cfg["along_track"]
     a = {"separation": at["separation"]}
     b = {"separation": at["separation"], "psi": at["non_natural_psi"]}
     guess_tf = 0.3 * 2 * math.pi / cfg["omega"]
-    c = {**c, "max_iter": 3000}
-    chain = [reconfigure(a, b, "time", start_nodes, final_time_guess=guess_tf, name="along-track (non-natural) min time", **c)]
+    chain = [_solve(cfg, a, b, "time", start_nodes, STUDY_APPROACH_START, final_time_guess=guess_tf,
+                    name="along-track (non-natural) min time")]
     for n in [m for m in (24,) if start_nodes < m < nodes]:
-        chain.append(reconfigure(a, b, "time", n, guess=chain[-1], name=f"along-track (non-natural) min time, {n} nodes", **c))
-    r = _knotted_at_approach(a, b, nodes, chain[-1], "along-track (non-natural) min time", c)
+        chain.append(_solve(cfg, a, b, "time", n, STUDY_APPROACH_START, guess=chain[-1],
+                            name=f"along-track (non-natural) min time, {n} nodes"))
+    r = _solve(cfg, a, b, "time", nodes, STUDY_APPROACH, guess=chain[-1], name="along-track (non-natural) min time")
     # from a cold start, as the natural family's first member: the chain's solves count
     out = {"time": dataclasses.replace(r, solve_time=r.solve_time + sum(p.solve_time for p in chain),
                                        iterations=r.iterations + sum(p.iterations for p in chain))}
     # Fig. 6's other costs: t_f fixed (config, an assumption), warm started from and knotted at the min time's approach
-    knots = approach_knots(r)
     for cost, tau_f in at["non_natural_fixed_final_time_tau"].items():
-        out[cost] = reconfigure(a, b, cost, nodes, final_time=tau_f / cfg["omega"], guess=r,
-                                knots=knots or None, segment_ratio=2.0 if knots else None,
-                                name=f"along-track (non-natural) min {cost}, fixed t_f", **c)
+        out[cost] = _solve(cfg, a, b, cost, nodes, STUDY_APPROACH_FIXED, final_time=tau_f / cfg["omega"], guess=r,
+                           name=f"along-track (non-natural) min {cost}, fixed t_f")
     prev, prev_sep = r, float(at["separation"])
     targets = sorted(float(v) for v in separations if v > at["separation"])
     progress = Progress("non-natural family", len(targets), unit="members") if targets else None
@@ -465,25 +479,9 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     for done, target in enumerate(targets, start=1):
         while prev_sep < target:
             sep = min(target, prev_sep + step)
-            prev = _knotted_at_approach(a, {"separation": sep, "psi": at["non_natural_psi"]}, nodes, prev,
-                                        f"non-natural family min time to {sep:g} m", c)
+            prev = _solve(cfg, a, {"separation": sep, "psi": at["non_natural_psi"]}, "time", nodes, STUDY_APPROACH,
+                          guess=prev, name=f"non-natural family min time to {sep:g} m")
             prev_sep = sep
         out[f"family_time_{target:g}m"] = prev
         progress.update(done)  # targets is not empty inside the loop
     return out
-
-
-def _knotted_at_approach(a, b, nodes, guess, name, common, tolerance=1e-4):
-    """Min-time solve knotted at ``guess``'s close approach (three segments across it); where it misses
-    ``tolerance`` on re-propagation, one pass re-knotted at its own approach with four."""
-    knots = approach_knots(guess)
-    r = reconfigure(a, b, "time", nodes, knots=knots or None, segment_ratio=2.0 if knots else None, guess=guess,
-                    name=name, **common)
-    knots = approach_knots(r, pieces=4)  # the refinement: one more segment across the approach
-    if r.propagation_error < tolerance or not knots:
-        return r
-    # an optional refinement: one that does not converge does not fail the caller (r converged)
-    again = reconfigure(a, b, "time", nodes, knots=knots, segment_ratio=2.0, guess=r, name=f"{name} (re-knotted)",
-                        **{**common, "raise_on_failure": False})
-    best = again if again.success and again.propagation_error < r.propagation_error else r
-    return dataclasses.replace(best, solve_time=r.solve_time + again.solve_time, iterations=r.iterations + again.iterations)
