@@ -4,7 +4,14 @@ Each study is a list of named problems solved in order, later ones warm
 started from earlier ones (the along-track fuel/power/acceleration problems
 from the min-time solution, the stated-limit expansion by continuation in the
 Coulomb limit from the calibrated one, the family along the final
-separation). :func:`solution_metrics` gives the Tables 2-4 columns.
+separation). Each problem is one call of the package's solve path,
+:func:`repro.coulomb.certified.solve_reconfiguration`, with the study's named
+:class:`repro.coulomb.strategy.Strategy` (the exact Hessian, no retry or
+finer grid, the cheapest converged attempt kept and returned with its
+certificates, ``on_miss="return"``: the registry's certificate rows judge
+them); the knotted ones that miss are re-meshed after the study
+(:func:`remesh_uncertified`). :func:`solution_metrics` gives the Tables 2-4
+columns.
 
 Notes
 -----
@@ -17,13 +24,16 @@ Documented formulation choices (docs/deviations/coulomb.md; see also
 * contraction: Coulomb limit 30.9027 µN, the text's own maximum thrust (the
   stated rule, 29.9059 µN, cannot start the contraction from equilibrium);
 * radial minimum time and power are refined once with knots at their
-  switching times (:func:`repro.coulomb.mesh.refine_at_switches`: two knot
-  sets, segments held near their guess; kept where that lowers the cost);
-  the along-track solves are not (it does not lower their cost);
+  switching times (:data:`repro.coulomb.strategy.STUDY_SWITCHES`, as
+  :func:`repro.coulomb.mesh.refine_at_switches`: two knot sets, segments
+  held near their guess; kept where that lowers the cost); the along-track
+  solves are not (it does not lower their cost;
+  :data:`repro.coulomb.strategy.STUDY_SINGLE`);
 * expansion: with the stated limit (41.87 µN, the 35 m equilibrium force)
   the problem is degenerate -- it is solved by continuation in the limit
   down to 2 nN above it, then knotted at its switches as the other radial
-  solves; the calibrated limit 42.08 µN gives the printed final time.
+  solves (:data:`repro.coulomb.strategy.STUDY_STATED_LIMIT`); the
+  calibrated limit 42.08 µN gives the printed final time.
 """
 
 from __future__ import annotations
@@ -33,24 +43,30 @@ import math
 
 import numpy as np
 
-from repro.coulomb.certified import CONTINUATION_STEPS, lower_coulomb_limit
-from repro.coulomb.mesh import approach_knots, refine_at_switches, remesh_until_certified
+from repro.coulomb.certified import HAMILTONIAN_TOL, solve_reconfiguration
+from repro.coulomb.mesh import remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
-from repro.coulomb.solve import reconfigure
+from repro.coulomb.strategy import (STUDY_APPROACH, STUDY_APPROACH_FIXED, STUDY_APPROACH_START,
+                                    STUDY_FUEL_FAMILY, STUDY_SINGLE, STUDY_STATED_LIMIT, STUDY_SWITCHES)
 from repro.coulomb.power import coulomb_power, ep_power
 from repro.progress import Progress
 
 
-#: the stated-limit expansion's continuation steps (fractions of the calibrated excess): the certified path's,
-#: short of its last (the degenerate limit itself)
-STATED_LIMIT_STEPS = tuple(f for f in CONTINUATION_STEPS if f > 0)
-
-
 def _common(cfg):
+    """The studies' raw-solve settings (:func:`repro.coulomb.solve.reconfigure` keyword arguments, SI)."""
     return dict(mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"], debye_length=cfg["debye_length"],
                 specific_impulse=cfg["specific_impulse"], power_constant=cfg["power_constant"],
                 ep_limit=cfg["ep_limit"], tol=cfg["ipopt_tol"], acceptable_tol=cfg["ipopt_acceptable_tol"],
                 raise_on_failure=True)
+
+
+def _solve(cfg, initial, final, cost, nodes, strategy, **kwargs):
+    """One problem of a study: the solve path (:func:`repro.coulomb.certified.solve_reconfiguration`) with the study's
+    ``strategy`` and settings, the kept attempt returned with its certificates (``on_miss="return"``: the registry's
+    certificate rows judge it; a solve that does not converge raises)."""
+    settings = {k: v for k, v in _common(cfg).items() if k != "raise_on_failure"}
+    return solve_reconfiguration(initial, final, cost, nodes=nodes, strategy=strategy, on_miss="return",
+                                 **settings, **kwargs)
 
 
 def expansion(cfg, nodes):
@@ -68,63 +84,53 @@ def expansion(cfg, nodes):
     dict
         ``time_calibrated``, ``acceleration``, ``power_calibrated`` and
         ``time_stated`` to :class:`Reconfiguration`.
-    """
-    c, ex = _common(cfg), cfg["expansion"]
-    a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
-    tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
-    out = {}
-    out["time_calibrated"] = refine_at_switches(
-        reconfigure(a, b, "time", nodes, coulomb_limit=ex["calibrated_coulomb_limit"],
-                    name="expansion min time (calibrated limit)", **c))
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
-                                      name="expansion min acceleration", **c)
-    out["power_calibrated"] = refine_at_switches(
-        reconfigure(a, b, "power", nodes, coulomb_limit=ex["calibrated_coulomb_limit"], guess=out["time_calibrated"],
-                    name="expansion min power (calibrated limit)", **c))
-    out["time_stated"] = refine_at_switches(
-        continuation(a, b, "time", nodes, out["time_calibrated"], "expansion min time (stated limit)", c))
-    return out
-
-
-def continuation(a, b, cost, nodes, start, name, common):
-    """Lower the Coulomb limit from ``start``'s to the stated rule (None), warm starting each step.
-
-    Parameters
-    ----------
-    a, b : dict
-        Initial and final boundary conditions (``separation`` in m, ...).
-    cost : str
-        Cost of the solves.
-    nodes : int
-        LGL node count.
-    start : Reconfiguration
-        The solution at the larger Coulomb limit.
-    name : str
-        Problem name.
-    common : dict
-        Shared :func:`repro.coulomb.solve.reconfigure` keyword arguments (SI).
-
-    Returns
-    -------
-    Reconfiguration
-        The last step's solution, 1 % of the excess above the stated limit
-        (:func:`repro.coulomb.certified.lower_coulomb_limit` with :data:`STATED_LIMIT_STEPS`).
 
     Raises
     ------
-    ReconfigurationError
-        If a step does not converge (``common`` carries ``raise_on_failure=True``).
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
+    """
+    ex = cfg["expansion"]
+    a, b = {"separation": ex["initial_separation"]}, {"separation": ex["final_separation"]}
+    tf_acc = ex["acceleration_final_time_tau"] / cfg["omega"]
+    limit = ex["calibrated_coulomb_limit"]
+    out = {"time_calibrated": _solve(cfg, a, b, "time", nodes, STUDY_SWITCHES, coulomb_limit=limit,
+                                     name="expansion min time (calibrated limit)")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE, coulomb_limit=math.inf,
+                                 final_time=tf_acc, name="expansion min acceleration")
+    out["power_calibrated"] = _solve(cfg, a, b, "power", nodes, STUDY_SWITCHES, coulomb_limit=limit,
+                                     guess=out["time_calibrated"], name="expansion min power (calibrated limit)")
+    out["time_stated"] = _solve(cfg, a, b, "time", nodes, STUDY_STATED_LIMIT, coulomb_limit=stated_limit(cfg, b),
+                                guess=out["time_calibrated"], name="expansion min time (stated limit)")
+    return out
+
+
+def stated_limit(cfg, final):
+    """The §V rule's Coulomb limit of a radial expansion (N): the equilibrium force at the final separation.
+
+    It is degenerate (the control must sit on its bound at the final
+    equilibrium and IPOPT stalls there): the study reaches it by
+    continuation in the limit from the calibrated solution
+    (:data:`repro.coulomb.strategy.STUDY_STATED_LIMIT`), whose last step is
+    1 % of the calibrated excess (2 nN, 5e-5 relative) above it: "the stated
+    limit" here (:data:`repro.coulomb.strategy.STATED_LIMIT_STEPS`).
+
+    Parameters
+    ----------
+    cfg : dict
+        ``coulomb`` configuration section (SI).
+    final : dict
+        Final end state (``separation`` in m).
+
+    Returns
+    -------
+    float
+        The limit (N).
     """
     from repro.coulomb.equilibria import equilibrium_force
 
-    stated = float(equilibrium_force(b["separation"], mass1=common["mass1"], mass2=common["mass2"],
-                                     omega=common["omega"], debye_length=common["debye_length"]))
-    # The exact stated limit (the final equilibrium force itself) is degenerate: the control must
-    # sit on its bound at the final equilibrium and IPOPT stalls. The last step is 1 % of the
-    # calibrated excess (2 nN, 5e-5 relative) above the stated limit: "the stated limit" here.
-    # The certified path's continuation stage, without its last step to the limit itself.
-    return lower_coulomb_limit(lambda **kw: reconfigure(a, b, cost, nodes, name=name, **common, **kw), start, stated,
-                               STATED_LIMIT_STEPS)
+    return float(equilibrium_force(final["separation"], mass1=cfg["mass1"], mass2=cfg["mass2"], omega=cfg["omega"],
+                                   debye_length=cfg["debye_length"]))
 
 
 def contraction(cfg, nodes):
@@ -141,18 +147,21 @@ def contraction(cfg, nodes):
     -------
     dict
         ``time``, ``acceleration`` and ``power`` to :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, co = _common(cfg), cfg["contraction"]
+    co = cfg["contraction"]
     a, b = {"separation": co["initial_separation"]}, {"separation": co["final_separation"]}
     tf_acc = co["acceleration_final_time_tau"] / cfg["omega"]
-    out = {}
-    out["time"] = refine_at_switches(
-        reconfigure(a, b, "time", nodes, coulomb_limit=co["coulomb_limit"], name="contraction min time", **c))
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, coulomb_limit=math.inf, final_time=tf_acc,
-                                      name="contraction min acceleration", **c)
-    out["power"] = refine_at_switches(
-        reconfigure(a, b, "power", nodes, coulomb_limit=co["coulomb_limit"], guess=out["time"],
-                    name="contraction min power", **c))
+    out = {"time": _solve(cfg, a, b, "time", nodes, STUDY_SWITCHES, coulomb_limit=co["coulomb_limit"],
+                          name="contraction min time")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE, coulomb_limit=math.inf,
+                                 final_time=tf_acc, name="contraction min acceleration")
+    out["power"] = _solve(cfg, a, b, "power", nodes, STUDY_SWITCHES, coulomb_limit=co["coulomb_limit"],
+                          guess=out["time"], name="contraction min power")
     return out
 
 
@@ -173,16 +182,23 @@ def along_track(cfg, nodes, psi_key="natural_psi"):
     dict
         ``time``, ``acceleration``, ``fuel`` and ``power`` to
         :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, at = _common(cfg), cfg["along_track"]
+    at = cfg["along_track"]
     a = {"separation": at["separation"]}
     b = {"separation": at["separation"], "psi": at[psi_key]}
     tag = "natural" if psi_key == "natural_psi" else "non-natural"
-    out = {"time": reconfigure(a, b, "time", nodes, name=f"along-track ({tag}) min time", **c)}
-    out["acceleration"] = reconfigure(a, b, "acceleration", nodes, final_time=at["acceleration_final_time_tau"] / cfg["omega"],
-                                      guess=out["time"], name=f"along-track ({tag}) min acceleration", **c)
-    out["fuel"] = reconfigure(a, b, "fuel", nodes, guess=out["time"], name=f"along-track ({tag}) min fuel", **c)
-    out["power"] = reconfigure(a, b, "power", nodes, guess=out["time"], name=f"along-track ({tag}) min power", **c)
+    out = {"time": _solve(cfg, a, b, "time", nodes, STUDY_SINGLE, name=f"along-track ({tag}) min time")}
+    out["acceleration"] = _solve(cfg, a, b, "acceleration", nodes, STUDY_SINGLE,
+                                 final_time=at["acceleration_final_time_tau"] / cfg["omega"], guess=out["time"],
+                                 name=f"along-track ({tag}) min acceleration")
+    for cost in ("fuel", "power"):
+        out[cost] = _solve(cfg, a, b, cost, nodes, STUDY_SINGLE, guess=out["time"],
+                           name=f"along-track ({tag}) min {cost}")
     return out
 
 
@@ -198,7 +214,7 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     final time, so they are fixed at Table 4's printed natural values of the
     same cost, an ASSUMPTION (as Fig. 6's non-natural ones). The min-fuel
     members, bang-off-bang L¹ controls, are knotted at their switches
-    (:func:`repro.coulomb.mesh.refine_at_switches`, kept where that lowers
+    (:data:`repro.coulomb.strategy.STUDY_FUEL_FAMILY`, kept where that lowers
     the cost) where their Hamiltonian certificate
     (``Reconfiguration.hamiltonian_check``) misses ``hamiltonian_tol``
     (every member if None): the certificate triggers the re-solve, the cost
@@ -241,6 +257,8 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     ------
     ValueError
         If ``fixed_final_time_tau`` names a cost of ``costs``.
+    ReconfigurationNotCertified
+        If a solve does not converge.
     """
     c, at = _common(cfg), cfg["along_track"]
     a = {"separation": at["separation"]}
@@ -255,18 +273,24 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
         progress.update(0)
     for cost in (*costs, *fixed):
         kw = {**c, "final_time": fixed[cost] / cfg["omega"] if cost in fixed else None}
+        # min fuel knotted at its switches where its Hamiltonian misses (every member without a tolerance)
+        strategy = STUDY_SINGLE if cost != "fuel" else STUDY_SWITCHES if hamiltonian_tol is None else STUDY_FUEL_FAMILY
+        tol = HAMILTONIAN_TOL if hamiltonian_tol is None else hamiltonian_tol
         prev = None
         for sep in separations:
             b = {"separation": float(sep), "psi": at["natural_psi"]}
             guess = prev if prev is not None else (out.get(("time", float(sep))) if cost != "time" else None)
             given = start.get(cost) if prev is None else None
             if given is not None and _same_problem(given, a, b, cost, nodes, kw):
-                r = dataclasses.replace(given, problem={**given.problem, "name": f"family {cost} to {sep:g} m"})
+                # Table 4's solve of this problem (one polynomial; no member of it is knotted)
+                prev = dataclasses.replace(given, problem={**given.problem, "name": f"family {cost} to {sep:g} m"})
+                out[(cost, float(sep))] = prev
             else:
-                r = reconfigure(a, b, cost, nodes, guess=guess, name=f"family {cost} to {sep:g} m", **kw)
-            prev = r  # the chain warm starts from the one polynomial
-            knot = cost == "fuel" and (hamiltonian_tol is None or not r.hamiltonian_check <= hamiltonian_tol)
-            out[(cost, float(sep))] = refine_at_switches(r) if knot else r
+                trace = []
+                out[(cost, float(sep))] = _solve(cfg, a, b, cost, nodes, strategy, final_time=kw["final_time"],
+                                                 guess=guess, hamiltonian_tol=tol, name=f"family {cost} to {sep:g} m",
+                                                 trace=trace)
+                prev = trace[0]["result"]  # the chain warm starts from the one polynomial
             progress.update(len(out))  # at least one solve when the loop runs
     return out
 
@@ -424,25 +448,29 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     dict
         ``time``, ``acceleration``, ``fuel``, ``power`` and
         ``family_time_<L>m`` to :class:`Reconfiguration`.
+
+    Raises
+    ------
+    ReconfigurationNotCertified
+        If a solve does not converge (its attempts are returned with their certificates otherwise).
     """
-    c, at = _common(cfg), cfg["along_track"]
+    at = cfg["along_track"]
     a = {"separation": at["separation"]}
     b = {"separation": at["separation"], "psi": at["non_natural_psi"]}
     guess_tf = 0.3 * 2 * math.pi / cfg["omega"]
-    c = {**c, "max_iter": 3000}
-    chain = [reconfigure(a, b, "time", start_nodes, final_time_guess=guess_tf, name="along-track (non-natural) min time", **c)]
+    chain = [_solve(cfg, a, b, "time", start_nodes, STUDY_APPROACH_START, final_time_guess=guess_tf,
+                    name="along-track (non-natural) min time")]
     for n in [m for m in (24,) if start_nodes < m < nodes]:
-        chain.append(reconfigure(a, b, "time", n, guess=chain[-1], name=f"along-track (non-natural) min time, {n} nodes", **c))
-    r = _knotted_at_approach(a, b, nodes, chain[-1], "along-track (non-natural) min time", c)
+        chain.append(_solve(cfg, a, b, "time", n, STUDY_APPROACH_START, guess=chain[-1],
+                            name=f"along-track (non-natural) min time, {n} nodes"))
+    r = _solve(cfg, a, b, "time", nodes, STUDY_APPROACH, guess=chain[-1], name="along-track (non-natural) min time")
     # from a cold start, as the natural family's first member: the chain's solves count
     out = {"time": dataclasses.replace(r, solve_time=r.solve_time + sum(p.solve_time for p in chain),
                                        iterations=r.iterations + sum(p.iterations for p in chain))}
     # Fig. 6's other costs: t_f fixed (config, an assumption), warm started from and knotted at the min time's approach
-    knots = approach_knots(r)
     for cost, tau_f in at["non_natural_fixed_final_time_tau"].items():
-        out[cost] = reconfigure(a, b, cost, nodes, final_time=tau_f / cfg["omega"], guess=r,
-                                knots=knots or None, segment_ratio=2.0 if knots else None,
-                                name=f"along-track (non-natural) min {cost}, fixed t_f", **c)
+        out[cost] = _solve(cfg, a, b, cost, nodes, STUDY_APPROACH_FIXED, final_time=tau_f / cfg["omega"], guess=r,
+                           name=f"along-track (non-natural) min {cost}, fixed t_f")
     prev, prev_sep = r, float(at["separation"])
     targets = sorted(float(v) for v in separations if v > at["separation"])
     progress = Progress("non-natural family", len(targets), unit="members") if targets else None
@@ -451,25 +479,9 @@ def non_natural(cfg, nodes, separations=(), start_nodes=16, step=25.0):
     for done, target in enumerate(targets, start=1):
         while prev_sep < target:
             sep = min(target, prev_sep + step)
-            prev = _knotted_at_approach(a, {"separation": sep, "psi": at["non_natural_psi"]}, nodes, prev,
-                                        f"non-natural family min time to {sep:g} m", c)
+            prev = _solve(cfg, a, {"separation": sep, "psi": at["non_natural_psi"]}, "time", nodes, STUDY_APPROACH,
+                          guess=prev, name=f"non-natural family min time to {sep:g} m")
             prev_sep = sep
         out[f"family_time_{target:g}m"] = prev
         progress.update(done)  # targets is not empty inside the loop
     return out
-
-
-def _knotted_at_approach(a, b, nodes, guess, name, common, tolerance=1e-4):
-    """Min-time solve knotted at ``guess``'s close approach (three segments across it); where it misses
-    ``tolerance`` on re-propagation, one pass re-knotted at its own approach with four."""
-    knots = approach_knots(guess)
-    r = reconfigure(a, b, "time", nodes, knots=knots or None, segment_ratio=2.0 if knots else None, guess=guess,
-                    name=name, **common)
-    knots = approach_knots(r, pieces=4)  # the refinement: one more segment across the approach
-    if r.propagation_error < tolerance or not knots:
-        return r
-    # an optional refinement: one that does not converge does not fail the caller (r converged)
-    again = reconfigure(a, b, "time", nodes, knots=knots, segment_ratio=2.0, guess=r, name=f"{name} (re-knotted)",
-                        **{**common, "raise_on_failure": False})
-    best = again if again.success and again.propagation_error < r.propagation_error else r
-    return dataclasses.replace(best, solve_time=r.solve_time + again.solve_time, iterations=r.iterations + again.iterations)
