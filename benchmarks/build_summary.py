@@ -56,11 +56,13 @@ def area_of(rule: str) -> str:
     return AREAS[best] if best else "other"
 
 
-def job_graph(directory: Path) -> tuple[dict[int, tuple[str, dict[str, str]]], list[tuple[int, int]]]:
-    """Nodes (id -> rule, wildcards) and edges (from, to) of the build's whole job graph."""
+def job_graph(directory: Path, config: list[str] = ()) -> tuple[dict[int, tuple[str, dict[str, str]]], list[tuple[int, int]]]:
+    """Nodes (id -> rule, wildcards) and edges (from, to) of the build's whole job graph (``config``: the build's
+    ``--config`` overrides, e.g. ``["profile=paper"]``)."""
     dot = subprocess.run(
         [sys.executable, "-m", "snakemake", "--snakefile", str(REPO_ROOT / "Snakefile"), "--directory",
-         str(directory), "--dag", "--forceall", "--nolock", "--quiet", "all"],
+         str(directory), "--dag", "--forceall", "--nolock", "--quiet", "all",
+         *(["--config", *config] if config else [])],  # last: --config takes every word after it
         capture_output=True, text=True, check=True,
     ).stdout
     nodes = {}
@@ -130,8 +132,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     parser.add_argument("--directory", type=Path, default=REPO_ROOT, help="the build's working directory")
     parser.add_argument("--top", type=int, default=10, help="longest jobs to list")
+    parser.add_argument("--config", nargs="+", default=[], metavar="KEY=VALUE",
+                        help="the build's --config overrides (profile=paper for a paper build)")
     args = parser.parse_args(argv)
-    nodes, edges = job_graph(args.directory)
+    nodes, edges = job_graph(args.directory, args.config)
     seconds, missing = {}, []
     for n, (rule, wildcards) in nodes.items():
         if rule == "all":
