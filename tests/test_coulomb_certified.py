@@ -183,6 +183,8 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"strategy": "certified"}, TypeError, "strategy"),
     ({"guess": {"separation": 25.0}}, TypeError, "guess"),
     ({"strategy": STUDY_APPROACH}, ValueError, "guess"),
+    ({"final_time_guess": -5.0}, ValueError, "final_time_guess"),
+    ({"final_time_guess": math.nan}, ValueError, "final_time_guess"),
 ])
 def test_coulomb_solve_reconfiguration_bad_input(kwargs, error, match):
     args = {"initial": {"separation": 25.0}, "final": {"separation": 35.0}, "cost": "time"}

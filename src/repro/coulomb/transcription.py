@@ -303,7 +303,8 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
     ValueError
         If an end state has unknown keys, lies outside the NLP's box or violates a control bound, a
         separation bound does not contain both end separations, the knots leave fewer than
-        :data:`MIN_SEGMENT_NODES` nodes a segment, or ``coulomb_limit`` is not a positive number.
+        :data:`MIN_SEGMENT_NODES` nodes a segment, ``coulomb_limit`` is not a positive number, or
+        ``final_time_guess`` is not a finite number > 0 (s) or None.
     TypeError
         If an end state or a separation bound is not a number.
     """
@@ -329,6 +330,10 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
         coulomb_limit = max(abs(hold0[0]), abs(holdf[0])) * force_scale
     if not (isinstance(coulomb_limit, (int, float)) and coulomb_limit > 0):
         raise ValueError(f"coulomb_limit must be a positive number (N), got {coulomb_limit!r}")
+    if final_time_guess is not None and (isinstance(final_time_guess, bool)
+                                         or not isinstance(final_time_guess, (int, float))
+                                         or not math.isfinite(final_time_guess) or final_time_guess <= 0):
+        raise ValueError(f"final_time_guess must be a finite number of seconds > 0 or None, got {final_time_guess!r}")
     ul_max = coulomb_limit / force_scale
     ue_max = 0.0 if radial else ep_limit / force_scale
     for label, hold in (("initial", hold0), ("final", holdf)):
