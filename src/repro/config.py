@@ -29,6 +29,10 @@ def _config_dir() -> Path:
 CONFIG_PATH = _config_dir() / "config.yaml"
 SCHEMA_PATH = _config_dir() / "schema.yaml"
 
+# libyaml's safe loader where PyYAML was built with it: the same documents, read ten times faster
+# than the pure-Python parser (the schema and the config are read by every test that loads them)
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 def load_schema(path: str | Path = SCHEMA_PATH) -> dict:
     """Read the configuration JSON schema (YAML).
@@ -44,7 +48,7 @@ def load_schema(path: str | Path = SCHEMA_PATH) -> dict:
         The parsed JSON schema.
     """
     with open(path, encoding="utf-8") as handle:
-        return yaml.safe_load(handle)
+        return yaml.load(handle, Loader=_SAFE_LOADER)
 
 
 def _check_ranges(node, where: str) -> None:
@@ -107,7 +111,7 @@ def load_config(path: str | Path = CONFIG_PATH, overrides: dict | None = None) -
         The validated configuration.
     """
     with open(path, encoding="utf-8") as handle:
-        config = yaml.safe_load(handle)
+        config = yaml.load(handle, Loader=_SAFE_LOADER)
     if overrides:
         config = copy.deepcopy(config)
         config.update(overrides)

@@ -17,7 +17,6 @@ filtered spike height, about ``2 f_c / f_s`` of the raw spike).
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal
 
 from repro._checks import nonnegative, positive
 
@@ -53,6 +52,9 @@ def velocity_filter(order, cutoff, sample_rate):
     sample_rate = float(positive("sample_rate", sample_rate))
     if cutoff >= sample_rate / 2:
         raise ValueError(f"cutoff must be < sample_rate / 2 = {sample_rate / 2:g} Hz, got {cutoff!r}")
+    # imported here: scipy.signal is over a second of a figure job's start-up, and only Fig. 9 filters
+    from scipy import signal
+
     return signal.firwin(order + 1, cutoff, fs=sample_rate)
 
 
@@ -107,6 +109,8 @@ def filter_velocity(position, taps, sample_rate):
     ValueError
         If ``sample_rate`` is not > 0.
     """
+    from scipy import signal  # imported here, as in velocity_filter
+
     return signal.lfilter(np.asarray(taps, dtype=float), [1.0], difference_velocity(position, sample_rate), axis=0)
 
 

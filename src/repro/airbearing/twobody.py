@@ -13,7 +13,6 @@ can be compared with the truth it stands for.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from repro._checks import finite, positive
 from repro.airbearing import spiral
@@ -75,6 +74,9 @@ def integrate_tangential_thrust(r0, accel, mu, t_end, n, theta0=0.0, rtol=1e-11,
     state0 = [r0 * np.cos(theta0), r0 * np.sin(theta0), -v0 * np.sin(theta0), v0 * np.cos(theta0)]
     t_eval = np.linspace(0.0, t_end, n)
     atol = atol_scale * np.array([r0, r0, v0, v0])
+    # imported here: scipy.integrate is half of every other air-bearing figure job's start-up
+    from scipy.integrate import solve_ivp
+
     sol = solve_ivp(rhs, (0.0, t_end), state0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol,
                     events=zero_energy)
     if not sol.success:  # pragma: no cover - the integrator does not fail on this smooth problem

@@ -10,7 +10,6 @@ equation of Eq. 3.16.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.linalg import solve_continuous_are
 
 from repro._checks import positive_scalar
@@ -122,6 +121,9 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
     def rhs(t, s):
         f, tau = control(t, s)
         return nonlinear_rhs(s, f, tau, omega, mass, inertia)
+
+    # imported here: scipy.integrate is most of the start-up of the Ch. 3 figure jobs, which run no LQR
+    from scipy.integrate import solve_ivp
 
     t_out = np.linspace(0.0, positive_scalar("t_final", t_final), n_out)
     sol = solve_ivp(rhs, (0.0, t_final), np.asarray(x0, dtype=float), t_eval=t_out, rtol=1e-9, atol=1e-12, max_step=t_final / 200)
