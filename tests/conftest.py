@@ -7,6 +7,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -45,15 +46,62 @@ def run_snakemake(*args, cwd=REPO_ROOT, timeout=1200):
 PREBUILT = "REPRO_DEFAULT_BUILD"
 
 
+#: The session's build of the default DAG, started in the background once the tests are collected
+#: (:func:`pytest_collection_finish`): its jobs run while the tests that do not read it do.
+_BACKGROUND_BUILD = {}
+
+
+def start_default_build():
+    """Start ``snakemake --cores 2`` on the default DAG in a new working directory (copies of config/ and data/).
+
+    Returns the working directory and the running process; Snakemake's output goes to
+    ``snakemake.log`` beside the build.
+    """
+    workdir = Path(tempfile.mkdtemp(prefix="repro-default-build-"))
+    shutil.copytree(REPO_ROOT / "config", workdir / "config")
+    shutil.copytree(REPO_ROOT / "data", workdir / "data")
+    with open(workdir / "snakemake.log", "w", encoding="utf-8") as log:
+        process = subprocess.Popen(
+            [sys.executable, "-m", "snakemake", "--snakefile", str(REPO_ROOT / "Snakefile"), "--cores", "2",
+             "--directory", str(workdir)],
+            cwd=workdir, stdout=log, stderr=subprocess.STDOUT, text=True,
+        )
+    return workdir, process
+
+
+def pytest_collection_finish(session):
+    """Start the session's build as soon as the tests are collected, if a selected test reads it."""
+    if os.environ.get(PREBUILT) or session.config.option.collectonly or _BACKGROUND_BUILD:
+        return
+    if any("default_build" in getattr(item, "fixturenames", ()) for item in session.items):
+        _BACKGROUND_BUILD["workdir"], _BACKGROUND_BUILD["process"] = start_default_build()
+
+
+def pytest_sessionfinish(session):
+    """Stop a build the session no longer waits for (e.g. ``-x`` stopped early); remove a successful one."""
+    process = _BACKGROUND_BUILD.get("process")
+    if process is None:
+        return
+    if process.poll() is None:
+        process.terminate()
+        process.wait(timeout=60)
+    if process.returncode == 0:
+        shutil.rmtree(_BACKGROUND_BUILD["workdir"], ignore_errors=True)
+
+
 @pytest.fixture(scope="session")
-def default_build(tmp_path_factory):
+def default_build():
     """The whole default DAG built once, in a temporary working directory (copies of config/ and data/).
 
     Tests of the expensive ensemble results (the Ch. 2 sweeps, Table 2.4's
     EnKF column) read this build's ``results/`` instead of recomputing
-    them. A failed build is a failure of every test that uses it. With
-    ``REPRO_DEFAULT_BUILD`` set, its directory is the build; it must hold the
-    checkout's own config/ and data/ and a finished scorecard.
+    them. The build starts in the background when the tests are collected and
+    the tests that read it run last (:func:`pytest_collection_modifyitems`),
+    so the other tests use the time. A failed build is a failure of every
+    test that uses it; the failure message ends with Snakemake's output and
+    the build's directory is kept. With ``REPRO_DEFAULT_BUILD`` set, its
+    directory is the build; it must hold the checkout's own config/ and data/
+    and a finished scorecard.
     """
     if os.environ.get(PREBUILT):
         workdir = Path(os.environ[PREBUILT])
@@ -62,11 +110,16 @@ def default_build(tmp_path_factory):
             assert not (same.left_only or same.right_only or same.diff_files), f"{workdir}/{folder} is not the checkout's"
         assert (workdir / "tables" / "scorecard.csv").is_file(), f"{workdir} holds no finished build"
         return workdir
-    workdir = tmp_path_factory.mktemp("dag")
-    shutil.copytree(REPO_ROOT / "config", workdir / "config")
-    shutil.copytree(REPO_ROOT / "data", workdir / "data")
-    result = run_snakemake("--cores", "2", "--directory", str(workdir), cwd=workdir)
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    if not _BACKGROUND_BUILD:
+        _BACKGROUND_BUILD["workdir"], _BACKGROUND_BUILD["process"] = start_default_build()
+    workdir, process = _BACKGROUND_BUILD["workdir"], _BACKGROUND_BUILD["process"]
+    try:
+        returncode = process.wait(timeout=1200)
+    except subprocess.TimeoutExpired:
+        process.terminate()
+        raise
+    output = (workdir / "snakemake.log").read_text(encoding="utf-8", errors="replace")
+    assert returncode == 0, f"the default build in {workdir} failed:\n{output[-6000:]}"
     return workdir
 
 
@@ -82,3 +135,7 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.dag)
         if not any(item.get_closest_marker(name) for name in heavy):
             item.add_marker(pytest.mark.fast)
+    # The modules that read the session build run last, while it finishes in the background. Whole
+    # modules move (in their own order), so a module-scoped fixture is set up once.
+    reads_build = {getattr(item, "module", None) for item in items if item.get_closest_marker("dag")}
+    items.sort(key=lambda item: getattr(item, "module", None) in reads_build)
