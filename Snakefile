@@ -1,7 +1,8 @@
 # repro: every figure and table of the three works, and the reproduction scorecard.
 #   snakemake --cores 2                          # default (laptop/CI) profile
 #   snakemake --cores 2 --config profile=paper   # published sizes
-#   snakemake --cores 2 figures/ch4/ch4_fig06_anchoring_force.pdf   # one figure
+#   snakemake --cores 2 figures/ch4/ch4_fig06_anchoring_force.pdf   # one figure (and its batch: the
+#                                                 # outputs of its area that read the same files)
 #   snakemake --report report.html               # browsable report with captions
 
 import os

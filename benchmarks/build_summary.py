@@ -24,22 +24,14 @@ from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 
-#: Rule-name prefix -> area, in the order the summary prints them.
+#: Rule-name prefix -> area (the figure and table jobs are ``<area prefix>_figures|tables|outputs[_<inputs>]``,
+#: workflow/rules/common.smk).
 AREAS = {
     "ch2_linear": "Ch. 2 linear model",
-    "ch2_tab04": "Ch. 2 linear model",
-    "ch2_tab05": "Ch. 2 linear model",
-    "ch2_tab06": "Ch. 2 linear model",
     "ch2_table2_4": "Ch. 2 linear model",
-    "ch2_fig14": "Ch. 2 linear model",
-    "ch2_fig15": "Ch. 2 linear model",
-    "ch2_fig16": "Ch. 2 linear model",
-    "ch2_fig17": "Ch. 2 linear model",
-    "ch2_fig18": "Ch. 2 linear model",
-    "ch2_fig19": "Ch. 2 linear model",
-    "ch2_fig20": "Ch. 2 linear model",
-    "ch2_fig21": "Ch. 2 linear model",
-    "ch2_s2_9": "Ch. 2 linear model",
+    # Figs. 2-14 and 2-15 (the one-acceleration case) are counted with the linear model, as before the
+    # figures of an area were batched into one job per set of input files
+    "ch2_figures_one_acceleration": "Ch. 2 linear model",
     "ch2": "Ch. 2 ensemble",
     "ch3": "Ch. 3",
     "ch4": "Ch. 4",

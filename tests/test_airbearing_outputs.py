@@ -8,6 +8,7 @@ its log. A missing file is a failure.
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -33,9 +34,12 @@ def test_dag_plans_every_airbearing_output():
         cwd=REPO_ROOT, capture_output=True, text=True, timeout=300,
     )
     assert result.returncode == 0, result.stderr[-3000:]
-    for rule in [*curves.FIGURES, *curves.TABLES, "airbearing_escape_run", "airbearing_escape_run_no_delay",
-                 "airbearing_computed_values"]:
-        assert rule in result.stdout, f"rule {rule} not planned"
+    # the figures and tables that read the same files are one job (workflow/rules/common.smk)
+    for rule in ["airbearing_outputs", "airbearing_figures_escape_run", "airbearing_tables_published_escape_run_escape_run_no_delay",
+                 "airbearing_escape_run", "airbearing_escape_run_no_delay", "airbearing_computed_values"]:
+        assert re.search(rf"^(local)?rule {rule}:$", result.stdout, flags=re.M), f"rule {rule} not planned"
+    for target in _targets():
+        assert target in result.stdout, f"{target} not planned"
 
 
 def test_every_caption_exists():

@@ -13,7 +13,7 @@ from repro.workflow import area_outputs
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 AREAS = ["ch2_thrust.enkf", "ch2_thrust.linear", "ch3_proxops", "ch4_levitation", "airbearing", "coulomb"]
-#: The scripts besides the three generic ones: compute rules, the scorecard, the notebooks.
+#: The scripts besides the two generic ones: compute rules, the scorecard, the notebooks.
 OTHER_SCRIPTS = {"ch2_thrust_compute.py", "ch2_linear_compute.py", "ch3_compute.py", "coulomb_solve.py",
                  "airbearing_escape_run.py", "scorecard.py", "scorecard_summary.py", "render_notebook.py"}
 
@@ -29,15 +29,84 @@ def test_every_area_has_the_three_registries_and_a_plotting_function_per_figure(
 
 
 def test_the_rules_name_only_registered_figures_and_tables():
-    """Each rule that runs the generic figure or table script names an entry of its area's registry."""
+    """The rules name every area's registries, and the figures and tables go through the one generic outputs script."""
     text = "\n".join(p.read_text(encoding="utf-8") for p in sorted((REPO_ROOT / "workflow" / "rules").glob("*.smk")))
     areas = set(re.findall(r'area="([\w.]+)"', text))
     assert areas == set(AREAS)
     scripts = {p.name for p in (REPO_ROOT / "workflow" / "scripts").glob("*.py")}
-    assert scripts == {"figure.py", "table.py", "computed_values.py"} | OTHER_SCRIPTS
+    assert scripts == {"outputs.py", "computed_values.py"} | OTHER_SCRIPTS
 
 
 def test_a_table_entry_returns_a_table_output(config, registry, tmp_path):
     """Table 1 of the air-bearing paper needs only the configuration: its entry gives a frame and a title."""
     out = area_outputs("airbearing").TABLES["airbearing_tab01_control_parameters"]({}, {"cfg": config["airbearing"]})
     assert isinstance(out, TableOutput) and len(out.frame) > 3 and out.title.startswith("Table 1")
+
+
+def test_output_batches_group_outputs_by_the_files_they_read():
+    """Outputs reading the same set of files share a job; one that reads another file never waits for it."""
+    from repro.workflow import figure, output_batches, table
+
+    batches = output_batches("coulomb", area="coulomb", area_dir="coulomb", outputs=[
+        figure("a", {"npz": "results/coulomb/x.npz", "csv": "results/coulomb/x_summary.csv"}, cfg=1),
+        figure("b", {"csv": "results/coulomb/x_summary.csv", "npz": ["results/coulomb/x.npz"]}),
+        table("c", {"summary": "results/coulomb/x_summary.csv"}),
+        figure("d"),
+        table("e"),
+    ])
+    assert list(batches) == ["coulomb_figures_x", "coulomb_tables_x", "coulomb_outputs"]
+    assert batches["coulomb_figures_x"]["input"] == ["results/coulomb/x.npz", "results/coulomb/x_summary.csv"]
+    assert list(batches["coulomb_figures_x"]["outputs"]) == ["a", "b"]
+    assert batches["coulomb_tables_x"]["input"] == ["results/coulomb/x_summary.csv"]
+    a = batches["coulomb_figures_x"]["outputs"]["a"]
+    # each output keeps its own named inputs and parameters, the area and name first among them
+    assert a["inputs"] == {"npz": "results/coulomb/x.npz", "csv": "results/coulomb/x_summary.csv"}
+    assert a["params"] == {"area": "coulomb", "name": "a", "cfg": 1}
+    assert a["files"] == {"pdf": "figures/coulomb/a.pdf", "png": "figures/coulomb/a.png"}
+    assert batches["coulomb_outputs"]["input"] == [] and list(batches["coulomb_outputs"]["outputs"]) == ["d", "e"]
+    with pytest.raises(ValueError, match="listed twice"):
+        output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[figure("a"), figure("a")])
+
+
+def test_batch_labels_name_the_result_a_batch_reads():
+    from repro.workflow import batch_label
+
+    assert batch_label("results/ch2/sweep/duration/3.npz", ("ch2",)) == "sweep_duration"
+    assert batch_label("data/ch4_quoted_measurements.csv", ("ch4",)) == "quoted_measurements"
+    assert batch_label("results/ch3/ch3_plume_docking.npz", ("ch3",)) == "plume_docking"
+    assert batch_label("tables/ch2/ch2_tab05_uncertainty_map_410km.csv", ("ch2_linear", "ch2")) == "tab05_uncertainty_map_410km"
+
+
+def test_each_area_rule_file_makes_its_figures_and_tables_with_the_one_outputs_script():
+    """The six area rule files run their batches (one rule loop each) through workflow/scripts/outputs.py."""
+    text = "\n".join(p.read_text(encoding="utf-8") for p in sorted((REPO_ROOT / "workflow" / "rules").glob("*.smk")))
+    assert "figure.py" not in text and "table.py" not in text
+    assert text.count('"../scripts/outputs.py"') == 6
+
+
+def test_write_outputs_names_each_output_in_the_log_and_on_the_terminal(config, tmp_path, monkeypatch):
+    import io
+    import sys
+    from types import SimpleNamespace
+
+    from repro.workflow import logged, output_batches, table, write_outputs
+
+    monkeypatch.chdir(tmp_path)
+    terminal = io.StringIO()
+    monkeypatch.setattr(sys, "__stderr__", terminal)
+    (batch,) = output_batches("airbearing", area="airbearing", area_dir="airbearing", outputs=[
+        table("airbearing_tab01_control_parameters", cfg=config["airbearing"]),
+    ]).values()
+    with logged(SimpleNamespace(log=[str(tmp_path / "job.log")], rule="airbearing_tables")):
+        write_outputs(batch["outputs"])
+    assert (tmp_path / "tables/airbearing/airbearing_tab01_control_parameters.csv").is_file()
+    assert (tmp_path / "tables/airbearing/airbearing_tab01_control_parameters.md").is_file()
+    line = "airbearing_tables: table airbearing_tab01_control_parameters (1/1)"
+    assert line in (tmp_path / "job.log").read_text(encoding="utf-8") and terminal.getvalue().startswith(line)
+    broken = {"x": dict(batch["outputs"]["airbearing_tab01_control_parameters"], kind="movie")}
+    with pytest.raises(ValueError, match="kind"):
+        write_outputs(broken)
+    missing = {"airbearing_tab99": dict(batch["outputs"]["airbearing_tab01_control_parameters"])}
+    with pytest.raises(KeyError) as error:
+        write_outputs(missing)
+    assert "airbearing_tab99 (1/1)" in "".join(error.value.__notes__)

@@ -30,8 +30,13 @@ pytestmark = pytest.mark.dag
 def test_dry_run_plans_the_whole_dag():
     result = snakemake("-n", "--cores", "2", "--forceall")
     assert result.returncode == 0, result.stderr
-    for name in [*CH4_FIGURES, "ch4_tab02_anchoring_potential", "ch4_tab03_levitation_summary", "scorecard", "all"]:
-        assert name in result.stdout, f"rule {name} not planned"
+    for name in ["ch4_figures", "ch4_figures_asteroids", "ch4_figures_quoted_measurements", "ch4_tables_asteroids_published",
+                 "scorecard", "all"]:
+        assert re.search(rf"^(local)?rule {name}:$", result.stdout, flags=re.M), f"rule {name} not planned"
+    for name in CH4_FIGURES:
+        assert f"figures/ch4/{name}.pdf" in result.stdout, f"figure {name} not planned"
+    for name in ["ch4_tab02_anchoring_potential", "ch4_tab03_levitation_summary"]:
+        assert f"tables/ch4/{name}.csv" in result.stdout, f"table {name} not planned"
 
 
 @pytest.mark.parametrize(
@@ -133,11 +138,11 @@ def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_th
 
 
 def test_same_config_gives_the_same_files(built):
-    # rebuild the tables, computed values and one figure; they must not change
-    before = {p: p.read_bytes() for p in [*(built / "tables").rglob("*.csv"), built / "figures/ch4/ch4_fig04_surface_field.pdf"]}
+    # rebuild the tables, computed values and the configuration-only figures (one job); they must not change
+    before = {p: p.read_bytes() for p in [*(built / "tables").rglob("*.csv"), *(built / "figures" / "ch4").glob("*.*")]}
     result = snakemake("--cores", "2", "--directory", str(built), "--forceall", "--allowed-rules",
-                       "ch4_tab02_anchoring_potential", "ch4_tab03_levitation_summary", "ch4_computed_values",
-                       "scorecard", "ch4_fig04_surface_field", "all", cwd=built)
+                       "ch4_tables_asteroids_published", "ch4_computed_values", "scorecard", "ch4_figures", "all",
+                       cwd=built)
     assert result.returncode == 0, result.stderr[-3000:]
     for path, content in before.items():
         assert path.read_bytes() == content, f"{path} changed on rebuild"

@@ -58,6 +58,26 @@ def _duration(seconds: float) -> str:
     return f"{s // 3600} h {s % 3600 // 60:02d} min"
 
 
+def note(message: str) -> str:
+    """Print one whole line, prefixed with the job's label, to stderr (a job's log) and the terminal.
+
+    Parameters
+    ----------
+    message : str
+        What happened, e.g. ``"figure ch4_fig04_surface_field (2/9), 0.41 s"``.
+
+    Returns
+    -------
+    str
+        The line printed.
+    """
+    line = f"{_job + ': ' if _job else ''}{message}"
+    for stream in _streams():
+        stream.write(line + "\n")
+        stream.flush()
+    return line
+
+
 class Progress:
     """Percentage done and an estimate of the time left of a loop of ``total`` units.
 

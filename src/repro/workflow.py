@@ -12,9 +12,9 @@ import logging
 import os
 import time
 import traceback
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
-from repro.progress import job_label
+from repro.progress import job_label, note
 
 #: The folder of the package this process imported (first line of every job's log).
 PACKAGE_DIR = Path(__file__).resolve().parent
@@ -75,11 +75,17 @@ def draw_figure(area: str, name: str, inputs: dict, params: dict, pdf: str | Pat
     """
     # imported here, not at the top: a job imports only what it uses (matplotlib, pandas), which is
     # most of a small job's start-up
+    import matplotlib
+
     from repro.figstyle import save_figure
 
-    args, kwargs = area_outputs(area).FIGURES[name](inputs, params)
-    figures = importlib.import_module(f"repro.{area}.figures")
-    save_figure(getattr(figures, name)(*args, **kwargs), pdf, png)
+    # A job draws several figures in one process: each starts from the style a fresh process has
+    # (the package style is applied inside the plotting function), so a parameter one figure sets
+    # never reaches the next one and the files do not depend on the batch.
+    with matplotlib.rc_context():
+        args, kwargs = area_outputs(area).FIGURES[name](inputs, params)
+        figures = importlib.import_module(f"repro.{area}.figures")
+        save_figure(getattr(figures, name)(*args, **kwargs), pdf, png)
 
 
 def write_area_table(area: str, name: str, inputs: dict, params: dict, csv: str | Path, md: str | Path) -> None:
@@ -110,6 +116,184 @@ def write_area_table(area: str, name: str, inputs: dict, params: dict, csv: str 
 
     table = area_outputs(area).TABLES[name](inputs, params)
     write_table(table.frame, csv, md, title=table.title, floatfmt=table.floatfmt)
+
+
+def figure(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
+    """One figure of an area's rules, for :func:`output_batches`.
+
+    Parameters
+    ----------
+    name : str
+        Figure name, a key of the area's ``FIGURES``.
+    inputs : dict, optional
+        Input name -> a path or a list of paths (none: the figure needs only
+        its parameters).
+    **params
+        The parameters its registry function reads.
+
+    Returns
+    -------
+    tuple
+        ``(name, {"kind": "figure", "inputs": ..., "params": ...})``.
+    """
+    return name, {"kind": "figure", "inputs": dict(inputs or {}), "params": params}
+
+
+def table(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
+    """One table of an area's rules, for :func:`output_batches` (as :func:`figure`, a key of ``TABLES``)."""
+    return name, {"kind": "table", "inputs": dict(inputs or {}), "params": params}
+
+
+def input_files(inputs: dict) -> frozenset[str]:
+    """The set of paths of named inputs (each value a path or a list of paths).
+
+    Parameters
+    ----------
+    inputs : dict
+        Input name -> str or list of str.
+
+    Returns
+    -------
+    frozenset of str
+    """
+    return frozenset(p for value in inputs.values() for p in ([value] if isinstance(value, str) else value))
+
+
+def batch_label(path: str, prefixes: tuple[str, ...] = ()) -> str:
+    """Short name of an input file, for the name of the batch that reads it.
+
+    ``results/coulomb/expansion_summary.csv`` -> ``expansion``,
+    ``results/ch2/sweep/duration/3.npz`` -> ``sweep_duration`` (a sweep's points
+    are named by the sweep), ``data/ch4_quoted_measurements.csv`` with prefix
+    ``ch4`` -> ``quoted_measurements``.
+
+    Parameters
+    ----------
+    path : str
+        Input file, relative to the working directory.
+    prefixes : tuple of str
+        Leading ``<prefix>_`` removed (the area's, already in the rule name).
+
+    Returns
+    -------
+    str
+    """
+    parts = list(PurePosixPath(path).with_suffix("").parts)
+    # below results/<area>/ or tables/<area>/, or below data/
+    parts = parts[2:] if parts[0] in ("results", "tables", "figures") and len(parts) > 2 else (parts[1:] or parts)
+    if len(parts) > 1 and parts[-1].isdigit():
+        parts = parts[:-1]
+    label = "_".join(parts).removesuffix("_summary")
+    for prefix in prefixes:
+        label = label.removeprefix(f"{prefix}_")
+    return label
+
+
+def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, dict]:
+    """Group an area's figures and tables into jobs: one per set of input files.
+
+    Outputs that read exactly the same files are made by one job (one
+    interpreter importing matplotlib and the area once); an output never waits
+    for a file it does not read, so the workflow keeps its parallelism.
+
+    Parameters
+    ----------
+    prefix : str
+        Start of the rules' names (``"ch4"``, ``"ch2_linear"``), the area key of
+        ``benchmarks/build_summary.py``.
+    area : str
+        As in :func:`area_outputs`.
+    area_dir : str
+        Folder of the files under ``figures/`` and ``tables/``.
+    outputs : iterable of tuple
+        ``(name, spec)`` pairs from :func:`figure` and :func:`table`.
+
+    Returns
+    -------
+    dict
+        Rule name -> ``{"input": sorted union of the files read, "outputs":
+        {name: spec with "area", "files" and "params"}}``, outputs in the order
+        given (what :func:`write_outputs` takes). The name is
+        ``<prefix>_<figures|tables|outputs>``, followed by the
+        :func:`batch_label` of each file read.
+
+    Raises
+    ------
+    ValueError
+        If an output is listed twice, a figure and a table of the same name
+        read the same files, or two batches would get the same name.
+    """
+    groups: dict[frozenset, dict] = {}
+    seen = set()
+    for name, spec in outputs:
+        # a figure may share its table's name (a heat map of it), never another figure's or table's
+        if (spec["kind"], name) in seen:
+            raise ValueError(f"{spec['kind']} {name!r} of {prefix} is listed twice")
+        seen.add((spec["kind"], name))
+        if spec["kind"] == "figure":
+            files = {"pdf": f"figures/{area_dir}/{name}.pdf", "png": f"figures/{area_dir}/{name}.png"}
+        else:
+            files = {"csv": f"tables/{area_dir}/{name}.csv", "md": f"tables/{area_dir}/{name}.md"}
+        # area and name first among the parameters: the registries' functions read them there
+        full = dict(spec, area=area, files=files, params={"area": area, "name": name, **spec["params"]})
+        group = groups.setdefault(input_files(spec["inputs"]), {})
+        if name in group:
+            raise ValueError(f"figure and table {name!r} of {prefix} read the same files: they cannot share a job")
+        group[name] = full
+    batches = {}
+    for files, members in groups.items():
+        kinds = {spec["kind"] for spec in members.values()}
+        kind = "outputs" if len(kinds) > 1 else f"{kinds.pop()}s"
+        labels = dict.fromkeys(batch_label(p, (prefix, area_dir)) for p in sorted(files))
+        rule = "_".join([prefix, kind, *labels])
+        if rule in batches:
+            raise ValueError(f"two batches of {prefix} outputs would both be rule {rule!r}: {sorted(files)}")
+        batches[rule] = {"input": sorted(files), "outputs": members}
+    return batches
+
+
+def write_outputs(outputs: dict) -> None:
+    """Make a batch of figures and tables, each from its own inputs and parameters (one job of the workflow).
+
+    A line per output names it, with its time, in the job's log and on the
+    terminal (:func:`repro.progress.note`); an output that fails names itself
+    in the exception.
+
+    Parameters
+    ----------
+    outputs : dict
+        Output name -> ``{"kind": "figure" or "table", "area": str, "inputs":
+        dict, "params": dict, "files": dict}``: the area (as in
+        :func:`area_outputs`), the named input paths and the parameters its
+        registry function reads, and the files to write (``pdf``, ``png`` for a
+        figure; ``csv``, ``md`` for a table).
+
+    Returns
+    -------
+    None
+        Writes every output's files.
+
+    Raises
+    ------
+    ValueError
+        If an output's ``kind`` is neither ``"figure"`` nor ``"table"``.
+    """
+    writers = {
+        "figure": lambda name, spec: draw_figure(spec["area"], name, spec["inputs"], spec["params"], spec["files"]["pdf"],
+                                                 spec["files"]["png"]),
+        "table": lambda name, spec: write_area_table(spec["area"], name, spec["inputs"], spec["params"],
+                                                     spec["files"]["csv"], spec["files"]["md"]),
+    }
+    for index, (name, spec) in enumerate(outputs.items(), 1):
+        if spec["kind"] not in writers:
+            raise ValueError(f"outputs[{name!r}]['kind'] must be 'figure' or 'table', got {spec['kind']!r}")
+        started = time.perf_counter()
+        try:
+            writers[spec["kind"]](name, spec)
+        except Exception as error:
+            error.add_note(f"while making {spec['kind']} {name} ({index}/{len(outputs)})")
+            raise
+        note(f"{spec['kind']} {name} ({index}/{len(outputs)}), {time.perf_counter() - started:.2f} s")
 
 
 def write_area_computed(area: str, inputs: dict, params: dict, path: str | Path) -> None:
@@ -247,7 +431,7 @@ def render_notebook(source: str | Path, html: str | Path, workdir: str | Path, p
     nbclient.exceptions.CellExecutionError
         A cell raised; the message carries the cell's source and traceback.
     """
-    # Imported here: the figure and table scripts import this module and need none of them.
+    # Imported here: the outputs script imports this module and needs none of them.
     import jupytext
     import nbclient
     import nbconvert

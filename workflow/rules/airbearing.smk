@@ -43,95 +43,37 @@ rule airbearing_escape_run_no_delay:
         "../scripts/airbearing_escape_run.py"
 
 
-# Figures that need only the configuration (and the seed).
-for _name in [n for n in AB_FIGURES if n not in AB_RUN_FIGURES]:
+# Figures and tables that need only the configuration (and the seed) are one job, those of the
+# simulated escape run another, the claims table (both runs and the registry) a third.
+AB_BATCHES = output_batches("airbearing", area="airbearing", area_dir="airbearing", outputs=[
+    *(figure(name, cfg=AB, n=AB_SIZES["curve_points"] if name != "airbearing_figx1_twobody_check" else AB_SIZES["twobody_points"],
+             seed=config["seed"])
+      for name in AB_FIGURES if name not in AB_RUN_FIGURES),
+    *(figure(name, {"run": "results/airbearing/escape_run.npz"}, cfg=AB, seed=config["seed"]) for name in AB_RUN_FIGURES),
+    *(table(name, cfg=AB, n=AB_SIZES["twobody_points"], seed=config["seed"]) for name in AB_TABLES if name != "airbearing_tab03_claims"),
+    table("airbearing_tab03_claims",
+          {"registry": "data/published.csv", "run": "results/airbearing/escape_run.npz",
+           "run_no_delay": "results/airbearing/escape_run_no_delay.npz"},
+          cfg=AB, n=AB_SIZES["twobody_points"], seed=config["seed"]),
+])
+
+for _rule, _batch in AB_BATCHES.items():
 
     rule:
         name:
-            _name
-        output:
-            pdf=f"figures/airbearing/{_name}.pdf",
-            png=report(f"figures/airbearing/{_name}.png", caption=report_caption("airbearing", _name), category="Air-bearing paper"),
-        log:
-            f"logs/airbearing/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="airbearing",
-            name=_name,
-            cfg=AB,
-            n=AB_SIZES["curve_points"] if _name != "airbearing_figx1_twobody_check" else AB_SIZES["twobody_points"],
-            seed=config["seed"],
-        script:
-            "../scripts/figure.py"
-
-
-# Figures of the simulated escape run.
-for _name in AB_RUN_FIGURES:
-
-    rule:
-        name:
-            _name
+            _rule
         input:
-            run="results/airbearing/escape_run.npz",
+            _batch["input"],
         output:
-            pdf=f"figures/airbearing/{_name}.pdf",
-            png=report(f"figures/airbearing/{_name}.png", caption=report_caption("airbearing", _name), category="Air-bearing paper"),
+            batch_output(_batch, "airbearing", "Air-bearing paper"),
         log:
-            f"logs/airbearing/{_name}.log",
+            f"logs/airbearing/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="airbearing",
-            name=_name,
-            cfg=AB,
-            seed=config["seed"],
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
-
-
-for _name in [n for n in AB_TABLES if n != "airbearing_tab03_claims"]:
-
-    rule:
-        name:
-            _name
-        output:
-            csv=f"tables/airbearing/{_name}.csv",
-            md=f"tables/airbearing/{_name}.md",
-        log:
-            f"logs/airbearing/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="airbearing",
-            name=_name,
-            cfg=AB,
-            n=AB_SIZES["twobody_points"],
-            seed=config["seed"],
-        script:
-            "../scripts/table.py"
-
-
-rule airbearing_tab03_claims:
-    input:
-        registry="data/published.csv",
-        run="results/airbearing/escape_run.npz",
-        run_no_delay="results/airbearing/escape_run_no_delay.npz",
-    output:
-        csv="tables/airbearing/airbearing_tab03_claims.csv",
-        md="tables/airbearing/airbearing_tab03_claims.md",
-    log:
-        "logs/airbearing/airbearing_tab03_claims.log",
-    benchmark:
-        "results/benchmarks/airbearing_tab03_claims.tsv",
-    params:
-        area="airbearing",
-        name="airbearing_tab03_claims",
-        cfg=AB,
-        n=AB_SIZES["twobody_points"],
-        seed=config["seed"],
-    script:
-        "../scripts/table.py"
+            "../scripts/outputs.py"
 
 
 rule airbearing_computed_values:

@@ -91,99 +91,36 @@ rule ch2_linear_fig20:
         "../scripts/ch2_linear_compute.py"
 
 
-for _name, _data in CH2L_VERIFICATION.items():
+# Figures and tables that read the same files are one job (repro.workflow.output_batches): the heat
+# maps of Tables 2.5 and 2.6 and the computed/printed maps of Tables 2.4-2.6 (with their one fitted
+# scale factor) are drawn from the tables' CSV.
+CH2L_BATCHES = output_batches("ch2_linear", area="ch2_thrust.linear", area_dir="ch2", outputs=[
+    *(figure(name, {"data": data}, cfg=CH2L) for name, data in CH2L_VERIFICATION.items()),
+    *(table(name, {"registry": "data/published.csv", "timing": "results/ch2_linear/timing.npz",
+                   **({"enkf": CH2L_TABLE2_4} if name == "ch2_tab04_uncertainty_comparison" else {})},
+            cfg=CH2L, sizes=CH2L_SIZES, seed=config["seed"])
+      for name in CH2L_TABLES),
+    *(figure(name, {"table": f"tables/ch2/{name}.csv"}, cfg=CH2L) for name in CH2L_MAPS),
+    *(figure(name, {"table": f"tables/ch2/{tab}.csv"}, cfg=CH2L) for name, tab in CH2L_RATIOS.items()),
+])
+
+for _rule, _batch in CH2L_BATCHES.items():
 
     rule:
         name:
-            _name
+            _rule
         input:
-            data=_data,
+            _batch["input"],
         output:
-            pdf=f"figures/ch2/{_name}.pdf",
-            png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
+            batch_output(_batch, "ch2", "Thesis Ch. 2"),
         log:
-            f"logs/ch2/{_name}.log",
+            f"logs/ch2/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="ch2_thrust.linear",
-            name=_name,
-            cfg=CH2L,
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
-
-
-for _name in CH2L_TABLES:
-    _enkf = {"enkf": CH2L_TABLE2_4} if _name == "ch2_tab04_uncertainty_comparison" else {}
-
-    rule:
-        name:
-            _name
-        input:
-            registry="data/published.csv",
-            timing="results/ch2_linear/timing.npz",
-            **_enkf,
-        output:
-            csv=f"tables/ch2/{_name}.csv",
-            md=f"tables/ch2/{_name}.md",
-        log:
-            f"logs/ch2/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="ch2_thrust.linear",
-            name=_name,
-            cfg=CH2L,
-            sizes=CH2L_SIZES,
-            seed=config["seed"],
-        script:
-            "../scripts/table.py"
-
-
-# heat maps of Tables 2.5 and 2.6, drawn from the tables' CSV
-for _name in CH2L_MAPS:
-
-    rule:
-        name:
-            f"{_name}_heatmap"
-        input:
-            table=f"tables/ch2/{_name}.csv",
-        output:
-            pdf=f"figures/ch2/{_name}.pdf",
-            png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
-        log:
-            f"logs/ch2/{_name}_heatmap.log",
-        benchmark:
-            f"results/benchmarks/{_name}_heatmap.tsv",
-        params:
-            area="ch2_thrust.linear",
-            name=_name,
-            cfg=CH2L,
-        script:
-            "../scripts/figure.py"
-
-
-# computed/printed heat maps of Tables 2.4-2.6 with their one fitted scale factor
-for _name, _table in CH2L_RATIOS.items():
-
-    rule:
-        name:
-            _name
-        input:
-            table=f"tables/ch2/{_table}.csv",
-        output:
-            pdf=f"figures/ch2/{_name}.pdf",
-            png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
-        log:
-            f"logs/ch2/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="ch2_thrust.linear",
-            name=_name,
-            cfg=CH2L,
-        script:
-            "../scripts/figure.py"
+            "../scripts/outputs.py"
 
 
 rule ch2_linear_computed_values:

@@ -86,47 +86,29 @@ rule ch2_sweep_point:
         "../scripts/ch2_thrust_compute.py"
 
 
-for _name in CH2_FIGURES:
+# figures and tables that read the same results are one job (repro.workflow.output_batches)
+CH2_BATCHES = output_batches("ch2", area="ch2_thrust.enkf", area_dir="ch2", outputs=[
+    *(figure(name, ch2_figure_inputs(name, CH2_SIZES), kwargs=CH2_FIGURE_KWARGS.get(name, {})) for name in CH2_FIGURES),
+    *(table(name, {"model_error": "results/ch2/model_error.npz"}) for name in CH2_TABLES),
+])
+
+for _rule, _batch in CH2_BATCHES.items():
 
     rule:
         name:
-            _name
+            _rule
         input:
-            **ch2_figure_inputs(_name, CH2_SIZES),
+            _batch["input"],
         output:
-            pdf=f"figures/ch2/{_name}.pdf",
-            png=report(f"figures/ch2/{_name}.png", caption=report_caption("ch2", _name), category="Thesis Ch. 2"),
+            batch_output(_batch, "ch2", "Thesis Ch. 2"),
         log:
-            f"logs/ch2/{_name}.log",
+            f"logs/ch2/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="ch2_thrust.enkf",
-            name=_name,
-            kwargs=CH2_FIGURE_KWARGS.get(_name, {}),
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
-
-
-for _name in CH2_TABLES:
-
-    rule:
-        name:
-            _name
-        input:
-            model_error="results/ch2/model_error.npz",
-        output:
-            csv=f"tables/ch2/{_name}.csv",
-            md=f"tables/ch2/{_name}.md",
-        log:
-            f"logs/ch2/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="ch2_thrust.enkf",
-            name=_name,
-        script:
-            "../scripts/table.py"
+            "../scripts/outputs.py"
 
 
 rule ch2_computed_values:

@@ -1,6 +1,6 @@
 # Thesis Ch. 3 -- proximity operations of an underactuated spacecraft (src/repro/ch3_proxops).
 # Expensive results (plume maps, LQR runs) are compute rules writing results/ch3/*.npz;
-# every figure is its own rule; cheap figures sample the maneuver library directly.
+# figures reading the same result are one job; cheap figures sample the maneuver library directly.
 
 from repro.ch3_proxops.curves import FIGURE_RESULTS as CH3_FIGURES
 from repro.ch3_proxops.curves import RESULTS as CH3_RESULTS
@@ -32,27 +32,29 @@ for _name in CH3_RESULTS:
             "../scripts/ch3_compute.py"
 
 
-for _name, _data in CH3_FIGURES.items():
+# figures that read the same result (or none: they sample the maneuver library) are one job
+CH3_BATCHES = output_batches("ch3", area="ch3_proxops", area_dir="ch3", outputs=[
+    figure(name, {"result": f"results/ch3/{data}.npz"} if data else {}, cfg=CH3_MODEL, sizes=CH3_SIZES)
+    for name, data in CH3_FIGURES.items()
+])
+
+for _rule, _batch in CH3_BATCHES.items():
 
     rule:
         name:
-            _name
+            _rule
         input:
-            **({"result": f"results/ch3/{_data}.npz"} if _data else {}),
+            _batch["input"],
         output:
-            pdf=f"figures/ch3/{_name}.pdf",
-            png=report(f"figures/ch3/{_name}.png", caption=report_caption("ch3", _name), category="Thesis Ch. 3"),
+            batch_output(_batch, "ch3", "Thesis Ch. 3"),
         log:
-            f"logs/ch3/{_name}.log",
+            f"logs/ch3/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="ch3_proxops",
-            name=_name,
-            cfg=CH3_MODEL,
-            sizes=CH3_SIZES,
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
+            "../scripts/outputs.py"
 
 
 rule ch3_computed_values:

@@ -13,77 +13,36 @@ ALL_OUTPUTS += [f for name in CH4_TABLES for f in table_outputs("ch4", name)]
 COMPUTED_VALUES.append("results/computed/ch4_levitation.csv")
 
 
-# Every figure but Fig. 4-6 needs the configuration, and Figs. 4-12 to 4-14 the quoted measurements.
-for _name in [n for n in CH4_FIGURES if n != "ch4_fig06_anchoring_force"]:
+# Every figure but Fig. 4-6 needs the configuration, and Figs. 4-12 to 4-14 the quoted measurements;
+# figures and tables that read the same files are one job (repro.workflow.output_batches).
+CH4_BATCHES = output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[
+    *(figure(name, {"measurements": "data/ch4_quoted_measurements.csv" if name in CH4_MEASURED_FIGURES else []},
+             cfg=CH4, n=CH4_SIZES["curve_points"])
+      for name in CH4_FIGURES if name != "ch4_fig06_anchoring_force"),
+    # the configured LCDB summary file, else the shipped, cited table
+    figure("ch4_fig06_anchoring_force", {"asteroids": CH4["lightcurve_database"] or "data/asteroids.csv"},
+           cfg=CH4, n=CH4_SIZES["curve_points"], lcdb=bool(CH4["lightcurve_database"]),
+           highlighted=list(TABLE_4_2_ASTEROIDS)),
+    *(table(name, {"asteroids": "data/asteroids.csv", "registry": "data/published.csv"}, cfg=CH4) for name in CH4_TABLES),
+])
+
+for _rule, _batch in CH4_BATCHES.items():
 
     rule:
         name:
-            _name
+            _rule
         input:
-            measurements="data/ch4_quoted_measurements.csv" if _name in CH4_MEASURED_FIGURES else [],
+            _batch["input"],
         output:
-            pdf=f"figures/ch4/{_name}.pdf",
-            png=report(f"figures/ch4/{_name}.png", caption=report_caption("ch4", _name), category="Thesis Ch. 4"),
+            batch_output(_batch, "ch4", "Thesis Ch. 4"),
         log:
-            f"logs/ch4/{_name}.log",
+            f"logs/ch4/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="ch4_levitation",
-            name=_name,
-            cfg=CH4,
-            n=CH4_SIZES["curve_points"],
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
-
-
-rule ch4_fig06_anchoring_force:
-    input:
-        # the configured LCDB summary file, else the shipped, cited table
-        asteroids=CH4["lightcurve_database"] or "data/asteroids.csv",
-    output:
-        pdf="figures/ch4/ch4_fig06_anchoring_force.pdf",
-        png=report(
-            "figures/ch4/ch4_fig06_anchoring_force.png",
-            caption=report_caption("ch4", "ch4_fig06_anchoring_force"),
-            category="Thesis Ch. 4",
-        ),
-    log:
-        "logs/ch4/ch4_fig06_anchoring_force.log",
-    benchmark:
-        "results/benchmarks/ch4_fig06_anchoring_force.tsv",
-    params:
-        area="ch4_levitation",
-        name="ch4_fig06_anchoring_force",
-        cfg=CH4,
-        n=CH4_SIZES["curve_points"],
-        lcdb=bool(CH4["lightcurve_database"]),
-        highlighted=list(TABLE_4_2_ASTEROIDS),
-    script:
-        "../scripts/figure.py"
-
-
-for _name in CH4_TABLES:
-
-    rule:
-        name:
-            _name
-        input:
-            asteroids="data/asteroids.csv",
-            registry="data/published.csv",
-        output:
-            csv=f"tables/ch4/{_name}.csv",
-            md=f"tables/ch4/{_name}.md",
-        log:
-            f"logs/ch4/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="ch4_levitation",
-            name=_name,
-            cfg=CH4,
-        script:
-            "../scripts/table.py"
+            "../scripts/outputs.py"
 
 
 rule ch4_computed_values:

@@ -4,8 +4,18 @@
 # table it makes to ALL_OUTPUTS (built by `rule all`) and the CSV of values it
 # computes for the registry (columns id,value_si) to COMPUTED_VALUES (read by
 # `rule scorecard`).
+#
+# Figures and tables are made in batches: the outputs of an area that read
+# exactly the same input files are one job (workflow/scripts/outputs.py, a
+# loop over repro.workflow.write_outputs), since most of a small figure job is
+# a fresh interpreter importing matplotlib, pandas and the area's modules. An
+# output never waits for a file it does not read, so the DAG keeps its
+# parallelism. An area lists its outputs with figure()/table() and hands them
+# to output_batches() (both in repro.workflow); one rule per batch, whose
+# params carry each output's own inputs and parameters.
 
 from repro.config import run_sizes
+from repro.workflow import figure, output_batches, table
 
 ALL_OUTPUTS = []
 COMPUTED_VALUES = []
@@ -24,3 +34,9 @@ def table_outputs(area_dir, name):
 def report_caption(area_dir, name):
     """Caption file of a figure, relative to workflow/rules/."""
     return f"../report/{area_dir}/{name}.rst"
+
+
+def batch_output(batch, area_dir, category):
+    """Output files of a batch (repro.workflow.output_batches), each PNG in the report with its caption."""
+    return [report(path, caption=report_caption(area_dir, name), category=category) if key == "png" else path
+            for name, spec in batch["outputs"].items() for key, path in spec["files"].items()]

@@ -64,112 +64,44 @@ for _rule, _studies in COULOMB_SOLVES.items():
             "../scripts/coulomb_solve.py"
 
 
-for _name, _study in COULOMB_FIGURES.items():
+# figures and tables that read the same solved studies are one job (repro.workflow.output_batches)
+COULOMB_ALL_SUMMARIES = [f"results/coulomb/{study}_summary.csv" for study in COULOMB_STUDIES]
+COULOMB_BATCHES = output_batches("coulomb", area="coulomb", area_dir="coulomb", outputs=[
+    *(figure(name, {"npz": f"results/coulomb/{study}.npz", "csv": f"results/coulomb/{study}_summary.csv",
+                    # Fig. 8 sets the natural family beside the non-natural one (trajectories, solve times)
+                    "extra": (["results/coulomb/non_natural.npz", "results/coulomb/non_natural_summary.csv"]
+                              if name == "coulomb_fig08_family_min_time" else [])},
+             cfg=COULOMB)
+      for name, study in COULOMB_FIGURES.items()),
+    *(table(name, {"summary": f"results/coulomb/{study}_summary.csv", "registry": "data/published.csv"})
+      for name, study in COULOMB_TABLES.items()),
+    table("coulomb_tab01_parameters", {"summaries": COULOMB_ALL_SUMMARIES}, studies=COULOMB_STUDIES, cfg=COULOMB),
+    table("coulomb_certificates", {"summaries": COULOMB_ALL_SUMMARIES, "registry": "data/published.csv"},
+          studies=COULOMB_STUDIES),
+    table("coulomb_power_model",
+          {"studies": [f"results/coulomb/{study}.npz" for study in ("expansion", "contraction", "along_track")],
+           "registry": "data/published.csv"},
+          studies=["expansion", "contraction", "along_track"], radii=COULOMB["power_model_radii"],
+          debye_length=COULOMB["debye_length"], coulomb_constant=COULOMB["coulomb_constant"]),
+])
+
+for _rule, _batch in COULOMB_BATCHES.items():
 
     rule:
         name:
-            _name
+            _rule
         input:
-            npz=f"results/coulomb/{_study}.npz",
-            csv=f"results/coulomb/{_study}_summary.csv",
-            # Fig. 8 sets the natural family beside the non-natural one (trajectories, solve times)
-            extra=(["results/coulomb/non_natural.npz", "results/coulomb/non_natural_summary.csv"]
-                   if _name == "coulomb_fig08_family_min_time" else []),
+            _batch["input"],
         output:
-            pdf=f"figures/coulomb/{_name}.pdf",
-            png=report(f"figures/coulomb/{_name}.png", caption=report_caption("coulomb", _name), category="Coulomb formation"),
+            batch_output(_batch, "coulomb", "Coulomb formation"),
         log:
-            f"logs/coulomb/{_name}.log",
+            f"logs/coulomb/{_rule}.log",
         benchmark:
-            f"results/benchmarks/{_name}.tsv",
+            f"results/benchmarks/{_rule}.tsv",
         params:
-            area="coulomb",
-            name=_name,
-            cfg=COULOMB,
+            outputs=_batch["outputs"],
         script:
-            "../scripts/figure.py"
-
-
-for _name, _study in COULOMB_TABLES.items():
-
-    rule:
-        name:
-            _name
-        input:
-            summary=f"results/coulomb/{_study}_summary.csv",
-            registry="data/published.csv",
-        output:
-            csv=f"tables/coulomb/{_name}.csv",
-            md=f"tables/coulomb/{_name}.md",
-        log:
-            f"logs/coulomb/{_name}.log",
-        benchmark:
-            f"results/benchmarks/{_name}.tsv",
-        params:
-            area="coulomb",
-            name=_name,
-        script:
-            "../scripts/table.py"
-
-
-rule coulomb_tab01_parameters:
-    input:
-        summaries=[f"results/coulomb/{study}_summary.csv" for study in COULOMB_STUDIES],
-    output:
-        csv="tables/coulomb/coulomb_tab01_parameters.csv",
-        md="tables/coulomb/coulomb_tab01_parameters.md",
-    log:
-        "logs/coulomb/coulomb_tab01_parameters.log",
-    benchmark:
-        "results/benchmarks/coulomb_tab01_parameters.tsv",
-    params:
-        area="coulomb",
-        name="coulomb_tab01_parameters",
-        studies=COULOMB_STUDIES,
-        cfg=COULOMB,
-    script:
-        "../scripts/table.py"
-
-
-rule coulomb_certificates:
-    input:
-        summaries=[f"results/coulomb/{study}_summary.csv" for study in COULOMB_STUDIES],
-        registry="data/published.csv",
-    output:
-        csv="tables/coulomb/coulomb_certificates.csv",
-        md="tables/coulomb/coulomb_certificates.md",
-    log:
-        "logs/coulomb/coulomb_certificates.log",
-    benchmark:
-        "results/benchmarks/coulomb_certificates.tsv",
-    params:
-        area="coulomb",
-        name="coulomb_certificates",
-        studies=COULOMB_STUDIES,
-    script:
-        "../scripts/table.py"
-
-
-rule coulomb_power_model:
-    input:
-        studies=[f"results/coulomb/{study}.npz" for study in ("expansion", "contraction", "along_track")],
-        registry="data/published.csv",
-    output:
-        csv="tables/coulomb/coulomb_power_model.csv",
-        md="tables/coulomb/coulomb_power_model.md",
-    log:
-        "logs/coulomb/coulomb_power_model.log",
-    benchmark:
-        "results/benchmarks/coulomb_power_model.tsv",
-    params:
-        area="coulomb",
-        name="coulomb_power_model",
-        studies=["expansion", "contraction", "along_track"],
-        radii=COULOMB["power_model_radii"],
-        debye_length=COULOMB["debye_length"],
-        coulomb_constant=COULOMB["coulomb_constant"],
-    script:
-        "../scripts/table.py"
+            "../scripts/outputs.py"
 
 
 rule coulomb_computed_values:
