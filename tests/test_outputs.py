@@ -110,3 +110,24 @@ def test_write_outputs_names_each_output_in_the_log_and_on_the_terminal(config, 
     with pytest.raises(KeyError) as error:
         write_outputs(missing)
     assert "airbearing_tab99 (1/1)" in "".join(error.value.__notes__)
+
+
+def test_a_figure_does_not_depend_on_its_batch(config, tmp_path, monkeypatch):
+    """The same figure drawn first or after another one of its batch is the same file, byte for byte."""
+    from repro.config import run_sizes
+    from repro.workflow import figure, output_batches, write_outputs
+
+    n = run_sizes(config, "ch4_levitation")["curve_points"]
+    names = ["ch4_fig04_surface_field", "ch4_fig05_attractive_force"]
+    files = {}
+    for order in (names, names[::-1]):
+        folder = tmp_path / order[0]
+        folder.mkdir()
+        monkeypatch.chdir(folder)
+        (batch,) = output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[
+            figure(name, {"measurements": []}, cfg=config["ch4_levitation"], n=n) for name in order
+        ]).values()
+        write_outputs(batch["outputs"])
+        files[order[0]] = {(name, ext): (folder / "figures" / "ch4" / f"{name}.{ext}").read_bytes()
+                           for name in names for ext in ("pdf", "png")}
+    assert files[names[0]] == files[names[1]]
