@@ -35,7 +35,7 @@ def test_dag_plans_every_airbearing_output():
     )
     assert result.returncode == 0, result.stderr[-3000:]
     # the figures and tables that read the same files are one job (workflow/rules/common.smk)
-    for rule in ["airbearing_outputs", "airbearing_figures_escape_run", "airbearing_tables_published_escape_run_escape_run_no_delay",
+    for rule in ["airbearing_outputs", "airbearing_figures_escape_run", "airbearing_tables_escape_run_escape_run_no_delay",
                  "airbearing_escape_run", "airbearing_escape_run_no_delay", "airbearing_computed_values"]:
         assert re.search(rf"^(local)?rule {rule}:$", result.stdout, flags=re.M), f"rule {rule} not planned"
     for target in _targets():

@@ -50,20 +50,25 @@ def test_output_batches_group_outputs_by_the_files_they_read():
     batches = output_batches("coulomb", area="coulomb", area_dir="coulomb", outputs=[
         figure("a", {"npz": "results/coulomb/x.npz", "csv": "results/coulomb/x_summary.csv"}, cfg=1),
         figure("b", {"csv": "results/coulomb/x_summary.csv", "npz": ["results/coulomb/x.npz"]}),
-        table("c", {"summary": "results/coulomb/x_summary.csv"}),
+        table("c", {"summary": "results/coulomb/x_summary.csv", "registry": "data/published.csv"}),
+        table("f", {"summary": "results/coulomb/x_summary.csv"}),
         figure("d"),
-        table("e"),
+        table("e", {"registry": "data/published.csv"}),
+        table("g", {"summaries": [f"results/coulomb/{s}_summary.csv" for s in "xyz"]}),
     ])
-    assert list(batches) == ["coulomb_figures_x", "coulomb_tables_x", "coulomb_outputs"]
+    assert list(batches) == ["coulomb_figures_x", "coulomb_tables_x", "coulomb_outputs", "coulomb_tables_3_results"]
     assert batches["coulomb_figures_x"]["input"] == ["results/coulomb/x.npz", "results/coulomb/x_summary.csv"]
     assert list(batches["coulomb_figures_x"]["outputs"]) == ["a", "b"]
-    assert batches["coulomb_tables_x"]["input"] == ["results/coulomb/x_summary.csv"]
+    # a source file (data/) is there from the start: it joins the batch's inputs without splitting it
+    assert batches["coulomb_tables_x"]["input"] == ["data/published.csv", "results/coulomb/x_summary.csv"]
+    assert list(batches["coulomb_tables_x"]["outputs"]) == ["c", "f"]
     a = batches["coulomb_figures_x"]["outputs"]["a"]
     # each output keeps its own named inputs and parameters, the area and name first among them
     assert a["inputs"] == {"npz": "results/coulomb/x.npz", "csv": "results/coulomb/x_summary.csv"}
     assert a["params"] == {"area": "coulomb", "name": "a", "cfg": 1}
     assert a["files"] == {"pdf": "figures/coulomb/a.pdf", "png": "figures/coulomb/a.png"}
-    assert batches["coulomb_outputs"]["input"] == [] and list(batches["coulomb_outputs"]["outputs"]) == ["d", "e"]
+    assert batches["coulomb_outputs"]["input"] == ["data/published.csv"]
+    assert list(batches["coulomb_outputs"]["outputs"]) == ["d", "e"]
     with pytest.raises(ValueError, match="listed twice"):
         output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[figure("a"), figure("a")])
 

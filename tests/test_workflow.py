@@ -30,8 +30,7 @@ pytestmark = pytest.mark.dag
 def test_dry_run_plans_the_whole_dag():
     result = snakemake("-n", "--cores", "2", "--forceall")
     assert result.returncode == 0, result.stderr
-    for name in ["ch4_figures", "ch4_figures_asteroids", "ch4_figures_quoted_measurements", "ch4_tables_asteroids_published",
-                 "scorecard", "all"]:
+    for name in ["ch4_outputs", "coulomb_figures_expansion", "coulomb_tables_expansion", "scorecard", "all"]:
         assert re.search(rf"^(local)?rule {name}:$", result.stdout, flags=re.M), f"rule {name} not planned"
     for name in CH4_FIGURES:
         assert f"figures/ch4/{name}.pdf" in result.stdout, f"figure {name} not planned"
@@ -138,10 +137,10 @@ def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_th
 
 
 def test_same_config_gives_the_same_files(built):
-    # rebuild the tables, computed values and the configuration-only figures (one job); they must not change
+    # rebuild the tables, computed values and the Ch. 4 figures and tables (one job); they must not change
     before = {p: p.read_bytes() for p in [*(built / "tables").rglob("*.csv"), *(built / "figures" / "ch4").glob("*.*")]}
     result = snakemake("--cores", "2", "--directory", str(built), "--forceall", "--allowed-rules",
-                       "ch4_tables_asteroids_published", "ch4_computed_values", "scorecard", "ch4_figures", "all",
+                       "ch4_outputs", "ch4_computed_values", "scorecard", "all",
                        cwd=built)
     assert result.returncode == 0, result.stderr[-3000:]
     for path, content in before.items():

@@ -192,9 +192,12 @@ def batch_label(path: str, prefixes: tuple[str, ...] = ()) -> str:
 def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, dict]:
     """Group an area's figures and tables into jobs: one per set of input files.
 
-    Outputs that read exactly the same files are made by one job (one
-    interpreter importing matplotlib and the area once); an output never waits
-    for a file it does not read, so the workflow keeps its parallelism.
+    Outputs that read exactly the same files written by the workflow (under
+    ``results/``, ``tables/``, ``figures/``) are made by one job: one
+    interpreter importing matplotlib and the area once. Source files (``data/``,
+    a user's file) do not split a batch, being there from the start; an output
+    never waits for a workflow file it does not read, so the workflow keeps its
+    parallelism.
 
     Parameters
     ----------
@@ -215,7 +218,8 @@ def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, 
         {name: spec with "area", "files" and "params"}}``, outputs in the order
         given (what :func:`write_outputs` takes). The name is
         ``<prefix>_<figures|tables|outputs>``, followed by the
-        :func:`batch_label` of each file read.
+        :func:`batch_label` of each workflow file read, or ``<n>_results``
+        when there are more than two.
 
     Raises
     ------
@@ -236,20 +240,28 @@ def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, 
             files = {"csv": f"tables/{area_dir}/{name}.csv", "md": f"tables/{area_dir}/{name}.md"}
         # area and name first among the parameters: the registries' functions read them there
         full = dict(spec, area=area, files=files, params={"area": area, "name": name, **spec["params"]})
-        group = groups.setdefault(input_files(spec["inputs"]), {})
+        # grouped by the workflow's own files they read: a source file (data/, a user's file) is
+        # there from the start and delays no job
+        group = groups.setdefault(frozenset(p for p in input_files(spec["inputs"]) if _made_by_the_workflow(p)), {})
         if name in group:
             raise ValueError(f"figure and table {name!r} of {prefix} read the same files: they cannot share a job")
         group[name] = full
     batches = {}
-    for files, members in groups.items():
+    for made, members in groups.items():
         kinds = {spec["kind"] for spec in members.values()}
         kind = "outputs" if len(kinds) > 1 else f"{kinds.pop()}s"
-        labels = dict.fromkeys(batch_label(p, (prefix, area_dir)) for p in sorted(files))
-        rule = "_".join([prefix, kind, *labels])
+        labels = list(dict.fromkeys(batch_label(p, (prefix, area_dir)) for p in sorted(made)))
+        rule = "_".join([prefix, kind, *(labels if len(labels) <= 2 else [f"{len(labels)}_results"])])
         if rule in batches:
-            raise ValueError(f"two batches of {prefix} outputs would both be rule {rule!r}: {sorted(files)}")
-        batches[rule] = {"input": sorted(files), "outputs": members}
+            raise ValueError(f"two batches of {prefix} outputs would both be rule {rule!r}: {sorted(made)}")
+        files = sorted(set().union(*(input_files(spec["inputs"]) for spec in members.values())))
+        batches[rule] = {"input": files, "outputs": members}
     return batches
+
+
+def _made_by_the_workflow(path: str) -> bool:
+    """Whether ``path`` (relative to the working directory) is written by a rule: under results/, tables/ or figures/."""
+    return PurePosixPath(path).parts[0] in ("results", "tables", "figures")
 
 
 def write_outputs(outputs: dict) -> None:

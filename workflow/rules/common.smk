@@ -6,11 +6,12 @@
 # `rule scorecard`).
 #
 # Figures and tables are made in batches: the outputs of an area that read
-# exactly the same input files are one job (workflow/scripts/outputs.py, a
+# exactly the same files written by the workflow are one job (workflow/scripts/outputs.py, a
 # loop over repro.workflow.write_outputs), since most of a small figure job is
 # a fresh interpreter importing matplotlib, pandas and the area's modules. An
 # output never waits for a file it does not read, so the DAG keeps its
-# parallelism. An area lists its outputs with figure()/table() and hands them
+# parallelism (a source file under data/ is there from the start and does not
+# split a batch). An area lists its outputs with figure()/table() and hands them
 # to output_batches() (both in repro.workflow); one rule per batch, whose
 # params carry each output's own inputs and parameters.
 
