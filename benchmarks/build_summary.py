@@ -29,8 +29,8 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 AREAS = {
     "ch2_linear": "Ch. 2 linear model",
     "ch2_table2_4": "Ch. 2 linear model",
-    # Figs. 2-14 and 2-15 (the one-acceleration case) are counted with the linear model, as before the
-    # figures of an area were batched into one job per set of input files
+    # Figs. 2-14 and 2-15 (the one-acceleration case) are drawn from an EnKF run but illustrate the
+    # linear model's one-acceleration fit (§2.7), so they count with it
     "ch2_figures_one_acceleration": "Ch. 2 linear model",
     "ch2": "Ch. 2 ensemble",
     "ch3": "Ch. 3",

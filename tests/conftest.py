@@ -135,7 +135,7 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.dag)
         if not any(item.get_closest_marker(name) for name in heavy):
             item.add_marker(pytest.mark.fast)
-    # The modules that read the session build run last, while it finishes in the background. Whole
-    # modules move (in their own order), so a module-scoped fixture is set up once.
-    reads_build = {getattr(item, "module", None) for item in items if item.get_closest_marker("dag")}
-    items.sort(key=lambda item: getattr(item, "module", None) in reads_build)
+    # The tests that read the session build run last (each group in its own order), while it finishes
+    # in the background. Every module-scoped fixture of their modules reads the build too, so each is
+    # still set up once.
+    items.sort(key=lambda item: "default_build" in getattr(item, "fixturenames", ()))

@@ -160,6 +160,8 @@ _STATE = [0.1, 0.0, 25.0, 0.0, 0.0, 0.0]
     (lambda: dynamics.kinetic_energy_relative(M, -1.0, 0.0, 0.0, 0.0, 0.0), ValueError, "separation"),
     (lambda: dynamics.gravity_gradient_potential(M, 25.0, math.inf, 0.0), ValueError, "psi"),
     (lambda: dynamics.to_nondimensional(_STATE, [1e-6, 0.0, 0.0], M, 0.0), ValueError, "length_ref"),
+    (lambda: dynamics.to_nondimensional(_STATE, [1e-6, math.nan, 0.0], M, LREF), ValueError, "forces"),
+    (lambda: dynamics.to_nondimensional(_STATE, "1e-6", M, LREF), TypeError, "forces"),
     (lambda: dynamics.coulomb_force(1e-6, -1e-6, 25.0, coulomb_constant=math.nan), ValueError, "coulomb_constant"),
     (lambda: dynamics.equal_and_opposite_charge(1e-5, 25.0, coulomb_constant=-1.0), ValueError, "coulomb_constant"),
     (lambda: dynamics.coulomb_potential(1e-6, -1e-6, 25.0, coulomb_constant=0.0), ValueError, "coulomb_constant"),

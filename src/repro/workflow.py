@@ -140,7 +140,23 @@ def figure(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
 
 
 def table(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
-    """One table of an area's rules, for :func:`output_batches` (as :func:`figure`, a key of ``TABLES``)."""
+    """One table of an area's rules, for :func:`output_batches`.
+
+    Parameters
+    ----------
+    name : str
+        Table name, a key of the area's ``TABLES``.
+    inputs : dict, optional
+        Input name -> a path or a list of paths (none: the table needs only
+        its parameters).
+    **params
+        The parameters its registry function reads.
+
+    Returns
+    -------
+    tuple
+        ``(name, {"kind": "table", "inputs": ..., "params": ...})``.
+    """
     return name, {"kind": "table", "inputs": dict(inputs or {}), "params": params}
 
 

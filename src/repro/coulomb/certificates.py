@@ -10,13 +10,10 @@
   and the propagated path are also checked between them
   (:func:`control_bound_excess`, ``Reconfiguration.separation_bound_excess``).
   Where a control jumps inside a segment its interpolant overshoots the
-  limit (40-node contraction min time: 4 % of the limit on one polynomial,
-  0.6 % knotted at the switches; 40-node bang-off-bang min fuel: 66 %),
-  and a path on a separation bound crosses it between two nodes on it.
-  These are reported, not corrected: flying the controls clipped to their
-  bounds instead moves the final state by 3e-5 to 0.3 (/ L_ref;
-  default-profile solves, 3 on the degenerate stated-limit expansion's
-  one polynomial, before it was knotted),
+  limit (far less on a mesh knotted at the switches), and a path on a
+  separation bound crosses it between two nodes on it. These are reported,
+  not corrected: flying the controls clipped to their bounds instead would
+  move the final state far more than the re-propagation check allows,
   because the radial dynamics amplify any control difference.
 * Pontryagin: costates from IPOPT's collocation multipliers,
   λ_j = -ν_j / w_j (Fahroo & Ross 1998, ref. 32; sign for the CasADi
@@ -49,20 +46,15 @@
   holds the bound at its nodes only, and a path that swings past the bound
   between two nodes leaves the multiplier at nodes where the state's rate
   is not 0, where spread over their cells it steps H. Without the bound's
-  term the 75-node minimum-fuel spread (two touches of its 500 m bound) was
-  1.49; with it spread over the cells 0.020, at the touches 0.039. The
-  non-natural minimum-time paths touch their 2.5 m floor: the default
-  75 m member's spread was 0.116 over the cells and is 0.045 at the touch;
-  in the paper profile 9 of the 11 members missed 0.05 over the cells, and
-  3 miss at the touch.
+  term a solution on its bound shows a large spurious spread of H; the
+  non-natural minimum-time paths touch their 2.5 m floor, where the touch
+  form is the sharper of the two.
   Six numbers cannot absorb a wrong solution: where the spread stays
   large (bang-bang solutions on one coarse polynomial) the fitted costate is
-  as good as the earlier Legendre-smoothed one (0.175 vs 0.180 for the
-  40-node expansion, 0.064 vs 0.062 contraction), so the primal polynomial
-  is the limit there -- what knotting at the switches
+  as good as a Legendre-smoothed one, so the primal polynomial is the
+  limit there -- what knotting at the switches
   (:func:`repro.coulomb.ocp.refine_at_switches`) addresses; where the
-  multipliers' noise was the limit it is not (30-node Table 4 min power:
-  0.029 vs 0.079).
+  multipliers' noise is the limit, the fit removes it.
 """
 
 from __future__ import annotations

@@ -17,8 +17,6 @@ generalised force on L is Q_L = -F_cf, so u_l > 0 pulls the craft together.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from repro._checks import finite, positive, scalar_or_array
@@ -314,7 +312,7 @@ def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
         (ψ, ψ̇, L, L̇, θ, θ̇) (rad, rad/s, m, m/s, rad, rad/s); finite, L > 0,
         cos θ ≠ 0.
     forces : array_like
-        Forces (N), e.g. (F_cf, F_ψ, F_θ); not checked.
+        Forces (N), e.g. (F_cf, F_ψ, F_θ); finite.
     mass : float
         Reduced mass m (kg), > 0.
     length_ref : float
@@ -332,14 +330,15 @@ def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
     ------
     ValueError
         If ``state`` is not finite, not of shape (6,) or (6, n), has L <= 0 or
-        cos θ = 0, or ``mass``, ``length_ref`` or ``omega`` is not > 0.
+        cos θ = 0, ``forces`` is not finite, or ``mass``, ``length_ref`` or
+        ``omega`` is not > 0.
     TypeError
-        If ``state``, ``mass``, ``length_ref`` or ``omega`` is not real.
+        If ``state``, ``forces``, ``mass``, ``length_ref`` or ``omega`` is not real.
     """
     psi, dpsi, L, dL, th, dth = _state(state)
     mass, length_ref, omega = positive("mass", mass), positive("length_ref", length_ref), positive("omega", omega)
     x = np.array([psi, dpsi / omega, L / length_ref, dL / (omega * length_ref), th, dth / omega])
-    u = np.asarray(forces, float) / (mass * omega**2 * length_ref)
+    u = finite("forces", forces) / (mass * omega**2 * length_ref)
     return x, u
 
 
