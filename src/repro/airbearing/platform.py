@@ -85,7 +85,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import linprog
 
 from repro._checks import finite, nonnegative, positive
 from repro.airbearing import mocap, spiral, timing
@@ -256,6 +255,7 @@ def allocate_thrust(wrench, mix, thrust_max):
         If ``wrench`` is not finite (ValueError) or not real numbers (TypeError).
     """
     wrench = finite("wrench", wrench)
+    from scipy.optimize import linprog  # here: scipy.optimize is a third of a figure job's start-up
     result = linprog(np.ones(mix.shape[1]), A_eq=mix, b_eq=wrench, bounds=(0.0, None), method="highs")
     if result.status != 0:  # pragma: no cover - the eight thrusters span the wrench space positively
         raise RuntimeError(f"thrust allocation failed: {result.message}")

@@ -20,7 +20,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy import sparse
-from scipy.optimize import Bounds, LinearConstraint, linprog, milp
 
 from repro._checks import finite, positive
 
@@ -249,6 +248,9 @@ def _build(points, indices, dt, u_max, x0, a_matrix):
 
 def _solve(points, indices, dt, u_max, x0, a_matrix):
     """Build and solve the LP; return (linprog result, n_samples)."""
+    # imported here: scipy.optimize is a third of every other air-bearing figure job's start-up
+    from scipy.optimize import linprog
+
     cost, a_ub, b_ub, a_eq, b_eq, bounds, n = _build(points, indices, dt, u_max, x0, a_matrix)
     result = linprog(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs",
                      options=HIGHS_OPTIONS)
@@ -422,6 +424,8 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
             vals += [1.0] * 4
             upper.append(3.0)
             r += 1
+    from scipy.optimize import Bounds, LinearConstraint, milp  # imported here, as in _solve
+
     n_var = n_cont + n_bin
     avoid = sparse.csr_matrix((vals, (rows, cols)), shape=(r, n_var))
     pad = lambda m: sparse.hstack([m, sparse.csr_matrix((m.shape[0], n_bin))], format="csr")  # noqa: E731

@@ -9,7 +9,6 @@ planned positions if the profiles are dynamically consistent.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from repro.ch3_proxops.maneuver import ManeuverSample
 
@@ -114,6 +113,9 @@ def reintegrate(maneuver, t_eval, rtol: float = 1e-12, atol: float | None = None
     def rhs(t, y):
         a = inertial_acceleration(maneuver.sample([min(max(t, 0.0), maneuver.duration)]))[0]
         return np.concatenate([y[3:], a])
+
+    # imported here: scipy.integrate is a third of the Ch. 3 figure jobs' start-up, and most draw no re-integration
+    from scipy.integrate import solve_ivp
 
     sol = solve_ivp(rhs, (0.0, maneuver.duration), y0, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
     if not sol.success:  # pragma: no cover - integrator failure

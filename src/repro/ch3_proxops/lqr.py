@@ -10,7 +10,6 @@ equation of Eq. 3.16.
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import solve_continuous_are
 
 from repro._checks import positive_scalar
 from repro.ch3_proxops.controllability import rotating_linear_model
@@ -52,6 +51,8 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
         raise ValueError("state_weights must be 6 non-negative numbers")
     if r.shape != (2, 2) or np.any(np.diag(r) <= 0):
         raise ValueError("input_weights must be 2 positive numbers")
+    from scipy.linalg import solve_continuous_are  # imported here, as solve_ivp in the LQR run
+
     p = solve_continuous_are(a, b, q, r)
     return np.linalg.solve(r, b.T @ p)
 
@@ -122,7 +123,8 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
         f, tau = control(t, s)
         return nonlinear_rhs(s, f, tau, omega, mass, inertia)
 
-    # imported here: scipy.integrate is most of the start-up of the Ch. 3 figure jobs, which run no LQR
+    # imported here: scipy.integrate and scipy.linalg are most of the start-up of the Ch. 3 figure
+    # jobs, which run no LQR
     from scipy.integrate import solve_ivp
 
     t_out = np.linspace(0.0, positive_scalar("t_final", t_final), n_out)
