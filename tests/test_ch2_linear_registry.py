@@ -22,7 +22,6 @@ from repro.scorecard import read_computed_values
 pytestmark = pytest.mark.solver
 
 PREFIX = ("thesis.table2_", "thesis.s2_7.", "thesis.s2_8.", "thesis.s2_9.")
-COMPUTED = computed_values(load_config())
 _NOTES = area_rows(PREFIX).set_index("id")["note"]
 _EXPECTED = area_rows(PREFIX).set_index("id")["expected"]
 
@@ -32,14 +31,21 @@ ENKF_ROWS = {row_id for row_id in _NOTES.index if row_id.startswith("thesis.tabl
 _CASES = registry_cases(PREFIX, NOT_COMPUTABLE)
 
 
+# computed on first use, not at import: collection stays short, and the session's build starts at its
+# end. Session-scoped: the tests that read the build run apart from the others (tests/conftest.py)
+@pytest.fixture(scope="session")
+def computed():
+    return computed_values(load_config())
+
+
 @pytest.fixture(scope="module")
 def dag_computed(default_build):
     return read_computed_values([default_build / "results" / "computed" / "ch2_linear.csv"])
 
 
 @pytest.mark.parametrize("row", [case for case in _CASES if case.id not in ENKF_ROWS])
-def test_ch2_linear_registry_row(row):
-    assert_row_reproduced(row, COMPUTED)
+def test_ch2_linear_registry_row(row, computed):
+    assert_row_reproduced(row, computed)
 
 
 @pytest.mark.dag
@@ -49,12 +55,12 @@ def test_table2_4_enkf_registry_row(row, dag_computed):
 
 
 @pytest.mark.dag
-def test_ch2_linear_rows_are_all_accounted_for(dag_computed):
+def test_ch2_linear_rows_are_all_accounted_for(dag_computed, computed):
     assert ENKF_ROWS and ENKF_ROWS <= set(dag_computed)
     # the build and the in-process computation agree on everything they share
-    for row_id in set(COMPUTED) & set(dag_computed):
-        assert abs(dag_computed[row_id] - COMPUTED[row_id]) <= 1e-9 * abs(COMPUTED[row_id]), row_id
-    check_coverage(PREFIX, {**COMPUTED, **dag_computed}, NOT_COMPUTABLE)
+    for row_id in set(computed) & set(dag_computed):
+        assert abs(dag_computed[row_id] - computed[row_id]) <= 1e-9 * abs(computed[row_id]), row_id
+    check_coverage(PREFIX, {**computed, **dag_computed}, NOT_COMPUTABLE)
 
 
 

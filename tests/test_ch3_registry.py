@@ -16,21 +16,26 @@ from repro.ch3_proxops.curves import ch3_plume_point_to_point
 from repro.config import load_config, run_sizes
 
 PREFIX = "thesis.ch3."
-_CONFIG = load_config()
-# the Fig. 3-9 plume map at the default profile's size, as the workflow's compute rule makes it
-COMPUTED = computed_values(_CONFIG, ch3_plume_point_to_point(_CONFIG["ch3_proxops"], run_sizes(_CONFIG, "ch3_proxops")))
 
 #: Rows the text gives no inputs for (none).
 NOT_COMPUTABLE: dict[str, str] = {}
 
 
+# computed on first use, not at import: collection stays short, and the session's build starts at its end
+@pytest.fixture(scope="module")
+def computed():
+    config = load_config()
+    # the Fig. 3-9 plume map at the default profile's size, as the workflow's compute rule makes it
+    return computed_values(config, ch3_plume_point_to_point(config["ch3_proxops"], run_sizes(config, "ch3_proxops")))
+
+
 @pytest.mark.parametrize("row", registry_cases(PREFIX, NOT_COMPUTABLE))
-def test_ch3_registry_row(row):
-    assert_row_reproduced(row, COMPUTED)
+def test_ch3_registry_row(row, computed):
+    assert_row_reproduced(row, computed)
 
 
-def test_ch3_rows_are_all_accounted_for():
-    check_coverage(PREFIX, COMPUTED, NOT_COMPUTABLE)
+def test_ch3_rows_are_all_accounted_for(computed):
+    check_coverage(PREFIX, computed, NOT_COMPUTABLE)
 
 
 def test_ch3_registry_has_the_section_3_3_rows():
