@@ -46,8 +46,9 @@ def run_snakemake(*args, cwd=REPO_ROOT, timeout=1200):
 PREBUILT = "REPRO_DEFAULT_BUILD"
 
 
-#: The session's build of the default DAG, started in the background once the tests are collected
-#: (:func:`pytest_collection_finish`): its jobs run while the tests that do not read it do.
+#: The session's build of the default DAG, started in the background when the whole suite starts
+#: (:func:`pytest_sessionstart`) or once the tests are collected (:func:`pytest_collection_finish`): its
+#: jobs run while the tests that do not read it do.
 _BACKGROUND_BUILD = {}
 
 
@@ -64,17 +65,46 @@ def start_default_build():
         process = subprocess.Popen(
             [sys.executable, "-m", "snakemake", "--snakefile", str(REPO_ROOT / "Snakefile"), "--cores", "2",
              "--directory", str(workdir)],
-            cwd=workdir, stdout=log, stderr=subprocess.STDOUT, text=True,
+            cwd=workdir, stdout=log, stderr=subprocess.STDOUT, text=True, preexec_fn=_stop_with_parent,
         )
     return workdir, process
 
 
-def pytest_collection_finish(session):
-    """Start the session's build as soon as the tests are collected, if a selected test reads it."""
-    if os.environ.get(PREBUILT) or session.config.option.collectonly or _BACKGROUND_BUILD:
-        return
-    if any("default_build" in getattr(item, "fixturenames", ()) for item in session.items):
+def _stop_with_parent():
+    """In the build's process before it starts: on Linux, ask the kernel to stop it if pytest is killed
+    (a SIGTERM or a CI timeout skips pytest's clean-up, and the build would go on using both cores)."""
+    if sys.platform == "linux":
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # 1: PR_SET_PDEATHSIG
+
+
+def pytest_sessionstart(session):
+    """The whole suite (``pytest`` with no paths, ``-k`` or ``-m``, as the README runs it) starts the build
+    before collecting, which takes seconds: many of its tests read the build."""
+    config = session.config
+    whole_suite = (config.args_source == pytest.Config.ArgsSource.TESTPATHS and not config.option.markexpr
+                   and not config.option.keyword and not config.option.collectonly)
+    # pytest-xdist's controller collects nothing and each worker starts its own build (below)
+    distributed = getattr(config.option, "numprocesses", None) or hasattr(config, "workerinput")
+    if whole_suite and not distributed and not os.environ.get(PREBUILT):
         _BACKGROUND_BUILD["workdir"], _BACKGROUND_BUILD["process"] = start_default_build()
+
+
+def pytest_collection_finish(session):
+    """Start the session's build as soon as the tests are collected, if a selected test reads it (and
+    stop one started early that no selected test reads)."""
+    if os.environ.get(PREBUILT) or session.config.option.collectonly:
+        return
+    needed = any("default_build" in getattr(item, "fixturenames", ()) for item in session.items)
+    if needed and not _BACKGROUND_BUILD:
+        _BACKGROUND_BUILD["workdir"], _BACKGROUND_BUILD["process"] = start_default_build()
+    elif not needed and _BACKGROUND_BUILD:
+        _BACKGROUND_BUILD["process"].terminate()
+        _BACKGROUND_BUILD["process"].wait(timeout=60)
+        shutil.rmtree(_BACKGROUND_BUILD.pop("workdir"), ignore_errors=True)
+        _BACKGROUND_BUILD.clear()
 
 
 def pytest_sessionfinish(session):
@@ -82,10 +112,11 @@ def pytest_sessionfinish(session):
     process = _BACKGROUND_BUILD.get("process")
     if process is None:
         return
-    if process.poll() is None:
+    stopped = process.poll() is None
+    if stopped:
         process.terminate()
         process.wait(timeout=60)
-    if process.returncode == 0:
+    if stopped or process.returncode == 0:  # a failed build stays for its logs
         shutil.rmtree(_BACKGROUND_BUILD["workdir"], ignore_errors=True)
 
 
@@ -95,9 +126,9 @@ def default_build():
 
     Tests of the expensive ensemble results (the Ch. 2 sweeps, Table 2.4's
     EnKF column) read this build's ``results/`` instead of recomputing
-    them. The build starts in the background when the tests are collected and
-    the tests that read it run last (:func:`pytest_collection_modifyitems`),
-    so the other tests use the time. A failed build is a failure of every
+    them. The build starts in the background when the whole suite starts or
+    the tests are collected, and the tests that read it run last
+    (:func:`pytest_collection_modifyitems`), so the other tests use the time. A failed build is a failure of every
     test that uses it; the failure message ends with Snakemake's output and
     the build's directory is kept. With ``REPRO_DEFAULT_BUILD`` set, its
     directory is the build; it must hold the checkout's own config/ and data/
