@@ -108,7 +108,7 @@ def pytest_collection_finish(session):
 
 
 def pytest_sessionfinish(session):
-    """Stop a build the session no longer waits for (e.g. ``-x`` stopped early); remove a successful one."""
+    """Stop a build the session no longer waits for (e.g. ``-x`` stopped early); remove its folder unless it failed."""
     process = _BACKGROUND_BUILD.get("process")
     if process is None:
         return
