@@ -71,6 +71,8 @@ def test_output_batches_group_outputs_by_the_files_they_read():
     assert list(batches["coulomb_outputs"]["outputs"]) == ["d", "e"]
     with pytest.raises(ValueError, match="listed twice"):
         output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[figure("a"), figure("a")])
+    with pytest.raises(ValueError, match="kind must be"):
+        output_batches("ch4", area="ch4_levitation", area_dir="ch4", outputs=[("a", dict(figure("a")[1], kind="movie"))])
 
 
 def test_batch_labels_name_the_result_a_batch_reads():

@@ -240,12 +240,15 @@ def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, 
     Raises
     ------
     ValueError
-        If an output is listed twice, a figure and a table of the same name
-        read the same files, or two batches would get the same name.
+        If an output's kind is neither ``"figure"`` nor ``"table"``, an output
+        is listed twice, a figure and a table of the same name read the same
+        files, or two batches would get the same name.
     """
     groups: dict[frozenset, dict] = {}
     seen = set()
     for name, spec in outputs:
+        if spec.get("kind") not in ("figure", "table"):
+            raise ValueError(f"output {name!r} of {prefix}: kind must be 'figure' or 'table', got {spec.get('kind')!r}")
         # a figure may share its table's name (a heat map of it), never another figure's or table's
         if (spec["kind"], name) in seen:
             raise ValueError(f"{spec['kind']} {name!r} of {prefix} is listed twice")
