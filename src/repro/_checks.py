@@ -18,11 +18,17 @@ def _as_array(name: str, value) -> np.ndarray:
     if isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{name} must be a real number, got the boolean {value!r}")
     try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise TypeError(
-            f"{name} must be a real number or array of real numbers, got {value!r}"
-        ) from exc
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:  # ragged nesting
+        raise TypeError(f"{name} must be a real number or array of real numbers, got {value!r}") from exc
+    # a float conversion alone would read "0" as 0.0, True as 1.0 and drop an imaginary part
+    kind = raw.dtype.kind
+    if kind == "O":
+        if not all(is_number(element) for element in raw.ravel()):
+            raise TypeError(f"{name} must be a real number or array of real numbers, got {value!r}")
+    elif kind not in "iuf":
+        raise TypeError(f"{name} must be a real number or array of real numbers, got {value!r} (dtype {raw.dtype})")
+    arr = raw.astype(float)
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return arr
