@@ -29,55 +29,9 @@ from the paper or an assumption stated here and in ``config/config.yaml``:
   100 Hz; a lost packet is replaced by constant-velocity propagation of the
   last estimate (§III.C).
 
-Not reproduced: the end-of-run error spike (§V.B, Fig. 6). The paper blames
-the 180-degree heading step, whose large torque command masks the force
-command through the thrust scaling. Checked against the model (seeded
-default run, largest true error in the 5 s after the step / the 5 s before;
-the paper's spike needs > 1.5 and an exceedance of the 4 cm band):
-
-- uniform scale-down after the LP (the model): 0.83, always within 4 cm;
-- torque-first masking (LP, then each thruster clipped at 0.5 N, so the
-  summed torque saturates the couple thrusters and cancels the force):
-  0.83, the same to every digit;
-- a linear mixing matrix (``2 pinv(mix)``, negatives and > 0.5 N clipped),
-  the paper's "multiplied by a mixing matrix": 1.03, within 4 cm;
-- the heading command is already a 180-degree step through the Table 1 PD
-  loop (torque demand 0.2 N m/rad x ~3 rad = 0.6 N m > the 0.5 N m the
-  thrusters give): the allocation saturates for ~0.8 s (16 % of the 5 s);
-- the 200 ms PWM with the 40 ms minimum open time, the body-fixed thrusters
-  rotating during a firing period (the force is rotated into the body frame
-  with the heading at the period start, the plant with the true heading) and
-  the 30-tap FIR velocity delay are all already in the model; a 4th- or
-  60th-order FIR gives 1.63 (0.66 cm -> 1.07 cm, dead-zone wander, not a
-  spike) and 1.08;
-- orientation-dependent occlusion of the two side markers (§V.C), as two
-  3 or 4 mm Vicon jumps during the slew: 0.83 (the 0.24 N command that the
-  filtered velocity spike makes falls in the saturated periods and is
-  itself masked by the torque);
-- a marker centroid offset from the centre of mass (not in the paper), so
-  that the rotation moves the measured point: 0.5 / 1 / 2 / 3 cm give
-  1.47 / 0.94 / 1.05 / 1.54, within 4 cm 100 / 100 / 96 / 91 %; only a
-  chosen 3 cm passes, and it raises the error all along the run -- a fit,
-  not a mechanism the paper gives.
-
-Why none can work here: in the 5 s before the step the error is at most
-2.1 cm, inside the 2.5 cm dead zone, the feed-forward is 1.4 mN and the
-largest force command while saturated is 0.057 N, under the 0.1 N minimum
-thrust. There is no fired force for the torque to mask, and an ideal couple
-adds no net force, so the position coasts whatever the allocation rule.
-The spike needs a force disturbance during the slew that the paper does
-not quantify (thruster mismatch, a centre-of-mass or marker offset, the
-floor friction of §VI.B); adding one would be a tuned fudge, so the model
-is left as it is and tab03 reports ``holds = False``.
-
-Not reproduced either: the exceedance at the start ("the only major
-exceedances are at the beginning and end"). The reference starts at the
-spiral's speed and the platform from rest; the 5.67 kg of the stated damping
-catches it within 1.6 cm (inside the 2.5 cm lines of Fig. 6). The lag grows
-with the mass, which the paper does not print: damping ratio 0.7 (12.8 kg)
-gives 3.8 cm, 0.5 (25 kg) 6.4 cm -- the printed transient points to a heavier,
-underdamped platform, against §IV. The mass is kept at the stated damping
-(registry rows ``airbearing.s5b.*_exceedance``).
+The model does not show Fig. 6's exceedances at the start of the run and
+after the final 180-degree rotation; what was tried, with its numbers, is
+in ``docs/deviations/airbearing.md`` (error exceedances).
 """
 
 from __future__ import annotations
