@@ -1,9 +1,11 @@
-"""Where a finished build's time went: total and per-area job time, the critical path, the start-up share.
+"""Where a finished build's time went: total and per-area job time, the critical path, the start-up share
+and the time spent drawing figures and writing tables.
 
 Reads what the build wrote itself: Snakemake's ``benchmark:`` file of every job
 (``results/benchmarks/<rule>[/<wildcard values>].tsv``, wall seconds in column
 ``s``) and the ``start-up:`` / ``work:`` lines that ``repro.workflow.logged``
-puts in every job's log. The job graph comes from ``snakemake --dag`` on the
+puts in every job's log, and the line per output that a figure or table job
+logs (``<job>: figure <name> (i/n), <seconds> s``). The job graph comes from ``snakemake --dag`` on the
 same directory. Run it from the checkout after a build:
 
     python benchmarks/build_summary.py [--directory BUILD] [--top 10]
@@ -93,6 +95,17 @@ def startup_seconds(directory: Path) -> tuple[float, float]:
     return startup, work
 
 
+def output_seconds(directory: Path) -> dict[str, tuple[int, float]]:
+    """Count and summed seconds of the figures and of the tables, from the per-output lines of the job logs."""
+    totals = {"figure": [0, 0.0], "table": [0, 0.0]}
+    for log in (directory / "logs").rglob("*.log"):
+        text = log.read_text(encoding="utf-8", errors="replace")
+        for kind, value in re.findall(r"^\S+: (figure|table) \S+ \(\d+/\d+\), ([0-9.]+) s$", text, flags=re.M):
+            totals[kind][0] += 1
+            totals[kind][1] += float(value)
+    return {kind: (count, seconds) for kind, (count, seconds) in totals.items()}
+
+
 def critical_path(nodes, edges, seconds: dict[int, float]) -> tuple[float, list[int]]:
     """Longest path through the DAG weighted by job wall time (seconds, job ids from first to last)."""
     parents = defaultdict(list)
@@ -161,6 +174,10 @@ def main(argv: list[str] | None = None) -> int:
     if startup + work:
         print(f"\nstart-up (interpreter and imports, from the job logs): {startup:.0f} s, "
               f"{startup / (startup + work):.0%} of {startup + work:.0f} s of script time")
+    outputs = output_seconds(args.directory)
+    if any(count for count, _ in outputs.values()):
+        print("outputs (from the job logs): " + ", ".join(
+            f"{count} {kind}s {seconds:.0f} s ({seconds / max(count, 1):.1f} s each)" for kind, (count, seconds) in outputs.items()))
     print(f"\nlongest {args.top} jobs:")
     for n in sorted(seconds, key=seconds.get, reverse=True)[: args.top]:
         rule, wildcards = nodes[n]

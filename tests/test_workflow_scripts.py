@@ -33,7 +33,8 @@ def test_every_job_of_the_build_ran_the_checkouts_code(default_build):
 
 @pytest.mark.dag
 def test_every_job_of_the_build_left_its_benchmark_and_its_start_up_time(default_build):
-    """benchmarks/build_summary.py finds every job's benchmark file and reads each log's start-up time."""
+    """benchmarks/build_summary.py finds every job's benchmark file, reads each log's start-up time and counts
+    every figure the build drew."""
     summary = subprocess.run(
         [sys.executable, str(REPO_ROOT / "benchmarks" / "build_summary.py"), "--directory", str(default_build)],
         capture_output=True, text=True, timeout=300,
@@ -44,5 +45,7 @@ def test_every_job_of_the_build_left_its_benchmark_and_its_start_up_time(default
     logs = sorted((default_build / "logs").rglob("*.log"))
     assert jobs == len(logs), (jobs, len(logs))
     assert "critical path:" in summary.stdout and "start-up (interpreter and imports" in summary.stdout
+    figures = sum(1 for _ in (default_build / "figures").rglob("*.png"))
+    assert f"outputs (from the job logs): {figures} figures" in summary.stdout, summary.stdout
     lines = {p: p.read_text(encoding="utf-8").splitlines() for p in logs}
     assert {str(p): t[1] for p, t in lines.items() if not t[1].startswith("start-up: ")} == {}
