@@ -143,12 +143,31 @@ def test_step_grid_lands_on_every_output_time():
         (dict(times=np.array([0.0, 600.0, 300.0])), "times"),
         (dict(states=np.zeros((2, 5))), "states"),
         (dict(thrust=np.zeros(3)), "thrust"),
+        (dict(states=np.full((2, 6), np.nan)), "states"),
+        (dict(states=np.zeros((2, 6))), "reference sphere"),
+        (dict(times=np.array([0.0, np.nan])), "times"),
+        (dict(powered_until=np.nan), "powered_until"),
+        (dict(max_step=np.inf), "max_step"),
+        (dict(degree=71), "degree"),
     ],
 )
 def test_bad_input_names_the_parameter(kwargs, word):
+    """A NaN, a position inside the Earth or a degree past JGM-3's 70 is named, not propagated into a NaN."""
     args = dict(states=STATE0[None].repeat(2, 0), epoch=EPOCH, times=np.array([0.0, 600.0]), thrust=0.0, drag_coefficient=0.0, mass=4.0, powered_until=0.0)
     args.update(kwargs)
     with pytest.raises(ValueError, match=word):
+        propagate_ensemble(**args)
+
+
+@pytest.mark.parametrize("kwargs, word", [
+    (dict(thrust="1e-4"), "thrust"),
+    (dict(degree=2.5), "degree"),
+    (dict(mass=np.array([4.0])), "mass"),
+])
+def test_non_numbers_raise_type_error_naming_the_parameter(kwargs, word):
+    args = dict(states=STATE0[None], epoch=EPOCH, times=np.array([0.0, 600.0]), thrust=0.0, drag_coefficient=0.0, mass=4.0, powered_until=0.0)
+    args.update(kwargs)
+    with pytest.raises(TypeError, match=word):
         propagate_ensemble(**args)
 
 

@@ -54,8 +54,18 @@ def test_measurements_are_seeded_and_have_the_configured_noise(config):
 def test_bad_truth_input():
     with pytest.raises(ValueError, match="mass"):
         satkit_trajectory(np.zeros(6) + 7e6, EPOCH, np.array([0.0, 60.0]), mass=-4.0)
+    with pytest.raises(ValueError, match="state0"):
+        satkit_trajectory(np.full(6, np.nan), EPOCH, np.array([0.0, 60.0]))
+    with pytest.raises(ValueError, match="powered_until"):
+        satkit_trajectory(np.zeros(6) + 7e6, EPOCH, np.array([0.0, 60.0]), thrust=1e-4, powered_until=np.nan)
+    with pytest.raises(ValueError, match="times"):
+        satkit_trajectory(np.zeros(6) + 7e6, EPOCH, np.array([]))
+    with pytest.raises(TypeError, match="thrust"):
+        satkit_trajectory(np.zeros(6) + 7e6, EPOCH, np.array([0.0, 60.0]), thrust="1e-4")
     with pytest.raises(ValueError, match="sigma"):
         noisy_measurements(np.zeros((2, 3)), -1.0, np.random.default_rng(0))
+    with pytest.raises(ValueError, match="positions"):
+        noisy_measurements(np.full((2, 3), np.inf), 1.0, np.random.default_rng(0))
     with pytest.raises(ValueError, match="e must"):
         keplerian_to_state(7e6, 1.2, 0, 0, 0, 0)
     lags = np.arange(6) * 10.0

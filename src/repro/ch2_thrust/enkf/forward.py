@@ -27,6 +27,7 @@ from functools import lru_cache
 import numpy as np
 from scipy.integrate._ivp import dop853_coefficients as _dop853
 
+from repro import _checks
 from repro.blas import single_threaded_blas
 from repro.ch2_thrust.enkf.gravity import CHUNK, _numba, _numpy_gravity_t, compiled_terms
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
@@ -45,13 +46,11 @@ _C = _dop853.C[:_N]
 
 
 def _per_member(value, members: int, name: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
+    arr = _checks.finite(name, value)
     if arr.ndim == 0:
         arr = np.full(members, float(arr))
     if arr.shape != (members,):
         raise ValueError(f"{name} must be a scalar or have one value per member ({members}), got shape {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite")
     return arr
 
 
@@ -173,25 +172,42 @@ def propagate_ensemble(
         GCRF positions at ``times`` (m); with ``return_velocity`` a tuple
         (positions, velocities (m/s)).
 
+    Raises
+    ------
+    TypeError
+        If a numeric argument is not a real number (or array of them), ``degree``
+        is not an integer, or ``epoch`` is not a ``datetime.datetime``.
+    ValueError
+        If ``states`` is not finite with shape (members, 6) or a position lies
+        inside the gravity model's reference sphere; ``times`` is empty,
+        negative or not strictly increasing; ``mass`` or ``max_step`` is not
+        > 0; ``powered_until`` is not finite; ``thrust`` or ``drag_coefficient``
+        is not finite or has the wrong shape; ``degree`` is outside [1, 70].
+
     Notes
     -----
     Thesis Eq. 2.5 integrated in GCRF: a = R^T g(R r) + (F/m) u - (kappa / 2m)
     |v_rel| v_rel + n(t), v_rel = v - omega x r, u = (h x r)/|h x r| (Eq. 2.9).
     """
-    states = np.asarray(states, dtype=float)
+    states = _checks.finite("states", states)
     if states.ndim != 2 or states.shape[1] != 6:
         raise ValueError(f"states must have shape (members, 6), got {states.shape}")
     members = states.shape[0]
     epoch = _check_epoch(epoch)
-    times = np.asarray(times, dtype=float)
+    times = _checks.nonnegative("times", times)
     if times.ndim != 1 or times.size == 0:
         raise ValueError("times must be a non-empty 1-D array (s)")
-    if times[0] < 0 or np.any(np.diff(times) <= 0):
-        raise ValueError("times must be non-negative and strictly increasing (s)")
-    if not mass > 0:
-        raise ValueError(f"mass must be > 0 (kg), got {mass}")
-    if not max_step > 0:
-        raise ValueError(f"max_step must be > 0 (s), got {max_step}")
+    if np.any(np.diff(times) <= 0):
+        raise ValueError("times must be strictly increasing (s)")
+    mass = _checks.positive_scalar("mass", mass)
+    max_step = _checks.positive_scalar("max_step", max_step)
+    powered_until = _checks.finite_scalar("powered_until", powered_until)
+    radius, nmax, rec_a, rec_b, wrow = compiled_terms(degree)  # checks degree
+    # the spherical-harmonic series converges only outside the reference sphere
+    smallest = float(np.min(np.linalg.norm(states[:, :3], axis=1))) if members else np.inf
+    if not smallest > radius:
+        raise ValueError(f"states: every position must lie outside the gravity model's reference sphere "
+                         f"(|r| > {radius} m), got |r| = {smallest} m")
     thrust = _per_member(thrust, members, "thrust")
     kappa = _per_member(drag_coefficient, members, "drag_coefficient")
     # a negative kappa is unphysical but a Gaussian prior can draw one; it is
@@ -223,7 +239,6 @@ def propagate_ensemble(
     if _dop853_block is None:  # pragma: no cover - numba is a dependency; the numpy reference stays usable
         _integrate_numpy(states, steps, rot, omega, noise, powered, thrust_acc, drag_k, degree, out_of_step, positions, velocities)
         return (positions, velocities) if return_velocity else positions
-    radius, nmax, rec_a, rec_b, wrow = compiled_terms(degree)
     vel_out = velocities if return_velocity else np.empty((1, 1, 3))
     noise_in = noise if noise is not None else np.zeros((3, 1, 1))
     y0 = np.ascontiguousarray(states.T)

@@ -63,12 +63,22 @@ def read_gfc(path: str | Path, degree: int) -> GravityField:
     Returns
     -------
     GravityField
+
+    Raises
+    ------
+    TypeError
+        If ``degree`` is not an integer.
+    ValueError
+        If ``degree`` < 1 or above the file's highest degree, or the header
+        lacks the gravity constant or the radius.
     """
+    if isinstance(degree, bool) or not isinstance(degree, (int, np.integer)):
+        raise TypeError(f"degree must be an integer, got {degree!r}")
     if degree < 1:
         raise ValueError(f"degree must be >= 1, got {degree}")
     gm = radius = None
-    c = np.zeros((degree + 1, degree + 1))
-    s = np.zeros((degree + 1, degree + 1))
+    largest = 0  # the file's highest degree
+    kept = []  # (n, m, C, S) to ``degree``, normalised as in the file
     in_body = False
     with open(path, encoding="utf-8") as handle:
         for line in handle:
@@ -86,12 +96,18 @@ def read_gfc(path: str | Path, degree: int) -> GravityField:
             if words[0] != "gfc":
                 continue
             n, m = int(words[1]), int(words[2])
+            largest = max(largest, n)
             if n <= degree and m <= degree:
-                norm = np.sqrt((2 - (m == 0)) * (2 * n + 1) * factorial(n - m) / factorial(n + m))
-                c[n, m] = float(words[3].replace("D", "E")) * norm
-                s[n, m] = float(words[4].replace("D", "E")) * norm
+                kept.append((n, m, float(words[3].replace("D", "E")), float(words[4].replace("D", "E"))))
     if gm is None or radius is None:
         raise ValueError(f"{path}: no earth_gravity_constant/radius in the header")
+    if degree > largest:
+        raise ValueError(f"degree must be in [1, {largest}] (the highest degree of {Path(path).name}), got {degree}")
+    c = np.zeros((degree + 1, degree + 1))
+    s = np.zeros((degree + 1, degree + 1))
+    for n, m, cnm, snm in kept:
+        norm = np.sqrt((2 - (m == 0)) * (2 * n + 1) * factorial(n - m) / factorial(n + m))
+        c[n, m], s[n, m] = cnm * norm, snm * norm
     c[0, 0] = 1.0
     return GravityField(degree, gm, radius, c, s)
 

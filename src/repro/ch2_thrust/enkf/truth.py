@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from repro import _checks
 from repro.ch2_thrust.environment import satkit as _satkit
 
 #: Earth's gravitational parameter of JGM-3 (m^3/s^2), header of JGM3.gfc.
@@ -132,15 +133,31 @@ def satkit_trajectory(
     -------
     ndarray, shape (len(times), 3)
         GCRF positions (m) (and velocities (m/s) with ``return_velocity``).
+
+    Raises
+    ------
+    TypeError
+        If a numeric argument is not a real number (or array of them), or
+        ``epoch`` is not a ``datetime.datetime``.
+    ValueError
+        If ``state0`` is not 6 finite numbers, ``times`` is empty, negative or
+        not strictly increasing, ``mass`` is not > 0, ``thrust`` or an area
+        coefficient is < 0, or ``powered_until`` is not finite.
     """
     sk = _satkit()
-    if not mass > 0:
-        raise ValueError(f"mass must be > 0 (kg), got {mass}")
-    if thrust < 0:
-        raise ValueError(f"thrust must be >= 0 (N), got {thrust}")
-    times = np.asarray(times, dtype=float)
-    if times.ndim != 1 or times[0] < 0 or np.any(np.diff(times) <= 0):
-        raise ValueError("times must be non-negative and strictly increasing (s)")
+    state0 = _checks.finite("state0", state0)
+    if state0.shape != (6,):
+        raise ValueError(f"state0 must have shape (6,), got {state0.shape}")
+    mass = _checks.positive_scalar("mass", mass)
+    thrust = _checks.nonnegative_scalar("thrust", thrust)
+    powered_until = _checks.finite_scalar("powered_until", powered_until)
+    drag_area_coefficient = _checks.nonnegative_scalar("drag_area_coefficient", drag_area_coefficient)
+    srp_area_coefficient = _checks.nonnegative_scalar("srp_area_coefficient", srp_area_coefficient)
+    times = _checks.nonnegative("times", times)
+    if times.ndim != 1 or times.size == 0 or np.any(np.diff(times) <= 0):
+        raise ValueError("times must be a non-empty 1-D array, strictly increasing (s)")
+    if not isinstance(epoch, _dt.datetime):
+        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
     if epoch.tzinfo is None:
         epoch = epoch.replace(tzinfo=_dt.timezone.utc)
     t0, stamps = _times(epoch, times)
@@ -164,8 +181,8 @@ def satkit_trajectory(
         craoverm=srp_area_coefficient / mass if forces.srp else 0.0,
         thrusts=arcs,
     )
-    result = sk.propagate(np.asarray(state0, dtype=float), t0, end=stamps[-1], propsettings=settings, satproperties=props)
-    states = np.array([result.interp(t) if s > 0 else np.asarray(state0, float) for t, s in zip(stamps, times)])
+    result = sk.propagate(state0, t0, end=stamps[-1], propsettings=settings, satproperties=props)
+    states = np.array([result.interp(t) if s > 0 else state0 for t, s in zip(stamps, times)])
     return (states[:, :3], states[:, 3:]) if return_velocity else states[:, :3]
 
 
@@ -184,10 +201,16 @@ def noisy_measurements(positions, sigma: float, rng: np.random.Generator) -> np.
     -------
     ndarray, shape (k, 3)
         Measured positions (m).
+
+    Raises
+    ------
+    TypeError
+        If ``positions`` or ``sigma`` is not real.
+    ValueError
+        If ``positions`` is not finite or ``sigma`` is not finite and >= 0.
     """
-    if sigma < 0:
-        raise ValueError(f"sigma must be >= 0 (m), got {sigma}")
-    positions = np.asarray(positions, dtype=float)
+    sigma = _checks.nonnegative_scalar("sigma", sigma)
+    positions = _checks.finite("positions", positions)
     return positions + sigma * rng.standard_normal(positions.shape)
 
 
