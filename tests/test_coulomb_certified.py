@@ -178,6 +178,9 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"final": {"separation": "35"}}, TypeError, "separation"),
     ({"final": {"separation": 35.0, "psi": 5 * math.pi}}, ValueError, "psi"),
     ({"coulomb_limit": -1e-6}, ValueError, "coulomb_limit"),
+    ({"coulomb_limit": math.nan}, ValueError, "coulomb_limit"),
+    ({"coulomb_limit": True}, TypeError, "coulomb_limit"),
+    ({"coulomb_limit": "3e-5"}, TypeError, "coulomb_limit"),
     ({"trace": ()}, TypeError, "trace"),
     ({"on_miss": "warn"}, ValueError, "on_miss"),
     ({"strategy": "certified"}, TypeError, "strategy"),
@@ -185,6 +188,7 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"strategy": STUDY_APPROACH}, ValueError, "guess"),
     ({"final_time_guess": -5.0}, ValueError, "final_time_guess"),
     ({"final_time_guess": math.nan}, ValueError, "final_time_guess"),
+    ({"final_time_guess": "5000"}, TypeError, "final_time_guess"),
 ])
 def test_coulomb_solve_reconfiguration_bad_input(kwargs, error, match):
     args = {"initial": {"separation": 25.0}, "final": {"separation": 35.0}, "cost": "time"}

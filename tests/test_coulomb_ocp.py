@@ -221,6 +221,19 @@ def test_coulomb_reconfigure_min_separation_type(bad):
         reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=41.9e-6, min_separation=bad)
 
 
+@pytest.mark.parametrize("bad, error", [("3e-5", TypeError), (True, TypeError), (math.nan, ValueError), (0.0, ValueError)])
+def test_coulomb_reconfigure_coulomb_limit_is_a_positive_number(bad, error):
+    """The raw solve's Coulomb limit is a number > 0 (inf: none): a bool or a string is refused, not read as a force."""
+    with pytest.raises(error, match="coulomb_limit"):
+        reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=bad)
+
+
+def test_coulomb_reconfigure_takes_a_numpy_coulomb_limit():
+    """A numpy float32 limit is accepted as the number it is."""
+    r = reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=np.float32(41.9e-6))
+    assert r.coulomb_limit == pytest.approx(41.9e-6, rel=1e-6)
+
+
 class _Built(Exception):
     """Raised by the captured nlpsol: the test needs the NLP, not its solve."""
 

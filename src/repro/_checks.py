@@ -231,3 +231,33 @@ def finite_scalar(name: str, value) -> float:
         If ``value`` is not finite.
     """
     return _scalar(name, finite(name, value), value)
+
+
+def positive_limit(name: str, value) -> float:
+    """``value`` as a float after checking it is one number > 0, where ``inf`` means "no limit".
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : float
+        The limit to check (any unit), or ``math.inf``.
+
+    Returns
+    -------
+    float
+        ``value``, in the unit it was given.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a single real number (a bool, a string, an array).
+    ValueError
+        If ``value`` is NaN or <= 0.
+    """
+    if not is_number(value):
+        raise TypeError(f"{name} must be a real number > 0 (inf for no limit), got {value!r}")
+    value = float(value)
+    if not value > 0:  # NaN fails here too
+        raise ValueError(f"{name} must be > 0 (inf for no limit), got {value!r}")
+    return value

@@ -47,6 +47,7 @@ import math
 import time as _time
 from dataclasses import replace
 
+from repro import _checks
 from repro.coulomb.mesh import approach_knots, remesh, switch_knot_sets
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
 from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationNotCertified
@@ -238,9 +239,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     max_iter = strategy.max_iter if max_iter is None else max_iter
     if trace is not None and not isinstance(trace, list):
         raise TypeError(f"trace must be a list (each solve is appended to it) or None, got {trace!r}")
-    if coulomb_limit is not None and (isinstance(coulomb_limit, bool) or not isinstance(coulomb_limit, (int, float))
-                                      or not coulomb_limit > 0):
-        raise ValueError(f"coulomb_limit must be a positive number (N) or None, got {coulomb_limit!r}")
+    if coulomb_limit is not None:
+        coulomb_limit = _checks.positive_limit("coulomb_limit", coulomb_limit)
     hold = holding_force(initial, final, mass1, mass2, omega)
     limit = coulomb_limit
     if limit is None and strategy.limit_margin is not None:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from repro import _checks
 from repro.coulomb import lgl, power
 from repro.coulomb.dynamics import eom_nondimensional
 
@@ -303,10 +304,10 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
     ValueError
         If an end state has unknown keys, lies outside the NLP's box or violates a control bound, a
         separation bound does not contain both end separations, the knots leave fewer than
-        :data:`MIN_SEGMENT_NODES` nodes a segment, ``coulomb_limit`` is not a positive number, or
-        ``final_time_guess`` is not a finite number > 0 (s) or None.
+        :data:`MIN_SEGMENT_NODES` nodes a segment, ``coulomb_limit`` is not > 0 (N; inf for no
+        limit), or ``final_time_guess`` is not a finite number > 0 (s) or None.
     TypeError
-        If an end state or a separation bound is not a number.
+        If an end state, a separation bound, ``coulomb_limit`` or ``final_time_guess`` is not a number.
     """
     import casadi as ca
 
@@ -328,12 +329,9 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
     radial = abs(math.cos(x0[0])) > 1 - 1e-9 and abs(math.cos(xf[0])) > 1 - 1e-9 and x0[4] == 0 and xf[4] == 0
     if coulomb_limit is None:
         coulomb_limit = max(abs(hold0[0]), abs(holdf[0])) * force_scale
-    if not (isinstance(coulomb_limit, (int, float)) and coulomb_limit > 0):
-        raise ValueError(f"coulomb_limit must be a positive number (N), got {coulomb_limit!r}")
-    if final_time_guess is not None and (isinstance(final_time_guess, bool)
-                                         or not isinstance(final_time_guess, (int, float))
-                                         or not math.isfinite(final_time_guess) or final_time_guess <= 0):
-        raise ValueError(f"final_time_guess must be a finite number of seconds > 0 or None, got {final_time_guess!r}")
+    coulomb_limit = _checks.positive_limit("coulomb_limit", coulomb_limit)
+    if final_time_guess is not None:
+        final_time_guess = _checks.positive_scalar("final_time_guess", final_time_guess)
     ul_max = coulomb_limit / force_scale
     ue_max = 0.0 if radial else ep_limit / force_scale
     for label, hold in (("initial", hold0), ("final", holdf)):
