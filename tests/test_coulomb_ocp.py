@@ -228,6 +228,19 @@ def test_coulomb_reconfigure_coulomb_limit_is_a_positive_number(bad, error):
         reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=bad)
 
 
+@pytest.mark.parametrize("kwargs, name", [
+    ({"ep_limit": True}, "ep_limit"),
+    ({"cost": "acceleration", "final_time": math.inf}, "final_time"),
+    ({"cost": "power", "power_constant": True}, "power_constant"),
+    ({"tol": True}, "tol"),
+])
+def test_coulomb_reconfigure_refuses_a_bool_or_an_infinite_setting(kwargs, name):
+    args = {"cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=name):
+        reconfigure(A, {"separation": 35.0}, **args)
+
+
 def test_coulomb_reconfigure_takes_a_numpy_coulomb_limit():
     """A numpy float32 limit is accepted as the number it is."""
     r = reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=np.float32(41.9e-6))

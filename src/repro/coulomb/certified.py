@@ -123,7 +123,7 @@ def certificate_failure(result, propagation_bound=PROPAGATION_BOUND, hamiltonian
 
 
 def _check_positive(label, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+    if not _checks.is_number(value) or not 0 < value < math.inf:
         raise ValueError(f"{label} must be a positive finite number, got {value!r}")
 
 

@@ -20,6 +20,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from repro import _checks
 from repro.coulomb import lgl
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.transcription import MIN_SEGMENT_NODES, _check_max_iter, _check_segment_ratio
@@ -65,7 +66,7 @@ def switching_knots(result, level_tol=1e-3, verdict="pontryagin"):
     ValueError
         If ``level_tol`` or ``verdict`` is out of range.
     """
-    if isinstance(level_tol, bool) or not isinstance(level_tol, (int, float)) or not 0 < level_tol < 0.5:
+    if not _checks.is_number(level_tol) or not 0 < level_tol < 0.5:
         raise ValueError(f"level_tol must be a fraction of the control range in (0, 0.5), got {level_tol!r}")
     if verdict not in ("pontryagin", "solution"):
         raise ValueError(f"verdict must be 'pontryagin' or 'solution', got {verdict!r}")
@@ -134,7 +135,7 @@ def approach_knots(result, fraction=0.5, pieces=3):
     ValueError
         If ``fraction`` or ``pieces`` is out of range.
     """
-    if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) or not 0 < fraction < 1:
+    if not _checks.is_number(fraction) or not 0 < fraction < 1:
         raise ValueError(f"fraction must be a number in (0, 1), got {fraction!r}")
     if isinstance(pieces, bool) or not isinstance(pieces, (int, np.integer)) or pieces < 1:
         raise ValueError(f"pieces must be a positive integer, got {pieces!r}")
@@ -327,7 +328,7 @@ def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2,
         number, or ``passes`` is not a positive integer.
     """
     for label, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+        if not _checks.is_number(value) or not 0 < value < math.inf:
             raise ValueError(f"{label} must be a positive finite number, got {value!r}")
     if isinstance(passes, bool) or not isinstance(passes, (int, np.integer)) or passes < 1:
         raise ValueError(f"passes must be a positive integer, got {passes!r}")

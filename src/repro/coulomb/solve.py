@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from repro import _checks
 from repro.blas import pin_solver_blas
 from repro.coulomb import lgl, power
 from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
@@ -145,20 +146,19 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     if hessian not in ("exact", "limited-memory"):
         raise ValueError(f"hessian must be 'exact' or 'limited-memory', got {hessian!r}")
     for label, value in (("tol", tol), ("acceptable_tol", acceptable_tol)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < 1:
+        if not _checks.is_number(value) or not 0 < value < 1:
             raise ValueError(f"{label} must be a number in (0, 1), got {value!r}")
-    if not (isinstance(ep_limit, (int, float)) and ep_limit >= 0):
+    if not (_checks.is_number(ep_limit) and ep_limit >= 0):
         raise ValueError(f"ep_limit must be a non-negative number (N), got {ep_limit!r}")
-    if final_time is not None and not (isinstance(final_time, (int, float)) and final_time > 0):
-        raise ValueError(f"final_time must be a positive number (s) or None, got {final_time!r}")
+    if final_time is not None and not (_checks.is_number(final_time) and 0 < final_time < math.inf):
+        raise ValueError(f"final_time must be a finite number > 0 (s) or None, got {final_time!r}")
     if cost == "acceleration" and final_time is None:
         raise ValueError("final_time must be given for cost='acceleration': with a free final time the "
                          "minimum length acceleration has no finite optimum (J* falls as t_f grows)")
-    if cost == "power" and not (isinstance(power_constant, (int, float)) and power_constant > 0):
+    if cost == "power" and not (_checks.is_number(power_constant) and 0 < power_constant < math.inf):
         raise ValueError(f"power_constant must be a positive number (W N^-1 m^-2), got {power_constant!r}")
     if max_separation_acceleration is not None and (
-            isinstance(max_separation_acceleration, bool) or not isinstance(max_separation_acceleration, (int, float))
-            or not 0 < max_separation_acceleration < math.inf):
+            not _checks.is_number(max_separation_acceleration) or not 0 < max_separation_acceleration < math.inf):
         raise ValueError(f"max_separation_acceleration must be a positive finite number (m/s²) or None, "
                          f"got {max_separation_acceleration!r}")
     name = name or f"{cost} {initial} -> {final}"

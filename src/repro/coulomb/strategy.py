@@ -20,6 +20,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from repro import _checks
+
 #: Margin (N) of the certified path's default Coulomb limit above the larger holding force: §V's rule for the
 #: contraction ("1 µN greater than the radial equilibrium value", §V.A).
 DEFAULT_LIMIT_MARGIN = 1e-6
@@ -132,7 +134,7 @@ class Strategy:
         if any(not 0 <= f < 1 for f in steps) or any(b >= a for a, b in zip(steps, steps[1:])):  # falling
             raise ValueError(f"Strategy continuation_steps must fall in [0, 1), got {self.continuation_steps!r}")
         margin = self.limit_margin
-        if margin is not None and not (isinstance(margin, (int, float)) and margin >= 0):
+        if margin is not None and not (_checks.is_number(margin) and margin >= 0):
             raise ValueError(f"Strategy limit_margin must be a non-negative number (N) or None, got {margin!r}")
 
 

@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy import constants
 
+from repro import _checks
 from repro.coulomb.computed import COLUMNS, TABLE_PROBLEMS
 from repro.coulomb.power import coulomb_power_finite_voltage, fit_power_constant, implied_electron_plasma
 
@@ -150,7 +151,7 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
     title : str
     """
     for name, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+        if not _checks.is_number(value) or not 0 < value < math.inf:
             raise ValueError(f"{name} must be a positive finite number, got {value!r}")
     unknown = set(summaries) - set(CERTIFICATE_STUDIES)
     if unknown:
@@ -216,7 +217,7 @@ def power_model_table(studies: dict, registry: pd.DataFrame, spacecraft_radii, d
     title : str
     """
     radii = list(spacecraft_radii)
-    if not radii or any(isinstance(r, bool) or not isinstance(r, (int, float)) or not 0 <= r < math.inf for r in radii):
+    if not radii or any(not _checks.is_number(r) or not 0 <= r < math.inf for r in radii):
         raise ValueError(f"spacecraft_radii must be a non-empty list of finite numbers >= 0 (m), got {spacecraft_radii!r}")
     published = registry.set_index("id")["value"]
     nodes = {}

@@ -120,7 +120,7 @@ def _check_knots(knots):
 
 
 def _check_segment_ratio(segment_ratio):
-    if segment_ratio is not None and (isinstance(segment_ratio, bool) or not isinstance(segment_ratio, (int, float))
+    if segment_ratio is not None and (not _checks.is_number(segment_ratio)
                                       or not 1 < segment_ratio < math.inf):
         raise ValueError(f"segment_ratio must be a finite number > 1 or None, got {segment_ratio!r}")
 
@@ -134,7 +134,7 @@ def _separation_bound(label, value, default, length_ref, accept, requirement):
     """A separation bound (m, or None for ``default`` initial separations) as l = L / L_ref, checked."""
     if value is None:
         return default
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
+    if not _checks.is_number(value):
         raise TypeError(f"{label} must be a number (m) or None, got {value!r}")
     if not accept(value / length_ref):
         raise ValueError(f"{label} must {requirement}, got {value!r}")
