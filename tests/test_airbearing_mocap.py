@@ -47,6 +47,10 @@ def test_occlusion_tests_reproduce_the_spike_range_of_fig9(config):
         (lambda: mocap.occlusion_test(np.random.default_rng(0), 2, 5e-3, 4e-3, 1e-4, 100.0, 1.0, 1.0), "min_jump"),
         (lambda: mocap.occlusion_test(np.random.default_rng(0), 0, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
         (lambda: timing.spike_speed(-1e-3, 100.0), "jump"),
+        (lambda: mocap.difference_velocity(np.array([0.0, np.nan, 1.0]), 100.0), "position"),
+        (lambda: mocap.filter_velocity(np.zeros(5), [], 100.0), "taps"),
+        (lambda: mocap.spike_peaks(np.arange(3.0), np.ones(2), [0.0], 1.0), "shape"),
+        (lambda: mocap.spike_peaks(np.arange(3.0), np.ones(3), [np.inf], 1.0), "event_times"),
     ],
 )
 def test_bad_input_names_the_parameter(call, name):

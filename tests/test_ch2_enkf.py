@@ -83,6 +83,22 @@ def test_bad_input_names_the_parameter(change, word):
         enkf_update(ens, sim, observed, noise, rng)
 
 
+@pytest.mark.parametrize("which, bad, error", [
+    ("ensemble", "text", TypeError),
+    ("noise_cov", np.nan, ValueError),
+    ("simulated", np.inf, ValueError),
+])
+def test_a_non_number_or_a_nan_is_named(which, bad, error):
+    rng, h, mean, cov, noise, observed = _linear_problem(3)
+    ens = rng.multivariate_normal(mean, cov, size=30)
+    args = {"ensemble": ens, "simulated": ens @ h.T, "observed": observed, "noise_cov": noise}
+    value = np.array(args[which], dtype=object if isinstance(bad, str) else float)
+    value.flat[0] = bad
+    args[which] = value
+    with pytest.raises(error, match=which):
+        enkf_update(args["ensemble"], args["simulated"], args["observed"], args["noise_cov"], rng)
+
+
 def test_rng_must_be_a_generator():
     _, h, mean, cov, noise, observed = _linear_problem(4)
     ens = np.random.default_rng(0).multivariate_normal(mean, cov, size=30)

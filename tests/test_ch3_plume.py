@@ -28,6 +28,30 @@ def test_minimum_safe_radius_bad_input(args, name):
         minimum_safe_radius(*args)
 
 
+_P, _A, _W = np.array([[10.0, 0.0], [0.0, 10.0]]), np.array([[1e-5, 0.0], [0.0, 1e-5]]), np.array([1.0, 1.0])
+_EDGES = np.linspace(-20.0, 20.0, 5)
+
+
+@pytest.mark.parametrize("change, name", [
+    ({"positions": np.array([[np.nan, 0.0], [0.0, 10.0]])}, "positions"),
+    ({"weights": np.array([1.0, -1.0])}, "weights"),
+    ({"weights": np.array([1.0])}, "shape"),
+    ({"x_edges": _EDGES[::-1]}, "x_edges"),
+    ({"y_edges": np.array([0.0])}, "y_edges"),
+])
+def test_plume_map_bad_input_is_named(change, name):
+    """A NaN position, a negative weight or edges that do not increase are named, not mapped."""
+    args = {"positions": _P, "accel": _A, "weights": _W, "plume_half_angle": 0.5, "x_edges": _EDGES, "y_edges": _EDGES}
+    args.update(change)
+    with pytest.raises(ValueError, match=name):
+        plume_map(**args)
+
+
+def test_trapezoid_weights_need_increasing_times():
+    with pytest.raises(ValueError, match="t must"):
+        trapezoid_weights([0.0, 2.0, 1.0])
+
+
 def test_plume_map_matches_a_brute_force_loop():
     rng = np.random.default_rng(3)
     pos = rng.uniform(-5, 5, (7, 2))

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import nonnegative, positive
+from repro._checks import finite, nonnegative, positive
 
 __all__ = [
     "difference_velocity",
@@ -77,10 +77,12 @@ def difference_velocity(position, sample_rate):
 
     Raises
     ------
+    TypeError
+        If ``position`` or ``sample_rate`` is not real.
     ValueError
-        If ``sample_rate`` is not > 0.
+        If ``position`` is not finite or ``sample_rate`` is not > 0.
     """
-    position = np.asarray(position, dtype=float)
+    position = finite("position", position)
     sample_rate = float(positive("sample_rate", sample_rate))
     velocity = np.zeros_like(position)
     velocity[1:] = np.diff(position, axis=0) * sample_rate
@@ -106,12 +108,17 @@ def filter_velocity(position, taps, sample_rate):
 
     Raises
     ------
+    TypeError
+        If an argument is not real.
     ValueError
-        If ``sample_rate`` is not > 0.
+        If ``position`` or ``taps`` is not finite, ``taps`` is empty, or ``sample_rate`` is not > 0.
     """
     from scipy import signal  # imported here, as in velocity_filter
 
-    return signal.lfilter(np.asarray(taps, dtype=float), [1.0], difference_velocity(position, sample_rate), axis=0)
+    taps = finite("taps", taps)
+    if taps.ndim != 1 or taps.size == 0:
+        raise ValueError(f"taps must be a non-empty 1-D array of FIR coefficients, got shape {taps.shape}")
+    return signal.lfilter(taps, [1.0], difference_velocity(position, sample_rate), axis=0)
 
 
 def occlusion_test(rng, n_occlusions, min_jump, max_jump, noise_std, sample_rate, covered_time, gap_time):
@@ -195,14 +202,19 @@ def spike_peaks(t, speed, event_times, window):
 
     Raises
     ------
+    TypeError
+        If an argument is not real.
     ValueError
-        If ``window`` is not > 0.
+        If ``t``, ``speed`` or ``event_times`` is not finite, ``t`` and ``speed``
+        differ in shape, or ``window`` is not > 0.
     """
-    t = np.asarray(t, dtype=float)
-    speed = np.asarray(speed, dtype=float)
+    t = finite("t", t)
+    speed = finite("speed", speed)
+    if t.shape != speed.shape:
+        raise ValueError(f"t and speed must have the same shape, got {t.shape} and {speed.shape}")
     window = float(positive("window", window))
     peaks = []
-    for event in np.asarray(event_times, dtype=float):
+    for event in np.atleast_1d(finite("event_times", event_times)):
         mask = (t >= event) & (t <= event + window)
         peaks.append(float(np.max(speed[mask])) if mask.any() else float("nan"))
     return np.array(peaks)

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from repro._checks import positive_scalar
+from repro._checks import finite, nonnegative, positive_scalar
 
 
 def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
@@ -55,8 +55,13 @@ def exhaust_directions(accel: np.ndarray) -> np.ndarray:
     -------
     numpy.ndarray
         Unit vectors (dimensionless), same shape as ``accel``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``accel`` is not real or not finite.
     """
-    accel = np.asarray(accel, dtype=float)
+    accel = finite("accel", accel)
     norm = np.linalg.norm(accel, axis=-1, keepdims=True)
     return np.where(norm > 0, -accel / np.where(norm > 0, norm, 1.0), 0.0)
 
@@ -84,12 +89,17 @@ def plume_clearance_angle(positions: np.ndarray, accel: np.ndarray, target_radiu
 
     Raises
     ------
+    TypeError
+        If an argument is not real.
     ValueError
-        If ``target_radius`` is not > 0.
+        If ``target_radius`` is not > 0, an input is not finite, or a position
+        is at the target's centre.
     """
-    p = np.asarray(positions, dtype=float)
+    p = finite("positions", positions)
     e = exhaust_directions(accel)
     dist = np.linalg.norm(p, axis=-1)
+    if np.any(dist == 0):
+        raise ValueError("positions must not be at the target's centre (|r| > 0)")
     to_centre = -p / dist[..., None]
     cos_axis = np.clip(np.sum(e * to_centre, axis=-1), -1.0, 1.0)
     half_width = np.arcsin(np.clip(positive_scalar("target_radius", target_radius) / dist, 0.0, 1.0))
@@ -121,18 +131,30 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     ndarray, shape (len(y_edges) - 1, len(x_edges) - 1)
         Time in the plume (s), rows along y.
 
+    Raises
+    ------
+    TypeError
+        If an input is not real.
+    ValueError
+        If an input is not finite, the shapes differ, a weight is < 0,
+        ``plume_half_angle`` is not > 0, or the edges are not strictly
+        increasing.
+
     Notes
     -----
     Figs. 3-9, 3-14. A cell centre c is in the cone of a sample at p with exhaust
     e when (c - p)·e >= |c - p| cos ψ; samples without thrust add nothing.
     Vectorised over cells; the only Python loop is over blocks of samples.
     """
-    p = np.asarray(positions, dtype=float)
+    p = finite("positions", positions)
     e = exhaust_directions(accel)
-    w = np.asarray(weights, dtype=float)
+    w = nonnegative("weights", weights)
+    if p.ndim != 2 or p.shape[1] != 2 or e.shape != p.shape or w.shape != p.shape[:1]:
+        raise ValueError(f"positions and accel must have shape (N, 2) and weights (N,), got {p.shape}, {e.shape}, {w.shape}")
     cos_psi = math.cos(positive_scalar("plume_half_angle", plume_half_angle))
-    xc = 0.5 * (np.asarray(x_edges)[1:] + np.asarray(x_edges)[:-1])
-    yc = 0.5 * (np.asarray(y_edges)[1:] + np.asarray(y_edges)[:-1])
+    x_edges, y_edges = _edges("x_edges", x_edges), _edges("y_edges", y_edges)
+    xc = 0.5 * (x_edges[1:] + x_edges[:-1])
+    yc = 0.5 * (y_edges[1:] + y_edges[:-1])
     gx, gy = np.meshgrid(xc, yc)
     cx, cy = gx.ravel(), gy.ravel()
     thrusting = np.linalg.norm(e, axis=-1) > 0
@@ -150,6 +172,14 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     return total.reshape(gy.shape)
 
 
+def _edges(name: str, edges) -> np.ndarray:
+    """Cell edges (m) after checking they are finite, 1-D and strictly increasing, at least two."""
+    edges = finite(name, edges)
+    if edges.ndim != 1 or edges.size < 2 or np.any(np.diff(edges) <= 0):
+        raise ValueError(f"{name} must be at least two strictly increasing cell edges (m), got shape {edges.shape}")
+    return edges
+
+
 def trapezoid_weights(t) -> np.ndarray:
     """Trapezoid-rule weights (s) of the sample times ``t`` (s).
 
@@ -162,8 +192,15 @@ def trapezoid_weights(t) -> np.ndarray:
     -------
     numpy.ndarray, shape (N,)
         Weights (s) summing to t[-1] - t[0].
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``t`` is not real, not finite, not 1-D or decreasing.
     """
-    t = np.asarray(t, dtype=float)
+    t = finite("t", t)
+    if t.ndim != 1 or np.any(np.diff(t) < 0):
+        raise ValueError("t must be a 1-D array of non-decreasing times (s)")
     w = np.zeros_like(t)
     dt = np.diff(t)
     w[:-1] += 0.5 * dt

@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import linalg
 
+from repro import _checks
+
 
 def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generator) -> np.ndarray:
     """One ensemble Kalman update, Algorithm 1 of the thesis.
@@ -42,6 +44,15 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
     ndarray, shape (members, parameters)
         Updated (posterior) ensemble.
 
+    Raises
+    ------
+    TypeError
+        If an array is not real or ``rng`` is not a ``numpy.random.Generator``.
+    ValueError
+        If an array is not finite or has the wrong shape, there are fewer
+        members than parameters + 1, or ``noise_cov`` is not symmetric with a
+        non-negative diagonal, or ``C_yy + noise_cov`` is not positive definite.
+
     Notes
     -----
     Thesis Eqs. 2.3-2.4 with K = C_psi,y (C_yy + R)^-1; the perturbed-
@@ -49,10 +60,10 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
     ensemble mean and covariance converge to the exact Kalman update as the
     ensemble grows.
     """
-    psi = np.asarray(ensemble, dtype=float)
-    sim = np.asarray(simulated, dtype=float)
-    obs = np.asarray(observed, dtype=float)
-    cov = np.asarray(noise_cov, dtype=float)
+    psi = _checks.finite("ensemble", ensemble)
+    sim = _checks.finite("simulated", simulated)
+    obs = _checks.finite("observed", observed)
+    cov = _checks.finite("noise_cov", noise_cov)
     if psi.ndim != 2:
         raise ValueError(f"ensemble must be 2-D (members x parameters), got shape {psi.shape}")
     members, params = psi.shape
@@ -65,8 +76,6 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
         raise ValueError(f"observed must have shape ({n_meas},), got {obs.shape}")
     if cov.shape != (n_meas, n_meas):
         raise ValueError(f"noise_cov must have shape ({n_meas}, {n_meas}), got {cov.shape}")
-    if not (np.all(np.isfinite(psi)) and np.all(np.isfinite(sim)) and np.all(np.isfinite(obs))):
-        raise ValueError("ensemble, simulated and observed must be finite")
     if not np.allclose(cov, cov.T) or np.any(np.diag(cov) < 0):
         raise ValueError("noise_cov must be symmetric with a non-negative diagonal")
     if not isinstance(rng, np.random.Generator):
