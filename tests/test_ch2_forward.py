@@ -194,6 +194,12 @@ def test_process_noise_bad_input():
         GaussianProcessNoise((-1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0))
     with pytest.raises(ValueError, match="hold"):
         GaussianProcessNoise((1.0, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0), hold=0.0)
+    with pytest.raises(ValueError, match="scale"):
+        GaussianProcessNoise((np.nan, 1.0, 1.0), (30.0, 30.0, 30.0), np.random.default_rng(0))
+    with pytest.raises(ValueError, match="length"):
+        GaussianProcessNoise((1.0, 1.0, 1.0), (30.0, np.nan, 30.0), np.random.default_rng(0))
+    with pytest.raises(ValueError, match="edges"):
+        gp_step_averages(np.array([0.0, 150.0, 100.0]), 1.0, 30.0, 2, np.random.default_rng(0))
 
 
 def test_compiled_gravity_matches_the_numpy_reference():

@@ -52,3 +52,7 @@ def test_lqr_bad_weights():
         lqr.lqr_gain(R, W, 4.0, 0.02, [1] * 6, [1.0, 0.0])
     with pytest.raises(ValueError, match="state_weights"):
         lqr.lqr_gain(R, W, 4.0, 0.02, [1] * 5, [1.0, 1.0])
+    with pytest.raises(ValueError, match="state_weights"):
+        lqr.lqr_gain(R, W, 4.0, 0.02, [1.0] * 5 + [np.nan], [1.0, 1.0])
+    with pytest.raises(TypeError, match="input_weights"):
+        lqr.lqr_gain(R, W, 4.0, 0.02, [1] * 6, ["1", 1.0])

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import positive_scalar
+from repro._checks import nonnegative, positive, positive_scalar
 from repro.ch3_proxops.controllability import rotating_linear_model
 
 
@@ -45,12 +45,13 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
         not 2 positive numbers.
     """
     a, b = rotating_linear_model(radius, omega, mass, inertia)
-    q = np.diag(np.asarray(state_weights, dtype=float))
-    r = np.diag(np.asarray(input_weights, dtype=float))
-    if q.shape != (6, 6) or np.any(np.diag(q) < 0):
-        raise ValueError("state_weights must be 6 non-negative numbers")
-    if r.shape != (2, 2) or np.any(np.diag(r) <= 0):
-        raise ValueError("input_weights must be 2 positive numbers")
+    state_weights = nonnegative("state_weights", state_weights)
+    input_weights = positive("input_weights", input_weights)
+    if state_weights.shape != (6,):
+        raise ValueError(f"state_weights must be 6 non-negative numbers, got shape {state_weights.shape}")
+    if input_weights.shape != (2,):
+        raise ValueError(f"input_weights must be 2 positive numbers, got shape {input_weights.shape}")
+    q, r = np.diag(state_weights), np.diag(input_weights)
     from scipy.linalg import solve_continuous_are  # imported here, as solve_ivp in the LQR run
 
     p = solve_continuous_are(a, b, q, r)

@@ -14,6 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from repro import _checks
+
+
 @dataclass(frozen=True)
 class GaussianProcessNoise:
     """Process noise n(t) of Eq. 2.5: independent GPs per RTN axis (§2.4, Eq. 2.8).
@@ -45,12 +48,10 @@ class GaussianProcessNoise:
     def __post_init__(self):
         if len(self.scale) != 3 or len(self.length) != 3:
             raise ValueError("process_noise scale and length need three axes (radial, along-track, cross-track)")
-        if any(s < 0 for s in self.scale):
-            raise ValueError(f"process_noise scale must be >= 0 (m/s^2), got {self.scale}")
-        if any(length <= 0 for length in self.length):
-            raise ValueError(f"process_noise length must be > 0 (s), got {self.length}")
-        if self.hold is not None and not self.hold > 0:
-            raise ValueError(f"process_noise hold must be > 0 (s) or None, got {self.hold}")
+        for scale, length in zip(self.scale, self.length):
+            _check_kernel(scale, length)
+        if self.hold is not None:
+            _checks.positive_scalar("process_noise hold", self.hold)  # s
 
     def draw(self, grid: np.ndarray, members: int) -> np.ndarray:
         """Per-step noise, shape (3 RTN axes, members, len(grid) - 1) (m/s^2), for step edges ``grid`` (s)."""
@@ -83,13 +84,19 @@ def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng:
     ndarray, shape (n, len(times))
         Realisations (m/s^2).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is not finite, ``scale`` is not >= 0 or ``length`` is not > 0
+        (finite numbers).
+
     Notes
     -----
     Covariance k(dt) = tau^2 exp(-dt^2 / (2 L^2)) (thesis Eq. 2.8 read as the
     autocovariance with tau the standard deviation). A small jitter keeps the
     Cholesky factor of the near-singular squared-exponential matrix finite.
     """
-    times = np.asarray(times, dtype=float)
+    times = _checks.finite("times", times)
     _check_kernel(scale, length)
     lag = times[:, None] - times[None, :]
     cov = np.exp(-0.5 * (lag / length) ** 2) + 1e-9 * np.eye(times.size)
@@ -97,10 +104,8 @@ def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng:
 
 
 def _check_kernel(scale, length):
-    if scale < 0:
-        raise ValueError(f"scale must be >= 0 (m/s^2), got {scale}")
-    if length <= 0:
-        raise ValueError(f"length must be > 0 (s), got {length}")
+    _checks.nonnegative_scalar("process_noise scale", scale)  # m/s^2
+    _checks.positive_scalar("process_noise length", length)  # s
 
 
 def _se_double_integral(u, length):
@@ -128,6 +133,12 @@ def gp_step_averages(edges: np.ndarray, scale: float, length: float, n: int, rng
     ndarray, shape (n, k)
         Step means of the process (m/s^2).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``edges`` is not finite and strictly increasing, ``scale`` is not >= 0 or
+        ``length`` is not > 0 (finite numbers).
+
     Notes
     -----
     The integrator holds the noise constant over each step (a noise that
@@ -138,7 +149,9 @@ def gp_step_averages(edges: np.ndarray, scale: float, length: float, n: int, rng
     the velocity impulse the continuous process gives it, so the effect of
     the noise does not depend on the step size.
     """
-    edges = np.asarray(edges, dtype=float)
+    edges = _checks.finite("edges", edges)
+    if edges.ndim != 1 or edges.size < 2 or np.any(np.diff(edges) <= 0):
+        raise ValueError(f"edges must be at least two strictly increasing times (s), got shape {edges.shape}")
     _check_kernel(scale, length)
     a, b = edges[:-1], edges[1:]
     h = b - a
