@@ -195,6 +195,10 @@ def test_model_error_reduction_is_the_smallest_shared_ratio():
     (lambda: modelerror.circular_state(410e3, 0.9, argument_of_latitude=math.inf), ValueError, "argument_of_latitude"),
     (lambda: modelerror.order_of_magnitude(-1e-6), ValueError, "acceleration"),
     (lambda: modelerror.order_of_magnitude(0.0), ValueError, "acceleration"),
+    (lambda: modelerror.gaussian_fit([0.1, math.nan, 0.2]), ValueError, "samples"),
+    (lambda: modelerror.sample_autocovariance(np.ones(50), math.nan, 100.0), ValueError, "interval"),
+    (lambda: modelerror.sample_autocovariance(np.ones(50), 10.0, "100"), TypeError, "max_lag"),
+    (lambda: modelerror.fit_kernel(np.arange(5) * 10.0, [1.0, 0.9, math.nan, 0.5, 0.3]), ValueError, "autocovariance"),
 ])
 def test_model_error_helpers_bad_input(call, error, name):
     """A NaN angle or a non-positive acceleration is named, not turned into a NaN state or log10."""

@@ -92,6 +92,11 @@ def test_models_bad_input():
         propellant_per_orbit(1e-4, 4.0, 10.0, 0.0)
     with pytest.raises(TypeError, match="heading"):
         inertial_linear_model("north", 4.0, 1.0)
+    # a NaN entry would make the rank an accident of the SVD, not an answer
+    with pytest.raises(ValueError, match="a must be finite"):
+        controllability_rank(np.array([[0.0, 1.0], [math.nan, 0.0]]), np.ones((2, 1)))
+    with pytest.raises(TypeError, match="b"):
+        controllability_rank(np.eye(2), [["1"], [1.0]])
 
 
 def test_section_3_2_three_dimensional_models_keep_the_planar_ranks():

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite_scalar, nonnegative_scalar, positive_scalar
+from repro._checks import finite, finite_scalar, nonnegative_scalar, positive_scalar
 
 
 def inertial_linear_model(heading: float, mass: float, inertia: float):
@@ -200,8 +200,10 @@ def controllability_matrix(a, b):
 
     Raises
     ------
+    TypeError
+        If ``a`` or ``b`` is not real.
     ValueError
-        If ``a`` is not square or ``b`` does not have n rows.
+        If ``a`` or ``b`` is not finite, ``a`` is not square or ``b`` does not have n rows.
 
     Notes
     -----
@@ -209,8 +211,8 @@ def controllability_matrix(a, b):
     column is B, so it reads ``-cos φ₀/m, 0, …`` (docs/errata.md). The rank, 4, is
     unchanged (checked numerically in tests/test_ch3_controllability.py).
     """
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
+    a = finite("a", a)
+    b = finite("b", b)
     if a.ndim != 2 or a.shape[0] != a.shape[1]:
         raise ValueError(f"a must be square, got shape {a.shape}")
     if b.ndim != 2 or b.shape[0] != a.shape[0]:
@@ -241,8 +243,10 @@ def controllability_rank(a, b) -> int:
 
     Raises
     ------
+    TypeError
+        If ``a`` or ``b`` is not real.
     ValueError
-        If ``a`` is not square or ``b`` does not have n rows.
+        If ``a`` or ``b`` is not finite, ``a`` is not square or ``b`` does not have n rows.
     """
     return column_rank(controllability_matrix(a, b))
 
@@ -262,10 +266,12 @@ def column_rank(columns) -> int:
 
     Raises
     ------
+    TypeError
+        If ``columns`` is not real.
     ValueError
-        If ``columns`` is not two-dimensional.
+        If ``columns`` is not finite or not two-dimensional.
     """
-    mc = np.asarray(columns, dtype=float)
+    mc = finite("columns", columns)
     if mc.ndim != 2:
         raise ValueError(f"columns must be a 2-D array, got shape {mc.shape}")
     norms = np.linalg.norm(mc, axis=0)

@@ -15,7 +15,7 @@ import datetime as _dt
 import numpy as np
 from scipy import optimize, stats
 
-from repro._checks import finite_scalar, positive_scalar
+from repro._checks import finite, finite_scalar, positive_scalar
 from repro.ch2_thrust.environment import satkit as _satkit
 from repro.ch2_thrust.enkf.forward import gcrf_to_itrf_matrices
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration
@@ -137,8 +137,13 @@ def gaussian_fit(samples: np.ndarray) -> tuple[float, float]:
     -------
     tuple of float
         (mean, sd), in the unit of ``samples``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``samples`` is not real or not finite.
     """
-    mean, std = stats.norm.fit(np.asarray(samples, dtype=float))
+    mean, std = stats.norm.fit(finite("samples", samples))
     return float(mean), float(std)
 
 
@@ -158,9 +163,18 @@ def sample_autocovariance(samples: np.ndarray, interval: float, max_lag: float):
     -------
     lags : ndarray (s)
     autocovariance : ndarray (u^2), biased estimator (divides by n).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If ``samples`` is not finite, ``interval`` or ``max_lag`` is not > 0, or
+        ``max_lag`` is not shorter than the record.
     """
-    x = np.asarray(samples, dtype=float) - np.mean(samples)
-    n_lag = int(round(max_lag / interval))
+    x = finite("samples", samples)
+    x = x - np.mean(x)
+    n_lag = int(round(positive_scalar("max_lag", max_lag) / positive_scalar("interval", interval)))
     if not 0 < n_lag < x.size:
         raise ValueError("max_lag must be positive and shorter than the record")
     acov = np.array([np.dot(x[: x.size - k], x[k:]) / x.size for k in range(n_lag + 1)])
@@ -208,16 +222,20 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
 
     Raises
     ------
+    TypeError
+        If an argument is not real.
     ValueError
-        If ``lags`` and ``autocovariance`` differ in length, ``lags`` does not
-        start at 0 and increase, or fewer than three lags are <= ``fit_lag``.
+        If an argument is not finite, ``lags`` and ``autocovariance`` differ in
+        length, ``lags`` does not start at 0 and increase, ``fit_lag`` is not
+        > 0, or fewer than three lags are <= ``fit_lag``.
 
     Notes
     -----
     Thesis §2.4: the exponentiated quadratic represents the autocorrelation
     only for lags below about two minutes, so only those lags are fitted.
     """
-    lags, autocovariance = np.asarray(lags, dtype=float), np.asarray(autocovariance, dtype=float)
+    lags, autocovariance = finite("lags", lags), finite("autocovariance", autocovariance)
+    fit_lag = positive_scalar("fit_lag", fit_lag)
     if lags.shape != autocovariance.shape or lags.ndim != 1:
         raise ValueError("lags and autocovariance must be 1-D arrays of one length")
     # the start value is the zero-lag variance: a series not starting at lag 0 would fit another scale
