@@ -81,6 +81,10 @@ def test_bad_input():
         pce.karhunen_loeve(100.0, 10.0, 1e-6, 20.0, 0)
     with pytest.raises(ValueError, match="samples"):
         pce.fit_pce(np.zeros((3, 4)), np.zeros((3, 1)), 1)
+    with pytest.raises(ValueError, match="values must be finite"):
+        pce.fit_pce(np.zeros((12, 2)), np.full((12, 1), np.nan), 1)
+    with pytest.raises(ValueError, match="one row per sample"):
+        pce.fit_pce(np.zeros((12, 2)), np.zeros((11, 1)), 1)
     with pytest.raises(TypeError, match="rng"):
         pce.model_error_pce([0.0, 600.0], R0, GP_R, GP_S, 2, 1, 10, 20.0, rng=1)
 

@@ -237,13 +237,24 @@ def fit_pce(xi, values, degree):
     -------
     indices, coefficients : ndarray
         Multi-indices ``(N, d)`` and coefficients ``(N, k)``.
+
+    Raises
+    ------
+    TypeError
+        If ``xi`` or ``values`` is not real.
+    ValueError
+        If ``xi`` or ``values`` is not finite, they hold different numbers of
+        samples, or there are fewer samples than PCE terms.
     """
-    xi = np.atleast_2d(np.asarray(xi, dtype=float))
+    xi = np.atleast_2d(_checks.finite("xi", xi))
+    values = _checks.finite("values", values)
+    if values.shape[:1] != xi.shape[:1]:
+        raise ValueError(f"values must have one row per sample of xi ({xi.shape[0]}), got shape {values.shape}")
     indices = multi_indices(xi.shape[1], degree)
     if xi.shape[0] < len(indices):
         raise ValueError(f"need at least {len(indices)} samples for degree {degree} in {xi.shape[1]} variables")
     v = hermite_basis(xi, indices)
-    coefficients, *_ = np.linalg.lstsq(v, np.asarray(values, dtype=float), rcond=None)
+    coefficients, *_ = np.linalg.lstsq(v, values, rcond=None)
     return indices, coefficients
 
 
