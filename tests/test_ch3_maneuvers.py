@@ -25,9 +25,10 @@ from repro.ch3_proxops import (
     join_orbit,
     leave_orbit,
 )
-from repro.ch3_proxops.dynamics import reintegration_error
+from repro.ch3_proxops.dynamics import reintegrate, reintegration_error
 from repro.ch3_proxops.joining import join_profile_time
 from repro.ch3_proxops.maneuver import heading_and_rate
+from repro.ch3_proxops.plume import maneuver_plume_map
 
 #: Relative slack on the acceleration bounds (round-off only).
 BOUND_RTOL = 1e-12
@@ -293,6 +294,18 @@ def test_bad_types_and_times():
         m.sample([-1.0, 50.0])
     with pytest.raises(ValueError, match="within"):
         m.sample([101.0])
+    with pytest.raises(ValueError, match="t must be finite"):
+        m.sample([0.0, math.nan])
+    with pytest.raises(TypeError, match="t must be a real number"):
+        m.sample(["50"])
+    with pytest.raises(ValueError, match="t_eval"):
+        reintegrate(m, [0.0, math.nan])  # solve_ivp stops at a NaN time and returns fewer rows
+    with pytest.raises(ValueError, match="t_eval"):
+        reintegrate(m, [50.0, 10.0])
+    with pytest.raises(TypeError, match="n_samples"):
+        maneuver_plume_map(m, 0.5, np.linspace(-20.0, 20.0, 5), np.linspace(-20.0, 20.0, 5), n_samples=2.5)
+    with pytest.raises(ValueError, match="frame_rate"):
+        maneuver_plume_map(m, 0.5, np.linspace(-20.0, 20.0, 5), np.linspace(-20.0, 20.0, 5), frame_rate=math.nan)
 
 
 def test_sample_fields_are_vectorised_arrays():

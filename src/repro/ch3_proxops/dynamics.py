@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from repro._checks import finite
 from repro.ch3_proxops.maneuver import ManeuverSample
 
 
@@ -102,8 +103,17 @@ def reintegrate(maneuver, t_eval, rtol: float = 1e-12, atol: float | None = None
     -------
     ndarray, shape (N, 3)
         Integrated positions (m).
+
+    Raises
+    ------
+    TypeError
+        If ``t_eval`` is not real.
+    ValueError
+        If ``t_eval`` is not finite, not 1-D and increasing, or leaves [0, duration].
     """
-    t_eval = np.asarray(t_eval, dtype=float)
+    t_eval = finite("t_eval", t_eval)
+    if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or (t_eval.size and (t_eval[0] < 0 or t_eval[-1] > maneuver.duration)):
+        raise ValueError(f"t_eval must be increasing times within [0, duration = {maneuver.duration:.6g} s]")
     start = maneuver.sample([0.0])
     y0 = np.concatenate([inertial_position(start)[0], inertial_velocity(start)[0]])
     scale = max(float(start.radius[0]), 1.0)

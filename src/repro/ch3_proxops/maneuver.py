@@ -106,9 +106,9 @@ class Maneuver:
         raise NotImplementedError
 
     def _check_times(self, t) -> np.ndarray:
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        t = np.atleast_1d(finite_array("t", t))
         slack = TIME_SLACK * max(self.duration, 1.0)
-        if np.any(~np.isfinite(t)) or np.any(t < -slack) or np.any(t > self.duration + slack):
+        if np.any(t < -slack) or np.any(t > self.duration + slack):
             raise ValueError(f"t must lie within [0, duration = {self.duration:.6g} s] for {self.name}")
         return np.clip(t, 0.0, self.duration)
 

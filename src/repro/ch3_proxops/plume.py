@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from repro._checks import finite, nonnegative, positive_scalar
+from repro._checks import finite, finite_scalar, nonnegative, positive_scalar
 
 
 def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
@@ -229,15 +229,26 @@ def maneuver_plume_map(maneuver, plume_half_angle, x_edges, y_edges, n_samples: 
     numpy.ndarray, shape (len(y_edges) - 1, len(x_edges) - 1)
         Time in the plume (s), rows along y.
 
+    Raises
+    ------
+    TypeError
+        If ``n_samples`` is not an integer or ``frame_rate`` not a real number.
+    ValueError
+        If ``n_samples`` < 2, ``frame_rate`` is not finite, or as :func:`plume_map`.
+
     Notes
     -----
     Thesis Figs. 3-9 and 3-14; see :func:`plume_map`.
     """
     from repro.ch3_proxops.dynamics import inertial_acceleration, inertial_position
 
+    if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)):
+        raise TypeError(f"n_samples must be an integer, got {n_samples!r}")
+    if n_samples < 2:
+        raise ValueError(f"n_samples must be >= 2, got {n_samples}")
     t = np.linspace(0.0, maneuver.duration, int(n_samples))
     s = maneuver.sample(t)
-    rot = -float(frame_rate) * t
+    rot = -finite_scalar("frame_rate", frame_rate) * t
     c, sn = np.cos(rot), np.sin(rot)
     pos, acc = inertial_position(s), inertial_acceleration(s)
     pos_f = np.column_stack([c * pos[:, 0] - sn * pos[:, 1], sn * pos[:, 0] + c * pos[:, 1]])
