@@ -104,3 +104,15 @@ def test_rng_must_be_a_generator():
     ens = np.random.default_rng(0).multivariate_normal(mean, cov, size=30)
     with pytest.raises(TypeError, match="rng"):
         enkf_update(ens, ens @ h.T, observed, noise, 42)
+
+
+@pytest.mark.parametrize("members, error", [(1, ValueError), (2.5, TypeError), (True, TypeError)])
+def test_prior_ensemble_needs_an_integer_count_of_at_least_two(members, error):
+    from repro.ch2_thrust.enkf.inference import prior_ensemble, scenario_from_config
+    from repro.config import load_config
+
+    scenario = scenario_from_config(load_config()["ch2_thrust"])
+    prior = {"position_sd": 1.0, "velocity_sd": 1e-3, "thrust_mean_fraction": 1.0, "thrust_sd_fraction": 0.2,
+             "drag_coefficient_mean": 5e-13, "drag_coefficient_sd": 2.5e-13}
+    with pytest.raises(error, match="members"):
+        prior_ensemble(scenario, prior, members, np.random.default_rng(0))

@@ -163,9 +163,13 @@ def prior_ensemble(scenario: Scenario, prior: dict, members: int, rng: np.random
 
     Raises
     ------
+    TypeError
+        If ``members`` is not an integer.
     ValueError
         If ``members`` < 2.
     """
+    if isinstance(members, bool) or not isinstance(members, (int, np.integer)):
+        raise TypeError(f"members must be an integer, got {members!r}")
     if members < 2:
         raise ValueError(f"members must be >= 2, got {members}")
     sd_state = np.array([prior["position_sd"]] * 3 + [prior["velocity_sd"]] * 3)
