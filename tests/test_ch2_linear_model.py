@@ -98,6 +98,8 @@ def test_bad_covariances_raise():
         lm.posterior_covariance(h, good_p, np.eye(3))
     with pytest.raises(ValueError, match="altitude"):
         maps.predict_acceleration_sd(0.0, 3600.0, 600.0, 1.0)
+    with pytest.raises(TypeError, match="model_error"):
+        maps.predict_acceleration_sd(410e3, 3600.0, 600.0, 1.0, model_error="no")  # a truthy string, not False
     with pytest.raises(ValueError, match="radius"):
         lm.sensitivity_matrix([0.0, 1.0], -1.0)
 

@@ -180,7 +180,16 @@ def predict_acceleration_sd(altitude, firing_time, interval, sensor_noise, model
     Examples
     --------
     >>> sd = predict_acceleration_sd(410e3, 5 * 3600, 600, 100 / 3)  # doctest: +SKIP
+
+    Raises
+    ------
+    TypeError
+        If ``model_error`` is not a bool, or a number is not real.
+    ValueError
+        If ``altitude`` is not > 0, or as :func:`predict_thrust_uncertainty`.
     """
+    if not isinstance(model_error, (bool, np.bool_)):
+        raise TypeError(f"model_error must be True or False, got {model_error!r}")
     alt = float(_checks.positive("altitude", altitude))
     times = measurement_times(firing_time, interval)
     if model_error and ("gp_radial" not in kwargs or "gp_along" not in kwargs):
