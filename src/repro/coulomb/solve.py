@@ -161,6 +161,13 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
             not _checks.is_number(max_separation_acceleration) or not 0 < max_separation_acceleration < math.inf):
         raise ValueError(f"max_separation_acceleration must be a positive finite number (m/s²) or None, "
                          f"got {max_separation_acceleration!r}")
+    # numpy scalars pass the checks above: the NLP and the solution record get plain floats
+    tol, acceptable_tol, ep_limit = float(tol), float(acceptable_tol), float(ep_limit)
+    final_time = None if final_time is None else float(final_time)
+    if max_separation_acceleration is not None:
+        max_separation_acceleration = float(max_separation_acceleration)
+    if _checks.is_number(power_constant):
+        power_constant = float(power_constant)
     name = name or f"{cost} {initial} -> {final}"
     knot_guess = _check_knots(knots)
     _check_segment_ratio(segment_ratio)
