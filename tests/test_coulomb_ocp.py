@@ -625,3 +625,17 @@ def test_coulomb_max_separation_acceleration_barely_costs_time():
     for bad in (0.0, -1e-7, math.inf, True, "3e-7"):
         with pytest.raises(ValueError, match="max_separation_acceleration"):
             reconfigure(A, B, "time", 20, max_separation_acceleration=bad)
+
+
+def test_coulomb_re_propagation_that_fails_raises(monkeypatch):
+    """A failed solve_ivp stops short of t_f; its truncated path must not be read as a certificate's value."""
+    from repro.coulomb import certificates
+
+    def failed(rhs, span, y0, **kwargs):
+        return SimpleNamespace(success=False, message="step size too small", t=np.array([span[0]]), y=np.asarray(y0)[:, None])
+
+    monkeypatch.setattr(certificates, "solve_ivp", failed)
+    n = 12
+    states = np.tile(np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])[:, None], (1, n))
+    with pytest.raises(RuntimeError, match="re-propagation failed"):
+        certificates.propagate(((n,), ()), states, np.zeros((3, n)), 1.0)

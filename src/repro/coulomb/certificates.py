@@ -132,6 +132,11 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
         Non-dimensional times (Ω t).
     x : numpy.ndarray, shape (6, k)
         Non-dimensional states.
+
+    Raises
+    ------
+    RuntimeError
+        If ``solve_ivp`` fails on a segment (its path would stop short of τ_f).
     """
     taus, ys, x = [], [], X[:, 0]
     for sl, s, a, b in _segments(mesh, tau_f):
@@ -142,6 +147,8 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
 
         t_eval = np.linspace(a, b, max(2, round(n_eval * (b - a) / tau_f)))
         out = solve_ivp(rhs, (a, b), x, method="DOP853", rtol=1e-12, atol=1e-12, t_eval=t_eval)
+        if not out.success:  # a truncated path would read as a re-propagation miss, not as a failure
+            raise RuntimeError(f"re-propagation failed on [{a:.6g}, {b:.6g}]: {out.message}")
         x = out.y[:, -1]
         taus.append(out.t)
         ys.append(out.y)
@@ -250,7 +257,10 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
                 return dy
 
             def integrate(y0, t0, grid, rhs=rhs):
-                return solve_ivp(rhs, (t0, grid[-1]), y0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=grid).y
+                out = solve_ivp(rhs, (t0, grid[-1]), y0, method="DOP853", rtol=1e-11, atol=1e-12, t_eval=grid)
+                if not out.success:  # pragma: no cover - smooth adjoint dynamics
+                    raise RuntimeError(f"adjoint integration failed: {out.message}")
+                return out.y
         # a segment owns the jumps in [a, b) (the last one, [a, b]); each applies after the nodes at or before it
         last = k == len(segments) - 1
         stops = sorted(t for t in jumps if a <= t < b or (last and t == b))

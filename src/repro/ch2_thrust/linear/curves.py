@@ -64,6 +64,8 @@ def planar_positions(radius, times, accel_on, accel_always, switch_time, mu, rto
         return np.concatenate([rd, td, r * td**2 - mu / r**2, (a - 2.0 * rd * td) / r])
 
     sol = solve_ivp(rhs, (0.0, float(np.max(times))), y0, method="DOP853", rtol=rtol, atol=1e-12, dense_output=True)
+    if not sol.success:  # pragma: no cover - smooth two-body dynamics
+        raise RuntimeError(f"solve_ivp failed: {sol.message}")
     r = np.empty(n_orbits)
     theta = np.empty(n_orbits)
     for k in range(n_orbits):

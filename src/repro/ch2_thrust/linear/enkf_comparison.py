@@ -64,6 +64,8 @@ def planar_measurements(radius, times, switch_time, a1, a2, r0, s0, vr0, vs0, mu
     # powered segment, ending exactly at the switch so the coast starts from its state
     eval1 = np.union1d(times[first], [ts])
     sol = solve_ivp(rhs_for(True), (0.0, ts), y0, method="DOP853", rtol=1e-11, atol=1e-9, t_eval=eval1) if ts > 0 else None
+    if sol is not None and not sol.success:  # pragma: no cover - smooth two-body dynamics
+        raise RuntimeError(f"powered segment: solve_ivp failed: {sol.message}")
     y_switch = sol.y[:, -1] if sol is not None else y0
     if first.any():
         k = np.flatnonzero(first)
@@ -74,6 +76,8 @@ def planar_measurements(radius, times, switch_time, a1, a2, r0, s0, vr0, vs0, mu
         k = np.flatnonzero(~first)
         sol2 = solve_ivp(rhs_for(False), (ts, times[-1]), y_switch, method="DOP853", rtol=1e-11, atol=1e-9,
                          t_eval=times[~first])
+        if not sol2.success:  # pragma: no cover - smooth two-body dynamics
+            raise RuntimeError(f"coast segment: solve_ivp failed: {sol2.message}")
         out[:, k] = sol2.y[:members]
         out[:, times.size + k] = radius * sol2.y[members:2 * members]
     return out
