@@ -126,8 +126,7 @@ def figure(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
     name : str
         Figure name, a key of the area's ``FIGURES``.
     inputs : dict, optional
-        Input name -> a path or a list of paths (none: the figure needs only
-        its parameters).
+        Input name -> a path or a list of paths (none: parameters only).
     **params
         The parameters its registry function reads.
 
@@ -147,8 +146,7 @@ def table(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
     name : str
         Table name, a key of the area's ``TABLES``.
     inputs : dict, optional
-        Input name -> a path or a list of paths (none: the table needs only
-        its parameters).
+        Input name -> a path or a list of paths (none: parameters only).
     **params
         The parameters its registry function reads.
 
@@ -158,6 +156,25 @@ def table(name: str, inputs: dict | None = None, **params) -> tuple[str, dict]:
         ``(name, {"kind": "table", "inputs": ..., "params": ...})``.
     """
     return name, {"kind": "table", "inputs": dict(inputs or {}), "params": params}
+
+
+def output_files(kind: str, area_dir: str, name: str) -> dict[str, str]:
+    """Format -> path of one output: ``figures/<area_dir>/<name>.pdf|png``, ``tables/<area_dir>/<name>.csv|md``.
+
+    Parameters
+    ----------
+    kind : {"figure", "table"}
+    area_dir : str
+        Folder of the area's files under ``figures/`` and ``tables/``.
+    name : str
+        Output name.
+
+    Returns
+    -------
+    dict
+    """
+    folder, formats = {"figure": ("figures", ("pdf", "png")), "table": ("tables", ("csv", "md"))}[kind]
+    return {suffix: f"{folder}/{area_dir}/{name}.{suffix}" for suffix in formats}
 
 
 def input_files(inputs: dict) -> frozenset[str]:
@@ -208,12 +225,8 @@ def batch_label(path: str, prefixes: tuple[str, ...] = ()) -> str:
 def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, dict]:
     """Group an area's figures and tables into jobs: one per set of input files.
 
-    Outputs that read exactly the same files written by the workflow (under
-    ``results/``, ``tables/``, ``figures/``) are made by one job: one
-    interpreter importing matplotlib and the area once. Source files (``data/``,
-    a user's file) do not split a batch, being there from the start; an output
-    never waits for a workflow file it does not read, so the workflow keeps its
-    parallelism.
+    Outputs that read exactly the same workflow-made files (under ``results/``,
+    ``tables/``, ``figures/``) share a job; source files (``data/``) split none.
 
     Parameters
     ----------
@@ -232,10 +245,8 @@ def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, 
     dict
         Rule name -> ``{"input": sorted union of the files read, "outputs":
         {name: spec with "area", "files" and "params"}}``, outputs in the order
-        given (what :func:`write_outputs` takes). The name is
-        ``<prefix>_<figures|tables|outputs>``, followed by the
-        :func:`batch_label` of each workflow file read, or ``<n>_results``
-        when there are more than two.
+        given (what :func:`write_outputs` takes). The name is ``<prefix>_<figures|tables|outputs>``
+        and the :func:`batch_label` of each workflow file read (``<n>_results`` for more than two).
 
     Raises
     ------
@@ -253,10 +264,7 @@ def output_batches(prefix: str, area: str, area_dir: str, outputs) -> dict[str, 
         if (spec["kind"], name) in seen:
             raise ValueError(f"{spec['kind']} {name!r} of {prefix} is listed twice")
         seen.add((spec["kind"], name))
-        if spec["kind"] == "figure":
-            files = {"pdf": f"figures/{area_dir}/{name}.pdf", "png": f"figures/{area_dir}/{name}.png"}
-        else:
-            files = {"csv": f"tables/{area_dir}/{name}.csv", "md": f"tables/{area_dir}/{name}.md"}
+        files = output_files(spec["kind"], area_dir, name)
         # area and name first among the parameters: the registries' functions read them there
         full = dict(spec, area=area, files=files, params={"area": area, "name": name, **spec["params"]})
         # grouped by the workflow's own files they read: a source file (data/, a user's file) is

@@ -16,7 +16,7 @@
 # params carry each output's own inputs and parameters.
 
 from repro.config import run_sizes
-from repro.workflow import figure, output_batches, table
+from repro.workflow import figure, output_batches, output_files, table
 
 ALL_OUTPUTS = []
 COMPUTED_VALUES = []
@@ -24,12 +24,12 @@ COMPUTED_VALUES = []
 
 def figure_outputs(area_dir, name):
     """PDF and PNG paths of a figure (the PNG goes into the report)."""
-    return [f"figures/{area_dir}/{name}.pdf", f"figures/{area_dir}/{name}.png"]
+    return list(output_files("figure", area_dir, name).values())
 
 
 def table_outputs(area_dir, name):
     """CSV and Markdown paths of a table."""
-    return [f"tables/{area_dir}/{name}.csv", f"tables/{area_dir}/{name}.md"]
+    return list(output_files("table", area_dir, name).values())
 
 
 def report_caption(area_dir, name):
