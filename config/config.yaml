@@ -91,7 +91,7 @@ profiles:
       family_nodes: 75
       family_separations: [25.0, 35.0, 45.0, 55.0, 65.0, 75.0, 85.0, 95.0, 105.0, 115.0, 125.0]
 
-# Thesis Ch. 4 -- electric anchoring and levitation (001_b6aea43f65f44efd.txt)
+# Thesis Ch. 4 -- electric anchoring and levitation
 ch4_levitation:
   # Asteroid table for Fig. 4-6: a path to the LCDB summary file
   # LC_SUM_PUB.TXT (Warner, Harris & Pravec 2009); null = data/asteroids.csv
@@ -162,7 +162,7 @@ ch4_levitation:
     actuation: {force: 1.25e-3, potential: 2.0e+3}   # N, V (Fig. 4-14 at 2 kV)
     plasma_current_ratio: {thruster: 1.0e-4, plasma: 1.0e-7}  # A, A (§4.7)
 
-# Thesis Ch. 3 -- proximity operations of an underactuated spacecraft (001_b6aea43f65f44efd.txt)
+# Thesis Ch. 3 -- proximity operations of an underactuated spacecraft
 ch3_proxops:
   spacecraft:                 # §3.3: a 3U CubeSat inspector with an electrospray thruster
     mass: 4.0                 # kg
@@ -209,7 +209,7 @@ ch3_proxops:
     initial_offset: [0.5, -0.3, 1.0e-4, -1.0e-4, 0.0, 0.0]  # m, m, m/s, m/s, rad, rad/s
     hold_time: 8000.0         # s
 
-# Air-bearing paper -- escape spirals, waypoint LP, PD/PWM platform, Vicon (000_e796732afe27b629.txt)
+# Air-bearing paper -- escape spirals, waypoint LP, PD/PWM platform, Vicon
 airbearing:
   spiral:
     flat_floor:               # §III.A, Fig. 3 (left), Fig. 5
@@ -279,7 +279,7 @@ airbearing:
     transient_time: 10.0      # s, initial transient left out of the second within-band fraction
 
 # Thesis Ch. 2 part 2 -- linear measurement model, uncertainty maps, measurement timing
-# (001_b6aea43f65f44efd.txt §2.7-2.9)
+# (thesis §2.7-2.9)
 ch2_linear:
   mu: 3.986004418e+14         # m^3/s^2, Earth (JGM-3)
   prior:                      # §2.7.4, Fig. 2-19 and §2.9
@@ -388,7 +388,7 @@ ch2_thrust:
   low_fidelity_drag_coefficient: 5.0e-13   # kg/m, kappa of the Fig. 2-13 low-fidelity data
   sd_threshold: 2.941995e-7   # m/s^2 = 30 ng (1 sigma, g = 9.80665 m/s^2): §2.6's "uncertainty threshold"
 
-# Coulomb-formation paper (003_0c21f41b546dc5ca.txt, Inampudi & Schaub 2010)
+# Coulomb-formation paper (Inampudi & Schaub 2010)
 coulomb:
   mass1: 150.0                # kg, Table 1
   mass2: 150.0                # kg, Table 1 (Eqs. 14-18 use the reduced mass, 75 kg)

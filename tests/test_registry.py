@@ -88,8 +88,8 @@ def _write(tmp_path, *rows, header=HEADER):
     return path
 
 
-GOOD = "a.b,001_b6aea43f65f44efd.txt,Table 4.2,x,2.8,kV,0.03,0,,reproduced,docs/deviations/ch4.md#a-b,note"
-LIMIT = "a.c,001_b6aea43f65f44efd.txt,§2.6,y,0.2,N,0,0,upper,errata,docs/errata.md#x,note"
+GOOD = "a.b,thesis,Table 4.2,x,2.8,kV,0.03,0,,reproduced,docs/deviations/ch4.md#a-b,note"
+LIMIT = "a.c,thesis,§2.6,y,0.2,N,0,0,upper,errata,docs/errata.md#x,note"
 
 
 def test_load_registry_reads_a_good_file(tmp_path):
@@ -114,6 +114,8 @@ def test_load_registry_reads_a_good_file(tmp_path):
         ([LIMIT.replace(",0.2,N,0,0,upper,", ",10,N,0.1,0,decade,")], HEADER, "no tolerance"),
         ([GOOD.replace(",kV,", ",furlong,")], HEADER, "unit"),
         ([GOOD.replace(",Table 4.2,", ",,")], HEADER, "empty"),
+        ([GOOD.replace(",thesis,", ",001_thesis.txt,")], HEADER, "source must be one of"),
+        ([GOOD.replace(",thesis,", ",,")], HEADER, "source must be one of"),
         ([GOOD.replace(",reproduced,", ",passes,")], HEADER, "expected"),
         ([GOOD.replace("docs/deviations/ch4.md#a-b", "../elsewhere/NOTES.md")], HEADER, "see"),
         ([GOOD.replace("#a-b", "")], HEADER, "see"),

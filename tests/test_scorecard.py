@@ -23,8 +23,8 @@ from repro.scorecard import (
 )
 from repro.scorecard_page import scorecard_markdown, scorecard_summary_html
 
-THESIS = "001_b6aea43f65f44efd.txt"
-COULOMB = "003_0c21f41b546dc5ca.txt"
+THESIS = "thesis"
+COULOMB = "coulomb"
 SEE = "docs/deviations/ch4.md#s"
 
 

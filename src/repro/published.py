@@ -1,7 +1,7 @@
 """The registry of published numbers (``data/published.csv``).
 
 Every number of the three works that the package reproduces is one row of the
-registry, with its source (the paper's file name, :data:`PAPERS`), its
+registry, with its source (``thesis``, ``airbearing`` or ``coulomb``: :data:`PAPERS`), its
 location (``Table 4.2``, ``Eq. 4.15``, ``§4.7``), the value and unit *as
 printed*, a tolerance, the expected verdict (``expected``, one of
 :data:`CATEGORIES`), a pointer into ``docs/`` (``see``: the section that
@@ -60,13 +60,13 @@ NOTE_MAX_CHARS = 300
 #: of ten, and the computed value must lie in ``[value, 10 value)`` (docs/README.md#decade-rows).
 BOUNDS = ("", "upper", "lower", "decade")
 
-#: The three source documents by file name, as the scorecard titles them.
+#: The three source documents by their registry key, as the scorecard titles them.
 PAPERS = {
-    "001_b6aea43f65f44efd.txt": "Jia-Richards (2022), Exploration of Planetary Bodies with "
+    "thesis": "Jia-Richards (2022), Exploration of Planetary Bodies with "
     "Electrospray Thrusters, Sc.D. thesis, MIT",
-    "000_e796732afe27b629.txt": "Moncton, Jia-Richards, Sternberg, Lo, Mohan, HiSPEED "
+    "airbearing": "Moncton, Jia-Richards, Sternberg, Lo, Mohan, HiSPEED "
     "trajectory guidance and control air-bearing demonstration (AIAA)",
-    "003_0c21f41b546dc5ca.txt": "Inampudi & Schaub (2010), Optimal reconfigurations of "
+    "coulomb": "Inampudi & Schaub (2010), Optimal reconfigurations of "
     "two-craft Coulomb formation in circular orbits, AIAA 10-7953",
 }
 
@@ -185,7 +185,8 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
     pandas.DataFrame
         Columns :data:`REGISTRY_COLUMNS` in that order; ``value``,
         ``rel_tol`` and ``abs_tol`` are floats (a blank tolerance reads as
-        0), the rest strings; ``bound`` is one of :data:`BOUNDS`,
+        0), the rest strings; ``source`` is a key of :data:`PAPERS`,
+        ``bound`` one of :data:`BOUNDS`,
         ``expected`` one of :data:`CATEGORIES`, ``see`` a ``docs/<file>.md#<anchor>``
         pointer.
 
@@ -196,7 +197,8 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
         value or tolerance is not a number, a tolerance is negative, both
         tolerances are zero on a two-sided row, ``bound`` is not in
         :data:`BOUNDS`, a decade row's value is not a power of ten or it has
-        a tolerance, a unit is not in :data:`UNIT_SCALE`, ``expected`` is
+        a tolerance, a unit is not in :data:`UNIT_SCALE`, ``source`` is not a
+        key of :data:`PAPERS`, an id or location is empty, ``expected`` is
         not in :data:`CATEGORIES`, ``see`` is not a ``docs/…md#anchor``
         pointer, or a note is empty or longer than :data:`NOTE_MAX_CHARS`.
     """
@@ -240,9 +242,12 @@ def load_registry(path: str | Path | None = None) -> pd.DataFrame:
     unknown = sorted(set(table["unit"]) - set(UNIT_SCALE))
     if unknown:
         raise ValueError(f"{path}: unknown unit(s) {unknown}; add them to UNIT_SCALE")
-    empty = table["id"][(table["id"] == "") | (table["source"] == "") | (table["location"] == "")]
+    empty = table["id"][(table["id"] == "") | (table["location"] == "")]
     if len(empty):
-        raise ValueError(f"{path}: rows with an empty id, source or location: {empty.tolist()}")
+        raise ValueError(f"{path}: rows with an empty id or location: {empty.tolist()}")
+    bad_source = table["id"][~table["source"].isin(list(PAPERS))].tolist()
+    if bad_source:
+        raise ValueError(f"{path}: source must be one of {tuple(PAPERS)}, bad for id(s) {bad_source}")
     bad_category = table["id"][~table["expected"].isin(CATEGORIES)].tolist()
     if bad_category:
         raise ValueError(f"{path}: expected must be one of {CATEGORIES}, bad for id(s) {bad_category}")

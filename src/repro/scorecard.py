@@ -300,7 +300,7 @@ def chapter_of(source: str, location: str) -> str:
     Parameters
     ----------
     source : str
-        Source file name of the registry row.
+        Source key of the registry row (a key of :data:`repro.published.PAPERS`).
     location : str
         The row's location in the source (e.g. ``"Table 4.2"``).
 
@@ -310,7 +310,7 @@ def chapter_of(source: str, location: str) -> str:
         ``"Chapter N"`` for a thesis row whose location names a chapter, else
         ``"All sections"``.
     """
-    if source == "001_b6aea43f65f44efd.txt":
+    if source == "thesis":
         match = re.search(r"(\d+)(?:\.|-)\d", location) or re.search(r"§\s*(\d+)", location)
         if match:
             return f"Chapter {match.group(1)}"

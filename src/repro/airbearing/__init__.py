@@ -2,8 +2,8 @@
 
 Source: M. Moncton, O. Jia-Richards, D. Sternberg, K. Lo, S. Mohan, *High
 Specific-Impulse Electrospray Explorer Trajectory Guidance and Control Air
-Bearing Demonstration*, AIAA (``000_e796732afe27b629.txt``); the spiral's
-angular position is the thesis's Eq. 2.35 (``001_b6aea43f65f44efd.txt``).
+Bearing Demonstration*, AIAA; the spiral's angular position is the thesis's
+Eq. 2.35.
 
 Modules, in the paper's order:
 

@@ -1,7 +1,7 @@
 """Thesis Ch. 4 -- electric anchoring and levitation on planetary surfaces.
 
 Source: O. Jia-Richards, *Exploration of Planetary Bodies with Electrospray
-Thrusters*, Sc.D. thesis, MIT, 2022 (``001_b6aea43f65f44efd.txt``), Chapter 4.
+Thrusters*, Sc.D. thesis, MIT, 2022, Chapter 4.
 
 Modules, in the chapter's order:
 

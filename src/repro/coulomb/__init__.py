@@ -2,7 +2,7 @@
 
 Source: R. Inampudi, H. Schaub, *Optimal Reconfigurations of Two-Craft Coulomb
 Formation in Circular Orbits*, AAS/AIAA Astrodynamics Specialist Conference,
-2010, AIAA 10-7953 (``003_0c21f41b546dc5ca.txt``): equations of motion
+2010, AIAA 10-7953: equations of motion
 (Eqs. 14-17), equilibria (Eq. 18), costs (Eqs. 23-33), Table 1 parameters and
 the results of Tables 2-4. Modules: parameters, dynamics, equilibria, lgl, power, transcription, solve, mesh,
 certificates, solution, ocp (the names it has always exported), strategy and certified (the one solve path),
