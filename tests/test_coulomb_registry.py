@@ -68,20 +68,26 @@ HAMILTONIAN_EXCEPTIONS = {
 MARGIN = 0.1
 
 
-def _assert_misses_where_clear(values, limit, exceptions, certificate):
-    """The solves clearly over ``limit`` are the documented ``exceptions``, and those clearly under are not;
-    one within ``MARGIN`` of the limit is only reported (a warning in pytest's summary)."""
-    marginal = {solve: v for solve, v in values.items() if abs(v / limit - 1) <= MARGIN}
-    clear_misses = {solve for solve, v in values.items() if v > limit * (1 + MARGIN)}
-    assert clear_misses == set(exceptions) - set(marginal), {s: values[s] for s in clear_misses ^ set(exceptions)}
-    for solve, value in marginal.items():
-        warnings.warn(f"{certificate} certificate of {solve} is {value:.4g}, within {MARGIN:.0%} of its limit "
-                      f"{limit:g}: not pinned", stacklevel=2)
+def _assert_misses_where_clear(values, limit, exceptions, certificate, acceptable_stops):
+    """The solves clearly over ``limit`` are the documented ``exceptions``, and those clearly under are not.
+    Reported only (a warning in pytest's summary), not pinned: a solve within ``MARGIN`` of the limit, and
+    one of ``acceptable_stops`` (IPOPT stopped at its acceptable level, wherever the path then was: the
+    non-natural family's members land 0.039-0.057 across the kernels measured, docs/floating-point.md)."""
+    reported = {solve: v for solve, v in values.items() if abs(v / limit - 1) <= MARGIN or solve in acceptable_stops}
+    clear_misses = {solve for solve, v in values.items() if v > limit * (1 + MARGIN)} - set(reported)
+    assert not set(exceptions) & set(acceptable_stops), "a documented exception must be a solve converged to IPOPT's tol"
+    assert clear_misses == set(exceptions) - set(reported), {s: values[s] for s in clear_misses ^ set(exceptions)}
+    for solve, value in reported.items():
+        if value > limit * (1 - MARGIN):
+            warnings.warn(f"{certificate} certificate of {solve} is {value:.4g} against its limit {limit:g}: not "
+                          f"pinned ({'an acceptable-level stop' if solve in acceptable_stops else f'within {MARGIN:.0%}'})",
+                          stacklevel=2)
 
 
 def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_build):
     """Both certificates for every solve (Figs. 6-8 included); re-propagation below 1e-4 of the separation
-    for every converged solve and the pointwise Hamiltonian within 0.05, except the documented."""
+    and the pointwise Hamiltonian within 0.05 for every solve converged to IPOPT's tol, except the
+    documented (an acceptable-level stop's certificates are reported)."""
     results = default_build / "results" / "coulomb"
     summaries = {path.stem.removesuffix("_summary"): pd.read_csv(path) for path in results.glob("*_summary.csv")}
     assert set(summaries) == set(CERTIFICATE_STUDIES)
@@ -96,8 +102,10 @@ def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_bui
     check = table["hamiltonian_constancy"].where(table["final_time_fixed"], table["hamiltonian_spread"])
     assert all((check <= 0.05) == table["hamiltonian_within"])
     solves = list(zip(table["study"], table["problem"]))
-    _assert_misses_where_clear(dict(zip(solves, table["propagation_error"])), 1e-4, PROPAGATION_EXCEPTIONS, "re-propagation")
-    _assert_misses_where_clear(dict(zip(solves, check)), 0.05, HAMILTONIAN_EXCEPTIONS, "Hamiltonian")
+    stops = {solve for solve, status in zip(solves, table["ipopt_status"]) if status == "Solved_To_Acceptable_Level"}
+    _assert_misses_where_clear(dict(zip(solves, table["propagation_error"])), 1e-4, PROPAGATION_EXCEPTIONS,
+                               "re-propagation", stops)
+    _assert_misses_where_clear(dict(zip(solves, check)), 0.05, HAMILTONIAN_EXCEPTIONS, "Hamiltonian", stops)
     # re-meshing (a knotted solve whose certificate missed) never touches a one-polynomial solve
     assert (table["remesh_passes"] >= 0).all() and (table.loc[table["segments"] == 1, "remesh_passes"] == 0).all()
     # bounds between the nodes (reported, not flagged): the knotted radial min times keep the Coulomb force
