@@ -578,6 +578,23 @@ def test_coulomb_family_uses_table_4s_solves_as_its_first_members(config):
     assert other[("time", first[0])].x_nd is not fast.x_nd  # other settings: solved anew
 
 
+def test_coulomb_family_min_power_costs_no_more_than_its_min_time_start(config):
+    """A later min-power member (a free t_f and a flat cost, more than one local minimum) is solved from its
+    predecessor and from the min-time member at its separation: it costs no more than the latter alone."""
+    from repro.coulomb import studies
+
+    cfg = config["coulomb"]
+    at = cfg["along_track"]
+    far = {"separation": 125.0, "psi": at["natural_psi"]}
+    # the default profile's members and nodes, where the chain alone ends at a costlier minimum at 125 m
+    family = studies.family(cfg, 40, (at["separation"], 75.0, 125.0))
+    alone = studies._solve(cfg, {"separation": at["separation"]}, far, "power", 40, studies.STUDY_SINGLE,
+                           guess=family[("time", 125.0)], name="min power from min time")
+    member = family[("power", 125.0)]
+    assert member.success and alone.success
+    assert member.objective <= alone.objective * (1 + 1e-9)
+
+
 def test_coulomb_family_fixes_the_final_time_of_its_other_costs(config):
     """Fig. 7's min acceleration and min fuel (no finite optimum with a free final time) are solved at the
     configured fixed t_f; Table 4's min acceleration, the same problem, is the 25 m member (the final time is

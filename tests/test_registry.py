@@ -23,7 +23,7 @@ from repro.published import (
 REPO_ROOT = Path(__file__).resolve().parents[1]
 #: At most this many rows may be the real misses (``unreproduced``), each explained in docs/. Several
 #: rows can print one miss in two forms (Ch. 4's over-prediction as a percentage and as a force
-#: difference): 28 rows today hold 12 misses, one docs section each.
+#: difference): 29 rows today hold 13 misses, one docs section each.
 MAX_UNREPRODUCED = 30
 
 HEADER = ",".join(REGISTRY_COLUMNS)

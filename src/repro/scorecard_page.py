@@ -208,10 +208,12 @@ def _row_table_lines(rows: list, references: dict[str, int]) -> list[str]:
         # and consecutive rows of one location ("§2.8, Table 2.4") name it once
         location = "〃" if row.location == previous_location else _cell(row.location)
         previous_location = row.location
+        # a miss stands out in the column: only a status other than pass is bold
+        status = row.status if row.status == "pass" else f"**{row.status}**"
         lines.append(
             f"| `{row.id}` | {location} | {_cell(quantity)} | "
             f"{LIMIT_SIGN[row.bound]}{_format_number(row.published)} | "
-            f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | **{row.status}** | "
+            f"{_format_number(row.computed)} | {row.unit} | {_tolerance(row)} | {rel} | {status} | "
             f"{category} | {'as above' if repeated else note} |"
         )
     return lines + [""]

@@ -43,7 +43,7 @@ import math
 
 import numpy as np
 
-from repro.coulomb.certified import HAMILTONIAN_TOL, solve_reconfiguration
+from repro.coulomb.certified import HAMILTONIAN_TOL, ReconfigurationNotCertified, solve_reconfiguration
 from repro.coulomb.mesh import remesh_until_certified
 from repro.coulomb.solution import HAMILTONIAN_THEORY
 from repro.coulomb.strategy import (STUDY_APPROACH, STUDY_APPROACH_FIXED, STUDY_APPROACH_START,
@@ -229,7 +229,9 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
     that member where it is the same problem (final time included) with the
     same settings at ``nodes`` nodes, so it is not solved twice. Each first
     member of a cost is warm started from the min-time member at its
-    separation. Returns (cost, separation) -> Reconfiguration.
+    separation; a later member of a free-t_f cost but min time, from its
+    predecessor and from that member, the cheaper kept (a flat cost's local
+    minima would otherwise follow the path).
 
     Parameters
     ----------
@@ -286,11 +288,22 @@ def family(cfg, nodes, separations, costs=("time", "power"), start=None, fixed_f
                 prev = dataclasses.replace(given, problem={**given.problem, "name": f"family {cost} to {sep:g} m"})
                 out[(cost, float(sep))] = prev
             else:
-                trace = []
-                out[(cost, float(sep))] = _solve(cfg, a, b, cost, nodes, strategy, final_time=kw["final_time"],
-                                                 guess=guess, hamiltonian_tol=tol, name=f"family {cost} to {sep:g} m",
-                                                 trace=trace)
-                prev = trace[0]["result"]  # the chain warm starts from the one polynomial
+                trace, name = [], f"family {cost} to {sep:g} m"
+                r = _solve(cfg, a, b, cost, nodes, strategy, final_time=kw["final_time"], guess=guess,
+                           hamiltonian_tol=tol, name=name, trace=trace)
+                chained, prev = prev is not None, trace[0]["result"]  # the chain warm starts from the one polynomial
+                if chained and cost != "time" and kw["final_time"] is None and ("time", float(sep)) in out:
+                    # a flat free-t_f cost's local minima follow the chain's path: also start from min time
+                    try:
+                        other = _solve(cfg, a, b, cost, nodes, strategy, guess=out[("time", float(sep))],
+                                       hamiltonian_tol=tol, name=name)
+                    except ReconfigurationNotCertified:
+                        other = None
+                    if other is not None:
+                        kept, prev = (other, other) if other.objective < r.objective else (r, prev)
+                        r = dataclasses.replace(kept, solve_time=r.solve_time + other.solve_time,
+                                                iterations=r.iterations + other.iterations)
+                out[(cost, float(sep))] = r
             progress.update(len(out))  # at least one solve when the loop runs
     return out
 
