@@ -101,6 +101,10 @@ def test_coulomb_certificates_table_lists_every_solve_and_its_misses(default_bui
     assert all((table["propagation_error"] < 1e-4) == table["propagation_within"])
     check = table["hamiltonian_constancy"].where(table["final_time_fixed"], table["hamiltonian_spread"])
     assert all((check <= 0.05) == table["hamiltonian_within"])
+    converged = table["ipopt_status"] == "Solve_Succeeded"
+    certified = converged & table["hamiltonian_within"] & table["propagation_within"]
+    assert list(table["verdict"] == "certified") == list(certified)
+    assert list(table["verdict"] == "acceptable-level stop") == list(~converged)
     solves = list(zip(table["study"], table["problem"]))
     stops = {solve for solve, status in zip(solves, table["ipopt_status"]) if status == "Solved_To_Acceptable_Level"}
     _assert_misses_where_clear(dict(zip(solves, table["propagation_error"])), 1e-4, PROPAGATION_EXCEPTIONS,

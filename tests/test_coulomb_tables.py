@@ -39,7 +39,20 @@ def test_coulomb_certificates_table_flags_each_limit():
     assert list(table["study"]) == ["expansion", "family", "family", "family"]  # workflow order
     assert list(table["hamiltonian_within"]) == [False, True, False, True]
     assert list(table["propagation_within"]) == [True, True, True, False]
+    assert list(table["verdict"]) == ["missed: Hamiltonian", "certified", "missed: Hamiltonian",
+                                      "missed: re-propagation"]
     assert "0.05" in title and "0.0001" in title
+
+
+def test_coulomb_certificates_table_gives_an_acceptable_level_stop_no_verdict():
+    """Where IPOPT stopped at its acceptable level, the certificates follow the path: reported, not judged."""
+    summary = _summary([0.01, 0.06, 0.01, 0.06], [1e-5, 1e-5, 1e-5, 2e-4])
+    summary["status"] = ["Solved_To_Acceptable_Level", "Solved_To_Acceptable_Level", "Maximum_Iterations_Exceeded",
+                         "Solve_Succeeded"]
+    table, _ = certificates_table({"non_natural": summary}, 0.05, 1e-4)
+    assert list(table["hamiltonian_within"]) == [True, False, True, False]  # the values are still flagged
+    assert list(table["verdict"]) == ["acceptable-level stop", "acceptable-level stop",
+                                      "not converged: Maximum_Iterations_Exceeded", "missed: Hamiltonian, re-propagation"]
 
 
 def test_coulomb_certificates_table_holds_a_fixed_final_time_to_constancy():

@@ -142,7 +142,13 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
         spread about the theory (-1 / 0) with a free final time, and the
         spread about the mean H with a fixed one (H = -∂J*/∂t_f there: constant,
         not -1 / 0); ``hamiltonian_within`` and ``propagation_within`` flag
-        the limits. ``control_bound_excess`` and ``separation_bound_excess``
+        the limits. ``verdict`` is ``certified`` (IPOPT converged to its
+        ``tol`` and both limits met), ``missed: <certificates>`` (converged,
+        a limit missed) or ``acceptable-level stop``: IPOPT stopped at its
+        acceptable level, where the path then was, so its certificates are
+        reported with no verdict (the BLAS kernel moves them across a limit;
+        docs/floating-point.md); any other IPOPT status is ``not converged:
+        <status>``. ``control_bound_excess`` and ``separation_bound_excess``
         say how far the re-propagated controls and path leave their bounds
         between the nodes (fractions of the bound; the package sets no limit on
         them, so they are reported, not flagged). ``remesh_passes`` counts
@@ -172,6 +178,12 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
     table["hamiltonian_check"] = table["hamiltonian_constancy"].where(fixed, table["hamiltonian_spread"])
     table["hamiltonian_within"] = table["hamiltonian_check"] <= hamiltonian_tol
     table["propagation_within"] = table["propagation_error"] < propagation_bound
+    missed = [", ".join(name for name, within in (("Hamiltonian", h), ("re-propagation", p)) if not within)
+              for h, p in zip(table["hamiltonian_within"], table["propagation_within"])]
+    table["verdict"] = [
+        ("certified" if not names else f"missed: {names}") if status == "Solve_Succeeded"
+        else "acceptable-level stop" if status == "Solved_To_Acceptable_Level" else f"not converged: {status}"
+        for status, names in zip(table["ipopt_status"], missed)]
     title = (f"Optimality certificates of every Coulomb solve: hamiltonian_check = "
              f"max_j |H_j - H_theory| of the minimised Hamiltonian (adjoint-fitted costate; H_theory = -1 / 0 with a "
              f"free final time, the mean H with a fixed one), within {hamiltonian_tol:g}; "
@@ -179,7 +191,8 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
              f"control_bound_excess, separation_bound_excess = how far the re-propagated controls and separation "
              f"leave their bounds between the nodes, as fractions of the bound; remesh_passes = re-mesh passes kept "
              f"where the certificate missed (nodes re-shared by the solved segments, IPOPT restarted; kept only at a "
-             f"cost no higher); "
+             f"cost no higher); verdict = certified (IPOPT converged to its tol, both limits met), missed (converged, "
+             f"a limit missed) or acceptable-level stop (certificates reported with no verdict: they follow the path); "
              f"the limits of the registry's Tables 2-4 certificate rows, applied to the Figs. 6-8 solves too")
     return table, title
 
