@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from repro.ch2_thrust import environment
-from repro.ch2_thrust.enkf.forward import propagate_ensemble, step_grid
+from repro.ch2_thrust.enkf.forward import dop853_tableau, propagate_ensemble, step_grid
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise, gp_realisations, gp_step_averages
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration, jgm3
 from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, satkit_trajectory
@@ -47,6 +47,16 @@ def test_vectorised_gravity_matches_satkit(degree):
     ours = gravity_acceleration(points, degree)
     ref = np.array([sk.gravity(p, model=sk.gravmodel.jgm3, degree=degree) for p in points])
     np.testing.assert_allclose(ours, ref, rtol=0, atol=1e-12)
+
+
+def test_dop853_tableau_is_scipys():
+    """Read from scipy's file (not imported through scipy.integrate), the tableau is scipy's own, entry for entry."""
+    from scipy.integrate._ivp import dop853_coefficients
+
+    tableau = dop853_tableau()
+    assert tableau.N_STAGES == dop853_coefficients.N_STAGES
+    for name in ("A", "B", "C"):
+        np.testing.assert_array_equal(getattr(tableau, name), getattr(dop853_coefficients, name))
 
 
 def test_point_mass_limit():

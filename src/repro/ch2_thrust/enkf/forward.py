@@ -22,10 +22,11 @@ precomputed once per stage time and shared by every member.
 from __future__ import annotations
 
 import datetime as _dt
+import importlib.util
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
-from scipy.integrate._ivp import dop853_coefficients as _dop853
 
 from repro import _checks
 from repro.blas import single_threaded_blas
@@ -39,6 +40,33 @@ OMEGA_EARTH = 7.292115e-5
 #: Default fixed step (s); justified by tests/test_ch2_forward.py::test_step_size_convergence.
 DEFAULT_STEP = 150.0
 
+
+def dop853_tableau():
+    """scipy's DOP853 tableau (``scipy.integrate._ivp.dop853_coefficients``), read from its file.
+
+    Imported as a module, it runs ``scipy.integrate``'s ``__init__`` (scipy.special,
+    .optimize, .sparse: half a second of every ensemble job's start-up) for a few
+    constant arrays; the file itself imports only numpy. Where scipy keeps it
+    elsewhere, the module is imported.
+
+    Returns
+    -------
+    module
+        With ``N_STAGES``, ``A``, ``B`` and ``C`` (dimensionless).
+    """
+    scipy_dir = Path(importlib.util.find_spec("scipy").origin).parent
+    path = scipy_dir / "integrate" / "_ivp" / "dop853_coefficients.py"
+    if not path.is_file():  # pragma: no cover - scipy's layout since 1.4
+        from scipy.integrate._ivp import dop853_coefficients
+
+        return dop853_coefficients
+    spec = importlib.util.spec_from_file_location("repro.ch2_thrust.enkf._dop853_coefficients", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+_dop853 = dop853_tableau()
 _N = _dop853.N_STAGES
 _A = _dop853.A[:_N, :_N]
 _B = _dop853.B

@@ -13,7 +13,6 @@ from __future__ import annotations
 import datetime as _dt
 
 import numpy as np
-from scipy import optimize, stats
 
 from repro._checks import finite, finite_scalar, positive_scalar
 from repro.ch2_thrust.environment import satkit as _satkit
@@ -143,6 +142,8 @@ def gaussian_fit(samples: np.ndarray) -> tuple[float, float]:
     TypeError, ValueError
         If ``samples`` is not real or not finite.
     """
+    from scipy import stats  # here, not at the top: most ensemble jobs never fit
+
     mean, std = stats.norm.fit(finite("samples", samples))
     return float(mean), float(std)
 
@@ -245,6 +246,8 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     if keep.sum() < 3:
         raise ValueError("need at least three lags below fit_lag")
     p0 = (np.sqrt(max(autocovariance[0], 1e-300)), max(lags[keep][-1] / 3, lags[1]))
+    from scipy import optimize  # here, not at the top: most ensemble jobs never fit
+
     (scale, length), _ = optimize.curve_fit(squared_exponential, lags[keep], autocovariance[keep], p0=p0, maxfev=10000)
     return float(abs(scale)), float(abs(length))
 

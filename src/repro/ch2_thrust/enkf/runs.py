@@ -11,7 +11,6 @@ independent and reproducible in any order.
 from __future__ import annotations
 
 import numpy as np
-from scipy import optimize, stats
 
 from repro import _checks
 from repro.ch2_thrust.enkf import modelerror
@@ -239,6 +238,9 @@ def analytic_fit(times, radius, mass: float, confidence: float = 0.95) -> dict:
     """
     radius = np.asarray(radius, dtype=float)
     p0 = (radius.mean(), 1e-5)
+    # here, not at the top: scipy.optimize and .stats are most of an ensemble job's imports, and few jobs fit
+    from scipy import optimize, stats
+
     popt, pcov = optimize.curve_fit(radial_model, times, radius, p0=p0, method="trf", x_scale=(1e3, 1e-5))
     quantile = stats.t.ppf(0.5 + confidence / 2, times.size - 2)
     half = quantile * np.sqrt(pcov[1, 1])
