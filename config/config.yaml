@@ -38,7 +38,8 @@ profiles:
       members: 500            # EnKF ensemble of Figs. 2-6 to 2-9 and 2-15
       # ensemble of each sweep point (Figs. 2-10 to 2-13): with 50 x 3 measurements and GP process
       # noise, 200 members underestimate the posterior sd by ~20 % at 16 h (sample C_yy too noisy).
-      # Not fewer: 500 keeps every status but moves the Fig. 2-13 interval exponent by 0.10 of its 0.15 tolerance
+      # Not fewer: 500 keeps every status on four seeds and saves 10 s of job time, but puts the 16 h duration
+      # to the 30 ng threshold 1.8 h lower on average (benchmarks/README.md)
       sweep_members: 1000
       error_duration: 43200.0 # s, length of the 410 km truncation-error record (Figs. 2-1 to 2-4)
       sweep_accelerations: [1.0e-5, 2.5e-5, 1.0e-4]   # m/s^2, Fig. 2-10
