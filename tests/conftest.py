@@ -41,6 +41,14 @@ def run_snakemake(*args, cwd=REPO_ROOT, timeout=1200):
     )
 
 
+@pytest.fixture(scope="session")
+def dag_plan():
+    """What a dry run of the whole default DAG (``snakemake -n --forceall``) prints, run once for the tests that read the plan."""
+    result = run_snakemake("-n", "--cores", "2", "--forceall")
+    assert result.returncode == 0, result.stderr[-3000:]
+    return result.stdout
+
+
 #: A finished build of this checkout's default DAG, made by the caller, for the tests to read instead
 #: of building their own (the OpenBLAS kernel check builds one per kernel: tests/kernels/).
 PREBUILT = "REPRO_DEFAULT_BUILD"

@@ -1,16 +1,15 @@
 """Air-bearing artefacts: every figure and table is planned by the DAG and drawn by the session build.
 
-The area's rules are planned (dry run), and the session's one build of the
-default DAG (``default_build``) must hold each figure and table with its
-rows; a broken plotting or table function fails that build's rule, named in
-its log. A missing file is a failure.
+The area's rules are in the plan of the whole DAG (the suite's one dry run,
+``dag_plan``), and the session's one build of the default DAG
+(``default_build``) must hold each figure and table with its rows; a broken
+plotting or table function fails that build's rule, named in its log. A
+missing file is a failure.
 """
 
 from __future__ import annotations
 
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
@@ -28,18 +27,13 @@ def _targets():
 
 
 @pytest.mark.dag
-def test_dag_plans_every_airbearing_output():
-    result = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--forceall", "--cores", "1", *_targets()],
-        cwd=REPO_ROOT, capture_output=True, text=True, timeout=300,
-    )
-    assert result.returncode == 0, result.stderr[-3000:]
+def test_dag_plans_every_airbearing_output(dag_plan):
     # the figures and tables that read the same files are one job (workflow/rules/common.smk)
     for rule in ["airbearing_outputs", "airbearing_figures_escape_run", "airbearing_tables_escape_run_escape_run_no_delay",
                  "airbearing_escape_run", "airbearing_escape_run_no_delay", "airbearing_computed_values"]:
-        assert re.search(rf"^(local)?rule {rule}:$", result.stdout, flags=re.M), f"rule {rule} not planned"
+        assert re.search(rf"^(local)?rule {rule}:$", dag_plan, flags=re.M), f"rule {rule} not planned"
     for target in _targets():
-        assert target in result.stdout, f"{target} not planned"
+        assert target in dag_plan, f"{target} not planned"
 
 
 def test_every_caption_exists():

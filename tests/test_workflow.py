@@ -27,15 +27,13 @@ from repro.scorecard import SCORECARD_COLUMNS, STATUSES, summary_line
 pytestmark = pytest.mark.dag
 
 
-def test_dry_run_plans_the_whole_dag():
-    result = snakemake("-n", "--cores", "2", "--forceall")
-    assert result.returncode == 0, result.stderr
+def test_dry_run_plans_the_whole_dag(dag_plan):
     for name in ["ch4_outputs", "coulomb_figures_expansion", "coulomb_tables_expansion", "scorecard", "all"]:
-        assert re.search(rf"^(local)?rule {name}:$", result.stdout, flags=re.M), f"rule {name} not planned"
+        assert re.search(rf"^(local)?rule {name}:$", dag_plan, flags=re.M), f"rule {name} not planned"
     for name in CH4_FIGURES:
-        assert f"figures/ch4/{name}.pdf" in result.stdout, f"figure {name} not planned"
+        assert f"figures/ch4/{name}.pdf" in dag_plan, f"figure {name} not planned"
     for name in ["ch4_tab02_anchoring_potential", "ch4_tab03_levitation_summary"]:
-        assert f"tables/ch4/{name}.csv" in result.stdout, f"table {name} not planned"
+        assert f"tables/ch4/{name}.csv" in dag_plan, f"table {name} not planned"
 
 
 @pytest.mark.parametrize(
