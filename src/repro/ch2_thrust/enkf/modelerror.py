@@ -235,6 +235,8 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     Thesis §2.4: the exponentiated quadratic represents the autocorrelation
     only for lags below about two minutes, so only those lags are fitted.
     """
+    from scipy import optimize  # here, not at the top: most ensemble jobs never fit
+
     lags, autocovariance = finite("lags", lags), finite("autocovariance", autocovariance)
     fit_lag = positive_scalar("fit_lag", fit_lag)
     if lags.shape != autocovariance.shape or lags.ndim != 1:
@@ -246,8 +248,6 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     if keep.sum() < 3:
         raise ValueError("need at least three lags below fit_lag")
     p0 = (np.sqrt(max(autocovariance[0], 1e-300)), max(lags[keep][-1] / 3, lags[1]))
-    from scipy import optimize  # here, not at the top: most ensemble jobs never fit
-
     (scale, length), _ = optimize.curve_fit(squared_exponential, lags[keep], autocovariance[keep], p0=p0, maxfev=10000)
     return float(abs(scale)), float(abs(length))
 
