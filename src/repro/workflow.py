@@ -492,9 +492,9 @@ def render_notebook(source: str | Path, html: str | Path, workdir: str | Path, p
         # no execution timestamps in the cells, so the same build gives the same page
         record_timing=False,
         resources={"metadata": {"path": str(workdir)}},
+        shutdown_kernel="immediate",  # every cell's outputs are in by then: a graceful stop only waits
     )
     client.execute(env=env)
-    exporter = nbconvert.HTMLExporter(embed_images=True)
-    body, _ = exporter.from_notebook_node(notebook)
+    body, _ = nbconvert.HTMLExporter(embed_images=True).from_notebook_node(notebook)
     Path(html).parent.mkdir(parents=True, exist_ok=True)
     Path(html).write_text(body, encoding="utf-8")
