@@ -14,6 +14,7 @@ import json
 import re
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from docutils.core import publish_parts
@@ -135,12 +136,25 @@ def test_report_shows_every_figure_with_its_caption_the_scorecard_summary_and_th
 
 
 def test_same_config_gives_the_same_files(built):
-    # rebuild the tables, computed values and the Ch. 4 figures and tables (one job); they must not change
-    before = {p: p.read_bytes() for p in [*(built / "tables").rglob("*.csv"), *(built / "figures" / "ch4").glob("*.*")]}
+    # rerun a seeded simulation (the air-bearing escape run, noisy motion capture) and the figures drawn
+    # from it, a table, a computed-values file and the scorecard: every file must come out the same
+    run = built / "results" / "airbearing" / "escape_run.npz"
+    with np.load(run) as saved:  # an .npz stores its write time: compare the arrays
+        arrays = {key: saved[key] for key in saved.files}
+    files = [*(built / "tables").rglob("*.csv"), *(built / "figures" / "airbearing").glob("airbearing_fig0[56]_*.*")]
+    assert len(files) > 20
+    before = {path: path.read_bytes() for path in files}
     result = snakemake("--cores", "2", "--directory", str(built), "--forceall", "--allowed-rules",
-                       "ch4_outputs", "ch4_computed_values", "scorecard", "all",
-                       cwd=built)
+                       "airbearing_escape_run", "airbearing_figures_escape_run", "coulomb_tables_contraction",
+                       "ch4_computed_values", "scorecard", "all", cwd=built)
     assert result.returncode == 0, result.stderr[-3000:]
+    reran = re.findall(r"^(?:local)?rule (\w+):$", result.stdout + result.stderr, flags=re.M)
+    assert sorted(reran) == ["airbearing_escape_run", "airbearing_figures_escape_run", "all", "ch4_computed_values",
+                             "coulomb_tables_contraction", "scorecard"], reran
+    with np.load(run) as rerun:
+        assert sorted(rerun.files) == sorted(arrays)
+        for key, value in arrays.items():
+            assert np.array_equal(rerun[key], value), f"{run}: {key} changed on rebuild"
     for path, content in before.items():
         assert path.read_bytes() == content, f"{path} changed on rebuild"
 
