@@ -192,7 +192,8 @@ def certificates_table(summaries: dict, hamiltonian_tol: float, propagation_boun
              f"leave their bounds between the nodes, as fractions of the bound; remesh_passes = re-mesh passes kept "
              f"where the certificate missed (nodes re-shared by the solved segments, IPOPT restarted; kept only at a "
              f"cost no higher); verdict = certified (IPOPT converged to its tol, both limits met), missed (converged, "
-             f"a limit missed) or acceptable-level stop (certificates reported with no verdict: they follow the path); "
+             f"a limit missed), acceptable-level stop (certificates reported with no verdict: they follow the path) or "
+             f"not converged (IPOPT's status); "
              f"the limits of the registry's Tables 2-4 certificate rows, applied to the Figs. 6-8 solves too")
     return table, title
 
