@@ -141,8 +141,9 @@ def test_same_config_gives_the_same_files(built):
     run = built / "results" / "airbearing" / "escape_run.npz"
     with np.load(run) as saved:  # an .npz stores its write time: compare the arrays
         arrays = {key: saved[key] for key in saved.files}
-    files = [*(built / "tables").rglob("*.csv"), *(built / "figures" / "airbearing").glob("airbearing_fig0[56]_*.*")]
-    assert len(files) > 20
+    files = [*(built / "tables").rglob("*.csv"), *(built / "results" / "computed").glob("*.csv"),
+             *(built / "figures" / "airbearing").glob("airbearing_fig0[56]_*.*")]
+    assert (built / "results" / "computed" / "ch4_levitation.csv") in files and len(files) > 20
     before = {path: path.read_bytes() for path in files}
     result = snakemake("--cores", "2", "--directory", str(built), "--forceall", "--allowed-rules",
                        "airbearing_escape_run", "airbearing_figures_escape_run", "coulomb_tables_contraction",
