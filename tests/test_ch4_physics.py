@@ -237,3 +237,72 @@ def test_anchoring_fractions_count_the_bodies_and_check_their_arguments():
         electric_anchoring_fraction(1.0, radius, period[:2], 0.03)
     with pytest.raises(ValueError, match="electric_force"):
         electric_anchoring_fraction(1.0, radius, period, 0.0)
+
+
+def test_anchoring_fractions_reject_no_bodies_and_array_scalars():
+    from repro.ch4_levitation.anchoring import electric_anchoring_fraction, gravity_bound_fraction
+
+    # the mean of no bodies is NaN, not a fraction
+    with pytest.raises(ValueError, match="radius"):
+        electric_anchoring_fraction(1.0, [], [], 0.03)
+    with pytest.raises(ValueError, match="radius"):
+        gravity_bound_fraction([], [], 2710.0, 100.0)
+    # one density and one vehicle mass for all bodies: arrays would pair element by element
+    with pytest.raises(TypeError, match="bulk_density"):
+        gravity_bound_fraction([200.0, 300.0], [1e4, 1e4], [2000.0, 3000.0], 100.0)
+    with pytest.raises(TypeError, match="mass"):
+        electric_anchoring_fraction([1.0, 2.0, 3.0], [1.0, 2.0, 3.0], [60.0, 60.0, 60.0], 0.03)
+
+
+def test_reduction_factor_keeps_its_precision_far_from_the_disk():
+    # 1 - h/sqrt(h² + r_s²) loses every digit by h ≈ 1e8 r_s (the forces would read 0, the
+    # potentials inf or NaN); the series 1/(2x²) - 3/(8x⁴) of x = h/r_s is exact to 1e-16 here
+    x = np.array([1e4, 1e8, 1e12, 1e60])
+    assert field_reduction_factor(x, 1.0) == pytest.approx(1 / (2 * x**2) - 3 / (8 * x**4), rel=1e-14)
+    # equal lengths near the top of the float range: squaring them would overflow
+    assert field_reduction_factor(1e160, 1e160) == pytest.approx(1 - 1 / np.sqrt(2), rel=1e-15)
+    assert 0 < attractive_force(1e4, 1e7) < attractive_force(1e4, 1e6)
+    assert np.isfinite(anchoring_potential(1000.0, 1e6, 1e7, bulk_density=2710.0))
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: field_reduction_factor(1e200, 1e-200),
+        lambda: field_reduction_factor(1e308, 1.0),
+        lambda: attractive_force(1e4, 1e200, charge_radius=1e-200),
+        lambda: levitation_potential(1.0, 1.0, 1e200, 1e-11, charge_radius=1e-200),
+    ],
+)
+def test_heights_where_the_reduction_factor_underflows_raise(call):
+    with pytest.raises(ValueError, match="height"):
+        call()
+
+
+@pytest.mark.parametrize(
+    "rows, name",
+    [
+        ("x,a,b,c,nan,mN,1,\n", "value"),  # keep_default_na=False keeps "nan" as text
+        ("x,a,b,c,,mN,1,\n", "value"),
+        ("x,a,b,c,abc,mN,1,\n", "value"),
+        ("x,a,b,c,1,mN,1,\nx,a,b,c,2,mN,1,\n", "run"),  # a repeated run has no single force
+    ],
+)
+def test_quoted_measurements_reject_bad_rows(tmp_path, rows, name):
+    from repro.ch4_levitation.measurements import measured_force
+
+    path = tmp_path / "measurements.csv"
+    path.write_text("run,figure,location,quantity,value,unit,potential_V,note\n" + rows)
+    with pytest.raises(ValueError, match=name):
+        measured_force("x", path)
+
+
+def test_quoted_measurements_check_columns_and_run_type(tmp_path):
+    from repro.ch4_levitation.measurements import load_quoted_measurements, measured_force
+
+    path = tmp_path / "measurements.csv"
+    path.write_text("run,value\nx,1\n")
+    with pytest.raises(ValueError, match="unit"):
+        load_quoted_measurements(path)
+    with pytest.raises(TypeError, match="run"):
+        measured_force(["attractive"])

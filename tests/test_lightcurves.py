@@ -272,6 +272,20 @@ def test_parse_quality_code_blank_or_junk_is_nan(code):
     assert math.isnan(parse_quality_code(code))
 
 
+@pytest.mark.parametrize("bad, error", [(math.nan, ValueError), (math.inf, ValueError),
+                                        ("2", TypeError), (True, TypeError), ([2.0, 3.0], TypeError)])
+def test_read_lcdb_rejects_bad_min_quality(lcdb_file, bad, error):
+    # NaN or inf would silently keep no row; a string or bool is not a threshold
+    with pytest.raises(error, match="min_quality"):
+        read_lcdb_summary(lcdb_file, min_quality=bad)
+
+
+@pytest.mark.parametrize("loader", [load_asteroid_table, read_lcdb_summary])
+def test_loaders_reject_a_non_path(loader):
+    with pytest.raises(TypeError, match="path"):
+        loader(None)
+
+
 def test_read_lcdb_missing_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="LC_SUM_PUB"):
         read_lcdb_summary(tmp_path / "LC_SUM_PUB.TXT")

@@ -41,6 +41,14 @@ def attractive_force(potential, height, charge_radius=0.05, vehicle_radius=0.05)
     float or ndarray
         Force magnitude (N).
 
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
+    ValueError
+        If an argument is not finite or is <= 0, or ``height`` exceeds about
+        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+
     Notes
     -----
     Thesis Eqs. 4.14-4.15 (``q`` of Eq. 4.9 times ``E`` of Eq. 4.13);
@@ -118,6 +126,14 @@ def anchoring_potential(
     float or ndarray
         Source potential (V), >= 0.
 
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
+    ValueError
+        If an argument is not finite or is <= 0, or ``height`` exceeds about
+        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+
     Notes
     -----
     Thesis Table 4.2 (1 kg vehicle, 5 cm charging areas). The table's
@@ -159,9 +175,12 @@ def gravity_bound_fraction(radius, period, bulk_density, min_radius):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers, or
+        ``bulk_density`` or ``min_radius`` is an array.
     ValueError
-        If an argument is out of range, the arrays differ in length, or no
-        body is larger than ``min_radius``.
+        If an argument is out of range, ``radius`` is empty, the arrays differ
+        in length, or no body is larger than ``min_radius``.
 
     Notes
     -----
@@ -172,6 +191,10 @@ def gravity_bound_fraction(radius, period, bulk_density, min_radius):
     p = np.atleast_1d(_checks.positive("period", period))
     if r.shape != p.shape:
         raise ValueError(f"radius and period must have the same length, got {r.shape} and {p.shape}")
+    if r.size == 0:
+        raise ValueError("radius and period must hold at least one body, got empty arrays")
+    # one density for all: an array would be matched element by element against the filtered bodies
+    _checks.positive_scalar("bulk_density", bulk_density)
     large = r > _checks.positive_scalar("min_radius", min_radius)
     if not np.any(large):
         raise ValueError(f"no body is larger than min_radius = {min_radius!r} m")
@@ -198,8 +221,12 @@ def electric_anchoring_fraction(mass, radius, period, electric_force):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers, or
+        ``mass`` or ``electric_force`` is an array.
     ValueError
-        If an argument is out of range or the arrays differ in length.
+        If an argument is out of range, ``radius`` is empty (the fraction of
+        no bodies is undefined), or the arrays differ in length.
 
     Notes
     -----
@@ -210,5 +237,8 @@ def electric_anchoring_fraction(mass, radius, period, electric_force):
     p = np.atleast_1d(_checks.positive("period", period))
     if r.shape != p.shape:
         raise ValueError(f"radius and period must have the same length, got {r.shape} and {p.shape}")
+    if r.size == 0:
+        raise ValueError("radius and period must hold at least one body, got empty arrays")
+    _checks.positive_scalar("mass", mass)
     force = np.atleast_1d(anchoring_force(mass, r, p))
     return float(np.mean(force <= _checks.positive_scalar("electric_force", electric_force)))

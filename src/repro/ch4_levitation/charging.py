@@ -205,7 +205,10 @@ def natural_levitation_max_radius(potential, mass, capacitance, electric_field, 
 def field_reduction_factor(height, charge_radius):
     """Reduction of the flat-plate field on the axis of a charged disk.
 
-    ``δ(h) = 1 - h / sqrt(h² + r_s²)``.
+    ``δ(h) = 1 - h / sqrt(h² + r_s²)``, evaluated as the equal
+    ``(r_s / s) · r_s / (s + h)`` with ``s = hypot(h, r_s)``: the difference
+    cancels to noise (and to 0 beyond h ≈ 1e8 r_s), where the quotient keeps
+    full precision and no square overflows.
 
     Parameters
     ----------
@@ -219,13 +222,31 @@ def field_reduction_factor(height, charge_radius):
     float or ndarray
         δ in (0, 1).
 
+    Raises
+    ------
+    TypeError
+        If ``height`` or ``charge_radius`` is not a real number or array.
+    ValueError
+        If ``height`` or ``charge_radius`` is not finite or is <= 0, or if
+        ``height / charge_radius`` is so large (beyond about 1e161) that δ
+        underflows to 0.
+
     Notes
     -----
     Thesis Eqs. 4.11-4.12.
     """
     h = _checks.positive("height", height)
     rs = _checks.positive("charge_radius", charge_radius)
-    return _checks.scalar_or_array(1.0 - h / np.sqrt(h**2 + rs**2))
+    s = np.hypot(h, rs)
+    with np.errstate(under="ignore", over="ignore"):  # both end in δ = 0, refused below
+        delta = (rs / s) * (rs / (s + h))
+    # δ = 0 would make the forces 0 and the potentials that divide by δ inf or NaN
+    if np.any(delta <= 0):
+        raise ValueError(
+            f"height / charge_radius must be below about 1e161 (δ underflows to 0 beyond), "
+            f"got height up to {np.max(h):.3g} m and charge_radius down to {np.min(rs):.3g} m"
+        )
+    return _checks.scalar_or_array(delta)
 
 
 def _areas(charge_radius, vehicle_radius):
@@ -285,6 +306,14 @@ def surface_field(potential, height, charge_radius=0.05, vehicle_radius=0.05):
     -------
     float or ndarray
         Field magnitude (V/m).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
+    ValueError
+        If an argument is not finite or is <= 0, or ``height`` exceeds about
+        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
 
     Notes
     -----

@@ -42,6 +42,14 @@ def repulsive_force(potential, height, capacitance, charge_radius=0.05, vehicle_
     float or ndarray
         Force magnitude (N).
 
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
+    ValueError
+        If an argument is not finite or is <= 0, or ``height`` exceeds about
+        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+
     Notes
     -----
     Thesis Eq. 4.17.
@@ -76,6 +84,14 @@ def levitation_potential(surface_gravity, mass, height, capacitance, charge_radi
     -------
     float or ndarray
         Source potential (V).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
+    ValueError
+        If an argument is not finite or is <= 0, or ``height`` exceeds about
+        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
 
     Notes
     -----

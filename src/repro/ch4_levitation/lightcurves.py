@@ -59,10 +59,13 @@ from __future__ import annotations
 
 import io
 import math
+import os
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+
+from repro import _checks
 
 __all__ = [
     "COLUMNS",
@@ -125,6 +128,8 @@ _U_MODIFIERS = {"": 0.0, "+": 0.3, "-": -0.3}
 
 
 def _check_exists(path) -> Path:
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a str or os.PathLike, got {path!r}")
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"no such file: {str(path)!r}")
@@ -150,6 +155,8 @@ def load_asteroid_table(path) -> pd.DataFrame:
 
     Raises
     ------
+    TypeError
+        If `path` is not a str or os.PathLike.
     FileNotFoundError
         If `path` does not exist.
     ValueError
@@ -271,12 +278,17 @@ def read_lcdb_summary(path, min_quality=2.0) -> pd.DataFrame:
 
     Raises
     ------
+    TypeError
+        If `path` is not a str or os.PathLike, or `min_quality` is neither
+        None nor a real number.
     FileNotFoundError
         If `path` does not exist.
     ValueError
-        If the file has no LCDB header line, an unknown layout, or no data
-        rows.
+        If `min_quality` is not finite (NaN or inf would keep no row), or the
+        file has no LCDB header line, an unknown layout, or no data rows.
     """
+    if min_quality is not None:
+        min_quality = _checks.finite_scalar("min_quality", min_quality)
     path = _check_exists(path)
     lines = path.read_text(encoding="latin-1").splitlines()
     h = _find_header(lines)

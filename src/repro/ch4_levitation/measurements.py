@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from repro.published import UNIT_SCALE, data_dir
@@ -28,9 +29,28 @@ def load_quoted_measurements(path: str | Path | None = None) -> pd.DataFrame:
     pandas.DataFrame
         Columns ``run, figure, location, quantity, value, unit, potential_V,
         note, value_si``.
+
+    Raises
+    ------
+    ValueError
+        If the ``run``, ``value`` or ``unit`` column is missing, a ``run``
+        repeats, a ``value`` is not a finite number, or a unit is unknown.
     """
     path = Path(path) if path is not None else data_dir() / "ch4_quoted_measurements.csv"
     table = pd.read_csv(path, keep_default_na=False)
+    missing = [c for c in ("run", "value", "unit") if c not in table.columns]
+    if missing:
+        raise ValueError(f"{path}: missing column(s) {missing}")
+    repeated = sorted(set(table["run"][table["run"].duplicated()]))
+    if repeated:
+        raise ValueError(f"{path}: column 'run' repeats {repeated}")
+    # keep_default_na=False leaves "nan" and "" as text; both must fail here, not become NaN forces
+    numbers = pd.to_numeric(table["value"].astype(str), errors="coerce").to_numpy(dtype=float)
+    bad = ~np.isfinite(numbers)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{path}: column 'value', row {i} (run {table['run'].iloc[i]!r}): "
+                         f"{table['value'].iloc[i]!r} is not a finite number")
     unknown = sorted(set(table["unit"]) - set(UNIT_SCALE))
     if unknown:
         raise ValueError(f"{path}: unknown unit(s) {unknown}")
@@ -55,9 +75,14 @@ def measured_force(run: str, path: str | Path | None = None) -> float:
 
     Raises
     ------
+    TypeError
+        If ``run`` is not a str.
     ValueError
-        If ``run`` is not in the table.
+        If ``run`` is not in the table (or the table is malformed, see
+        :func:`load_quoted_measurements`).
     """
+    if not isinstance(run, str):
+        raise TypeError(f"run must be a str, got {run!r}")
     table = load_quoted_measurements(path).set_index("run")
     if run not in table.index:
         raise ValueError(f"run must be one of {sorted(table.index)}, got {run!r}")
