@@ -1,8 +1,10 @@
 """Argument checks shared by the physics modules.
 
-Each check converts its argument to a float ``numpy`` array (0-d for scalars)
-and raises a :class:`ValueError` or :class:`TypeError` that names the
-parameter and the accepted range, so bad input never becomes a NaN.
+The number checks convert their argument to a float ``numpy`` array (0-d for
+scalars) or float; :func:`integer`, :func:`flag` and :func:`generator` check
+counts, switches and random sources. Each raises a :class:`ValueError` or
+:class:`TypeError` that names the parameter and the accepted range, so bad
+input never becomes a NaN or a silently different option.
 """
 
 from __future__ import annotations
@@ -260,4 +262,94 @@ def positive_limit(name: str, value) -> float:
     value = float(value)
     if not value > 0:  # NaN fails here too
         raise ValueError(f"{name} must be > 0 (inf for no limit), got {value!r}")
+    return value
+
+
+def integer(name: str, value, minimum: int | None = None, maximum: int | None = None) -> int:
+    """``value`` as an ``int`` after checking it is an integer in ``[minimum, maximum]``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : int
+        The count, degree or index to check (``numpy`` integers accepted).
+    minimum, maximum : int or None
+        Inclusive bounds; None for none.
+
+    Returns
+    -------
+    int
+        ``value``.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not an integer: a bool, a float (even ``3.0``), a string.
+    ValueError
+        If ``value`` is below ``minimum`` or above ``maximum``.
+    """
+    # a float or a bool would pass a range check and then be read as a count (True as 1)
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {value!r}")
+    value = int(value)
+    if minimum is not None and maximum is not None and not minimum <= value <= maximum:
+        raise ValueError(f"{name} must be an integer in [{minimum}, {maximum}], got {value}")
+    if minimum is not None and value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {value}")
+    if maximum is not None and value > maximum:
+        raise ValueError(f"{name} must be <= {maximum}, got {value}")
+    return value
+
+
+def flag(name: str, value) -> bool:
+    """``value`` after checking it is ``True`` or ``False``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : bool
+        The switch to check (``numpy.bool_`` accepted).
+
+    Returns
+    -------
+    bool
+        ``value`` as a Python bool.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a bool: a truthy string such as ``"no"`` would
+        otherwise switch the option on.
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def generator(name: str, value) -> np.random.Generator:
+    """``value`` after checking it is a ``numpy.random.Generator``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name used in the error message.
+    value : numpy.random.Generator
+        The seeded source of draws.
+
+    Returns
+    -------
+    numpy.random.Generator
+        ``value``.
+
+    Raises
+    ------
+    TypeError
+        If ``value`` is not a ``numpy.random.Generator`` (a seed, the legacy
+        ``RandomState`` or None): the draws would otherwise fail, or not be
+        seeded, deep in a simulation.
+    """
+    if not isinstance(value, np.random.Generator):
+        raise TypeError(f"{name} must be a numpy.random.Generator, got {type(value).__name__}")
     return value
