@@ -19,7 +19,7 @@ import numpy as np
 
 from repro.ch2_thrust.linear import enkf_comparison
 from repro.ch2_thrust.linear import maps
-from repro.ch2_thrust.linear import pce
+from repro.ch2_thrust.linear import truncation
 from repro.config import load_config, run_sizes
 
 
@@ -27,7 +27,7 @@ def main() -> None:
     config = load_config()
     cfg = dict(config["ch2_linear"])
     members = run_sizes(config, "ch2_linear")["enkf_members"]
-    gp = pce.gravity_truncation_gp(410e3)
+    gp = truncation.gravity_truncation_gp(410e3)
     # the map cell: 410 km, 5 h firing, 10 min interval, 3-sigma 100 m
     repeats = 50
     start = time.perf_counter()

@@ -119,7 +119,7 @@ print(f"posterior    {post[:, 6].mean() * 1e6:.1f} ± {post[:, 6].std() * 1e6:.1
 # a permanent drag-like a₂): Δy = H Δφ + ν (Eq. 2.10). The posterior
 # covariance of a Gaussian prior then follows in closed form (Eqs. 2.95–2.96).
 # This part uses `repro.ch2_thrust.linear.model`, `sensitivities`, `pce`,
-# `maps` and `timing`, SI throughout; "ng" in the thesis is nano standard
+# `truncation`, `maps` and `timing`, SI throughout; "ng" in the thesis is nano standard
 # gravity (9.80665e-9 m/s²).
 
 # %%
@@ -131,7 +131,7 @@ from repro.ch2_thrust.enkf import runs as enkf_runs
 from repro.ch2_thrust.linear import curves as linear_curves
 from repro.ch2_thrust.linear import model as linear_model
 from repro.ch2_thrust.linear import maps
-from repro.ch2_thrust.linear import pce
+from repro.ch2_thrust.linear import pce, truncation
 
 CFG = load_config()["ch2_linear"]
 NANO_G = 9.80665e-9
@@ -172,7 +172,7 @@ print(f"posterior sd of a1: {np.sqrt(post[4, 4]) / NANO_G:.3f} ng (published 1.6
 # the thesis's Karhunen–Loève + polynomial-chaos route. They agree:
 
 # %%
-gp = pce.gravity_truncation_gp(400e3)
+gp = truncation.gravity_truncation_gp(400e3)
 print({k: (f"{v[0]:.2e} m/s²", f"{v[1]:.1f} s") for k, v in gp.items()})
 t2 = np.arange(0, 2 * 3600 + 1, 600.0)
 h2 = linear_model.sensitivity_matrix(t2, R400, 3600.0)
@@ -193,7 +193,7 @@ for name, r in (("direct", direct), ("KL + PCE", fit.covariance())):
 # measurements every `interval`, 1σ sensor noise per axis, SI in and out.
 
 # %%
-gp410 = pce.gravity_truncation_gp(410e3)
+gp410 = truncation.gravity_truncation_gp(410e3)
 start = time.perf_counter()
 survey = pd.DataFrame(
     [

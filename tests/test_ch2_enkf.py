@@ -116,3 +116,80 @@ def test_prior_ensemble_needs_an_integer_count_of_at_least_two(members, error):
              "drag_coefficient_mean": 5e-13, "drag_coefficient_sd": 2.5e-13}
     with pytest.raises(error, match="members"):
         prior_ensemble(scenario, prior, members, np.random.default_rng(0))
+
+
+def test_a_noise_cov_the_draw_cannot_factor_is_named():
+    """C_yy + R can be definite while R is not; the perturbation draw then needs R's own Cholesky factor."""
+    rng = np.random.default_rng(0)
+    ens = rng.standard_normal((5, 2))
+    bad = np.array([[1.0, -0.5, -0.5], [-0.5, 1.0, -0.5], [-0.5, -0.5, 0.5]])  # symmetric, diagonal >= 0, indefinite
+    with pytest.raises(ValueError, match="noise_cov"):
+        enkf_update(ens, rng.standard_normal((5, 3)), np.zeros(3), bad, rng)
+
+
+def test_one_member_is_not_an_ensemble():
+    with pytest.raises(ValueError, match="members"):
+        enkf_update(np.zeros((1, 0)), np.ones((1, 3)), np.zeros(3), np.eye(3), np.random.default_rng(0))
+
+
+@pytest.mark.parametrize("change, error, name", [
+    (dict(observed=np.full(3, np.nan)), ValueError, "observed"),
+    (dict(observed=np.zeros(2)), ValueError, "observed"),
+    (dict(mean="0"), TypeError, "mean"),
+    (dict(cov=np.eye(3)), ValueError, "cov"),
+])
+def test_kalman_update_bad_input_names_the_parameter(change, error, name):
+    args = dict(mean=np.zeros(2), cov=np.eye(2), h=np.ones((3, 2)), observed=np.zeros(3), noise_cov=np.eye(3))
+    args.update(change)
+    with pytest.raises(error, match=name):
+        kalman_update(**args)
+
+
+def _scenario_and_prior():
+    from repro.ch2_thrust.enkf.inference import scenario_from_config
+    from repro.config import load_config
+
+    prior = {"position_sd": 1.0, "velocity_sd": 1e-3, "thrust_mean_fraction": 1.0, "thrust_sd_fraction": 0.2,
+             "drag_coefficient_mean": 5e-13, "drag_coefficient_sd": 2.5e-13}
+    return scenario_from_config(load_config()["ch2_thrust"]), prior
+
+
+@pytest.mark.parametrize("key, value, error", [
+    ("position_sd", -1.0, ValueError),  # would be mirrored silently
+    ("drag_coefficient_sd", np.nan, ValueError),
+    ("thrust_mean_fraction", "1", TypeError),
+])
+def test_prior_ensemble_names_a_bad_prior_setting(key, value, error):
+    from repro.ch2_thrust.enkf.inference import prior_ensemble
+
+    scenario, prior = _scenario_and_prior()
+    with pytest.raises(error, match=key):
+        prior_ensemble(scenario, {**prior, key: value}, 10, np.random.default_rng(0))
+    with pytest.raises(TypeError, match="rng"):
+        prior_ensemble(scenario, prior, 10, 0)
+
+
+@pytest.mark.parametrize("change, error, name", [
+    (dict(interval=0.0), ValueError, "interval"),
+    (dict(interval=1e6), ValueError, "interval"),  # one measurement, at t = 0
+    (dict(duration=np.nan), ValueError, "duration"),
+    (dict(mass=-4.0), ValueError, "mass"),
+    (dict(sigma=-1.0), ValueError, "sigma"),
+    (dict(state0=np.zeros(5)), ValueError, "state0"),
+    (dict(epoch="2021-06-01"), TypeError, "epoch"),
+    (dict(truth_forces="all"), TypeError, "truth_forces"),
+])
+def test_scenario_bad_field_names_it(change, error, name):
+    from repro.ch2_thrust.enkf.inference import scenario_from_config
+    from repro.config import load_config
+
+    with pytest.raises(error, match=name):
+        scenario_from_config(load_config()["ch2_thrust"], **change)
+
+
+def test_posterior_needs_one_measured_position_per_time():
+    from repro.ch2_thrust.enkf.inference import posterior
+
+    scenario, prior = _scenario_and_prior()
+    with pytest.raises(ValueError, match="measured"):
+        posterior(scenario, np.zeros((scenario.times.size - 1, 3)), prior, 10, np.random.default_rng(0))

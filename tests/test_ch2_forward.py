@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from repro.ch2_thrust import environment
-from repro.ch2_thrust.enkf.forward import dop853_tableau, propagate_ensemble, step_grid
+from repro.ch2_thrust.enkf.forward import dop853_tableau, gcrf_to_itrf_matrices, propagate_ensemble, step_grid
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise, gp_realisations, gp_step_averages
-from repro.ch2_thrust.enkf.gravity import gravity_acceleration, jgm3
+from repro.ch2_thrust.enkf.gravity import gravity_acceleration, gravity_acceleration_t, jgm3
 from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, satkit_trajectory
 
 EPOCH = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
@@ -267,3 +267,56 @@ def test_progress_reports_the_members_propagated_and_changes_nothing(capsys):
     lines = capsys.readouterr().err.splitlines()
     assert lines[0].startswith("3 members over 1 h: ") and "0 % (0/3 members)" in lines[0]
     assert lines[-1].startswith("3 members over 1 h: 100 % (3/3 members), ") and lines[-1].endswith(", done")
+
+
+@pytest.mark.parametrize("kwargs, error, word", [
+    (dict(process_noise="gp"), TypeError, "process_noise"),
+    (dict(return_velocity="no"), TypeError, "return_velocity"),  # truthy, not True
+    (dict(progress="no"), TypeError, "progress"),
+    (dict(states=np.array([[7e6, 0.0, 0.0, 7e3, 0.0, 0.0]]), powered_until=300.0), ValueError, "states"),  # h x r = 0
+])
+def test_propagate_ensemble_names_a_bad_option(kwargs, error, word):
+    args = dict(states=STATE0[None], epoch=EPOCH, times=np.array([0.0, 600.0]), thrust=0.0, drag_coefficient=0.0, mass=4.0,
+                powered_until=0.0, degree=2)
+    args.update(kwargs)
+    with pytest.raises(error, match=word):
+        propagate_ensemble(**args)
+
+
+@pytest.mark.parametrize("call, error, word", [
+    (lambda: step_grid(np.array([10.0, 20.0]), 0.0), ValueError, "max_step"),
+    (lambda: step_grid(np.array([20.0, 10.0]), 5.0), ValueError, "times"),
+    (lambda: step_grid(np.array([np.nan]), 5.0), ValueError, "times"),
+    (lambda: gcrf_to_itrf_matrices("2021-06-01", np.array([0.0])), TypeError, "epoch"),
+    (lambda: gcrf_to_itrf_matrices(EPOCH, np.array([np.nan])), ValueError, "seconds"),
+    (lambda: gcrf_to_itrf_matrices(EPOCH, np.zeros((2, 2))), ValueError, "seconds"),
+    (lambda: gravity_acceleration(np.zeros(3)), ValueError, "reference sphere"),  # the centre, not a ZeroDivisionError
+    (lambda: gravity_acceleration(np.array([1e3, 0.0, 0.0])), ValueError, "reference sphere"),  # series diverges: 1e116
+    (lambda: gravity_acceleration(np.full(3, np.nan)), ValueError, "positions"),
+    (lambda: gravity_acceleration("abc"), TypeError, "positions"),
+    (lambda: gravity_acceleration_t(np.zeros((2, 2))), ValueError, "pts"),
+    (lambda: gravity_acceleration_t(np.array([7e6, 0.0, 0.0])), ValueError, "pts"),
+    (lambda: GaussianProcessNoise((1.0, 1.0, 1.0), (30.0, 30.0, 30.0), 0), TypeError, "rng"),
+    (lambda: GaussianProcessNoise(1.0, (30.0, 30.0, 30.0), np.random.default_rng(0)), TypeError, "scale"),
+    (lambda: gp_realisations(np.arange(3.0), 1.0, 1.0, -1, np.random.default_rng(0)), ValueError, "n must"),
+    (lambda: gp_realisations(np.arange(3.0), 1.0, 1.0, 2.5, np.random.default_rng(0)), TypeError, "n must"),
+    (lambda: gp_realisations(np.zeros((2, 2)), 1.0, 1.0, 2, np.random.default_rng(0)), ValueError, "times"),
+    (lambda: gp_realisations(np.arange(3.0), 1.0, 1.0, 2, 0), TypeError, "rng"),
+    (lambda: gp_step_averages(np.arange(3.0), 1.0, 1.0, True, np.random.default_rng(0)), TypeError, "n must"),
+    (lambda: gp_step_averages(np.arange(3.0), 1.0, 1.0, 2, None), TypeError, "rng"),
+])
+def test_forward_helpers_bad_input_names_the_parameter(call, error, word):
+    """A zero step, a position at the centre or a non-Generator rng is named, not an obscure numpy/numba error."""
+    with pytest.raises(error, match=word):
+        call()
+
+
+def test_a_cached_degree_is_not_handed_to_true_or_a_float():
+    """The gravity tables are cached by degree: after an ``np.int64(1)``, True and 1.0 would find its slot."""
+    point = np.array([7e6, 0.0, 0.0])
+    gravity_acceleration(point, np.int64(1))
+    for degree in (True, 1.0):
+        with pytest.raises(TypeError, match="degree"):
+            gravity_acceleration(point, degree)
+        with pytest.raises(TypeError, match="degree"):
+            jgm3(degree)

@@ -194,3 +194,40 @@ def test_predictor_fits_the_modeling_error_at_the_requested_altitude():
     assert high < 0.5 * low
     gp = maps.truncation_gp(410e3)
     assert 3e-6 < gp["radial"][0] < 2e-5 and 10 < gp["along"][1] < 60  # Eq. 2.8 scale (m/s^2) and length (s)
+
+
+_T3 = [0.0, 600.0, 1200.0]
+_P6 = lm.prior_covariance(3.33, 0.0333, 1e-6, 2)
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: sens.initial_state_sensitivities([1.0, 2.0], [R0, R0, R0]), ValueError, "radius"),
+    (lambda: sens.one_acceleration_sensitivities([1.0], R0, small="no"), TypeError, "small"),  # truthy, not True
+    (lambda: sens.one_acceleration_sensitivities([1.0], [R0, R0, R0]), ValueError, "radius"),
+    (lambda: sens.two_acceleration_sensitivities([1.0], R0, [1.0, 2.0]), TypeError, "switch_time"),
+    (lambda: lm.sensitivity_matrix(_T3, [R0, R0]), TypeError, "radius"),
+    (lambda: lm.posterior_covariance(np.zeros((2, 2, 2)), np.eye(2), np.eye(2)), ValueError, "H"),
+    (lambda: lm.prior_covariance(1.0, 1.0, 1e-6, True), TypeError, "n_accelerations"),
+    (lambda: lm.prior_covariance(1.0, 1.0, 1e-6, 2.0), TypeError, "n_accelerations"),
+    (lambda: lm.prior_covariance(1.0, 1.0, [1e-6, 2e-6, 3e-6], 2), ValueError, "acceleration_sd"),
+    (lambda: lm.prior_covariance([1.0, 2.0], 1.0, 1e-6, 2), TypeError, "position_sd"),
+    (lambda: lm.cw_transition(1.0, [1e-3, 2e-3]), TypeError, "n must"),
+    (lambda: lm.process_noise_covariance(_T3, R0, [1.0, 2.0], 0.0), TypeError, "intensity_radial"),
+    (lambda: lm.white_noise_intensity([1.0, 2.0], 20.0), TypeError, "sd"),
+    (lambda: lm.posterior_covariance_sequential(_T3, lm.sensitivity_matrix(_T3, R0, 600.0)[:, :5], _P6, 1.0, R0, 0.0, 0.0),
+     ValueError, "prior_cov"),
+    (lambda: lm.posterior_covariance_sequential(_T3, lm.sensitivity_matrix(_T3, R0, 600.0), _P6, [1.0, 1.0], R0, 0.0, 0.0),
+     TypeError, "sensor_noise_sd"),
+    (lambda: maps.measurement_times([3600.0, 7200.0], 600.0), TypeError, "firing_time"),
+    (lambda: maps.predict_thrust_uncertainty(_T3, R0, 600.0, 1.0, model_error="no"), TypeError, "model_error"),
+    (lambda: maps.predict_thrust_uncertainty(_T3, R0, None, 1.0), TypeError, "switch_time"),
+    (lambda: maps.predict_thrust_uncertainty(_T3, R0, 600.0, 1.0, gp_radial=(7e-6,)), ValueError, "gp_radial"),
+    (lambda: maps.predict_thrust_uncertainty(_T3, R0, 600.0, 1.0, gp_along=(5e-6, 0.0)), ValueError, "gp_along"),
+    (lambda: maps.uncertainty_map(410e3, 3600.0, [600.0], 1.0, False), ValueError, "firing_times"),
+    (lambda: maps.truncation_gp("410e3"), TypeError, "altitude"),
+    (lambda: maps.truncation_gp([410e3]), TypeError, "altitude"),
+])
+def test_linear_model_bad_input_names_the_parameter(call, error, name):
+    """An array for a scalar, a truthy string for a flag or a missing T_s is named, not met deep in numpy."""
+    with pytest.raises(error, match=name):
+        call()

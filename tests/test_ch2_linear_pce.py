@@ -9,7 +9,7 @@ import pytest
 from scipy import linalg
 
 from repro.ch2_thrust.linear import model as lm
-from repro.ch2_thrust.linear import pce
+from repro.ch2_thrust.linear import pce, truncation
 
 R0 = 6378136.3 + 400e3
 GP_R, GP_S = (7.56e-6, 26.7), (5.26e-6, 20.4)  # gravity_truncation_gp(400 km)
@@ -105,3 +105,44 @@ def test_kl_matches_the_dense_eigensolver(duration, length):
         if gaps[k] > 1e-6 and (k == 0 or gaps[k - 1] > 1e-6):
             assert abs(abs(kl.eigenvectors[:, k] @ vectors[:, k]) - 1.0) < 1e-6
     assert kl.captured == pytest.approx(values.sum() / np.trace(dense), rel=1e-12)
+
+
+_RNG = np.random.default_rng(0)
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: pce.squared_exponential(1.0, [1e-6, 2e-6], 20.0), TypeError, "sd"),
+    (lambda: pce.karhunen_loeve(200.0, 10.0, 1e-6, 20.0, True), TypeError, "modes"),
+    (lambda: pce.karhunen_loeve(200.0, 10.0, 1e-6, 20.0, 3.0), TypeError, "modes"),
+    (lambda: (pce.karhunen_loeve(200.0, 10.0, 1e-6, 20.0, 1), pce.karhunen_loeve(200.0, 10.0, 1e-6, 20.0, True)), TypeError, "modes"),
+    (lambda: pce.karhunen_loeve(200.0, 10.0, 0.0, 20.0, 3), ValueError, "sd"),
+    (lambda: pce.karhunen_loeve([200.0], 10.0, 1e-6, 20.0, 3), TypeError, "duration"),
+    (lambda: pce.multi_indices(2.5, 2), TypeError, "dimension"),
+    (lambda: pce.hermite_basis([[math.nan, 0.0]], pce.multi_indices(2, 2)), ValueError, "xi"),
+    (lambda: pce.hermite_basis([[0.1, 0.2, 0.3]], pce.multi_indices(2, 2)), ValueError, "indices"),
+    (lambda: pce.fit_pce(np.zeros((5, 2, 1)), np.zeros((5, 1)), 1), ValueError, "xi"),
+    (lambda: pce.fit_pce(np.zeros((5, 2)), np.ones((5, 1)), 1), ValueError, "xi"),  # rank deficient
+    (lambda: pce.fit_pce(_RNG.standard_normal((6, 2)), np.ones((6, 1)), 1.5), TypeError, "degree"),
+    (lambda: pce.pce_covariance(pce.multi_indices(2, 1), np.ones((4, 2))), ValueError, "coefficients"),
+    (lambda: pce.noisy_planar_orbit(-R0, 10.0, 3, np.zeros((1, 3)), np.zeros((1, 3))), ValueError, "radius"),
+    (lambda: pce.noisy_planar_orbit(R0, math.nan, 3, np.zeros((1, 3)), np.zeros((1, 3))), ValueError, "step"),
+    (lambda: pce.noisy_planar_orbit(R0, 10.0, 5, np.zeros((1, 3)), np.zeros((1, 3))), ValueError, "n_steps"),
+    (lambda: pce.noisy_planar_orbit(R0, 10.0, 3, np.full((1, 3), math.nan), np.zeros((1, 3))), ValueError, "noise_radial"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], R0, GP_R, GP_S, 3, 1, 60, 0.0, _RNG), ValueError, "step must"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], -R0, GP_R, GP_S, 3, 1, 60, 10.0, _RNG), ValueError, "radius"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], R0, GP_R[:1], GP_S, 3, 1, 60, 10.0, _RNG), ValueError, "gp_radial"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], R0, GP_R, GP_S, 3, 1, 60.0, 10.0, _RNG), TypeError, "samples"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], R0, GP_R, GP_S, 3, 0, 60, 10.0, _RNG), ValueError, "degree"),
+    (lambda: pce.model_error_pce([0.0, 100.0, 200.0], R0, GP_R, GP_S, 3, 1, 60, 10.0, _RNG, mu=0.0), ValueError, "mu"),
+    (lambda: pce.model_error_pce([0.0, 10.0], R0, GP_R, GP_S, 3, 1, 60, 10.0, _RNG), ValueError, "times"),
+    (lambda: truncation.gravity_truncation_gp(410e3, duration=300.0, step=10.0, max_lag=0.0), ValueError, "max_lag"),
+    (lambda: truncation.gravity_truncation_gp(410e3, duration=100.0, step=10.0, max_lag=500.0), ValueError, "max_lag"),
+    (lambda: truncation.gravity_truncation_gp(410e3, duration=300.0, step=-10.0), ValueError, "step"),
+    (lambda: truncation.gravity_truncation_gp(410e3, inclination=math.nan), ValueError, "inclination"),
+    (lambda: truncation.gravity_truncation_gp(410e3, degree_low=70), ValueError, "degree_low"),
+    (lambda: truncation.gravity_truncation_gp(410e3, degree_low="30"), TypeError, "degree_low"),
+])
+def test_pce_bad_input_names_the_parameter(call, error, name):
+    """A cached modes of 3.0, a zero-sd process, a rank-deficient fit or a one-lag kernel fit is named, not returned."""
+    with pytest.raises(error, match=name):
+        call()

@@ -63,3 +63,25 @@ def test_random_feasible_times_respect_the_constraints():
     assert t[0] >= 0 and t[-1] <= 36000.0 and np.min(np.diff(t)) >= 300.0 - 1e-9
     with pytest.raises(ValueError):
         timing.random_feasible_times(1000.0, 50, 300.0, np.random.default_rng(2))
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda p: timing.acceleration_variance([0.0, 600.0], R0, 300.0, p, 3.33, gradient="no"), TypeError, "gradient"),
+    (lambda p: timing.acceleration_variance([0.0, 600.0], R0, None, p, 3.33), TypeError, "switch_time"),
+    (lambda p: timing.acceleration_gain([0.0, 600.0], R0, None, p, 3.33), TypeError, "switch_time"),
+    (lambda p: timing.variance_at_trial_times([0.0, 600.0], np.nan, R0, 300.0, p, 3.33), ValueError, "duration"),
+    (lambda p: timing.uniform_times(600.0, 2.5), TypeError, "count"),
+    (lambda p: timing.random_feasible_times(np.nan, 3, 10.0, np.random.default_rng(0)), ValueError, "duration"),
+    (lambda p: timing.random_feasible_times(100.0, 3, -10.0, np.random.default_rng(0)), ValueError, "min_spacing"),
+    (lambda p: timing.random_feasible_times(100.0, 0, 10.0, np.random.default_rng(0)), ValueError, "count"),
+    (lambda p: timing.random_feasible_times(100.0, 3, 10.0, 0), TypeError, "rng"),
+    (lambda p: timing.optimise_measurement_times(R0, 3600.0, 5, 3000.0, p, 3.33), ValueError, "min_spacing"),
+    (lambda p: timing.optimise_measurement_times(R0, 3600.0, 5, 60.0, p, 3.33, starts=0), ValueError, "starts"),
+    (lambda p: timing.optimise_measurement_times(R0, 3600.0, 5, 60.0, p, 3.33, maxiter=0), ValueError, "maxiter"),
+    (lambda p: timing.optimise_measurement_times(R0, 3600.0, 5, 60.0, p, 3.33, starts=2.5, rng=np.random.default_rng(0)),
+     TypeError, "starts"),
+])
+def test_timing_bad_input_names_the_parameter(call, error, name):
+    """An infeasible spacing, a zero start count or a NaN span is named, not run as an optimum or a NaN plan."""
+    with pytest.raises(error, match=name):
+        call(linear_curves.timing_prior(CFG))

@@ -11,7 +11,7 @@ import pytest
 from repro.ch2_thrust.enkf import modelerror
 from repro.ch2_thrust.enkf.runs import analytic_fit, radial_model
 from repro.ch2_thrust.enkf.inference import observe, power_law_exponent, scenario_from_config, threshold_crossing
-from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, keplerian_to_state, noisy_measurements, satkit_trajectory
+from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state, noisy_measurements, satkit_trajectory
 
 EPOCH = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
 
@@ -202,5 +202,48 @@ def test_model_error_reduction_is_the_smallest_shared_ratio():
 ])
 def test_model_error_helpers_bad_input(call, error, name):
     """A NaN angle or a non-positive acceleration is named, not turned into a NaN state or log10."""
+    with pytest.raises(error, match=name):
+        call()
+
+
+_R = np.array([7e6, 0.0, 0.0])
+_V = np.array([0.0, 7.5e3, 0.0])
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: keplerian_to_state(7e6, 0.0, math.nan, 0.0, 0.0, 0.0), ValueError, "inclination"),  # was a NaN state
+    (lambda: keplerian_to_state(7e6, 0.1, 0.0, 0.0, 0.0, 0.0, -1.0), ValueError, "mu"),
+    (lambda: keplerian_to_state("7e6", 0.0, 0.0, 0.0, 0.0, 0.0), TypeError, "a must"),
+    (lambda: keplerian_to_state(np.array([7e6, 8e6]), 0.0, 0.0, 0.0, 0.0, 0.0), TypeError, "a must"),
+    (lambda: Forces(gravity_degree=2.5), TypeError, "gravity_degree"),
+    (lambda: Forces(gravity_degree=71), ValueError, "gravity_degree"),
+    (lambda: Forces(drag="no"), TypeError, "drag"),  # truthy: the force would be on
+    (lambda: satkit_trajectory(np.r_[_R, _V], EPOCH, [60.0], forces="all"), TypeError, "forces"),
+    (lambda: satkit_trajectory(np.array([6e6, 0.0, 0.0, 0.0, 7.6e3, 0.0]), EPOCH, [60.0]), ValueError, "state0"),
+    (lambda: noisy_measurements(np.zeros((2, 3)), 1.0, 0), TypeError, "rng"),
+    (lambda: geodetic_radius(np.full((1, 3), math.nan), EPOCH, [0.0]), ValueError, "positions"),
+    (lambda: geodetic_radius(np.full((1, 3), 7e6), "2021-06-01", [0.0]), TypeError, "epoch"),
+    (lambda: geodetic_radius(np.full((1, 3), 7e6), EPOCH, [math.nan]), ValueError, "times"),
+    (lambda: modelerror.rtn_basis(np.zeros((1, 3)), np.ones((1, 3))), ValueError, "positions"),
+    (lambda: modelerror.rtn_basis(_R[None], _R[None]), ValueError, "positions"),  # radial velocity: no cross-track axis
+    (lambda: modelerror.rtn_basis(np.ones((2, 3)), np.ones((3, 3))), ValueError, "velocities"),
+    (lambda: modelerror.gaussian_fit([]), ValueError, "samples"),
+    (lambda: modelerror.sample_autocovariance(np.ones((3, 10)), 1.0, 1.0), ValueError, "samples"),
+    (lambda: modelerror.squared_exponential(1.0, 1.0, 0.0), ValueError, "length"),
+    (lambda: modelerror.squared_exponential(math.nan, 1.0, 1.0), ValueError, "lag"),
+    (lambda: modelerror.fit_kernel(np.arange(20) * 10.0, np.zeros(20)), ValueError, "autocovariance"),
+    (lambda: modelerror.truncation_error(EPOCH, 410e3, 0.9, 120.0, 60.0, high=30, low=70), ValueError, "low"),
+    (lambda: modelerror.truncation_error(EPOCH, 410e3, 0.9, "120", 60.0), TypeError, "duration"),
+    (lambda: modelerror.force_accelerations(EPOCH, 410e3, 0.9, 4.0, 0.1, 0.1, points=0), ValueError, "points"),
+    (lambda: modelerror.force_accelerations("2021-06-01", 410e3, 0.9, 4.0, 0.1, 0.1), TypeError, "epoch"),
+    (lambda: power_law_exponent([1.0, 2.0], [1.0, math.nan]), ValueError, "y"),
+    (lambda: power_law_exponent([1.0, 1.0], [1.0, 2.0]), ValueError, "distinct x"),
+    (lambda: power_law_exponent([1.0, 2.0, 3.0], [1.0, 2.0]), ValueError, "length"),
+    (lambda: threshold_crossing([1.0, math.inf], [3.0, 1.0], 2.0), ValueError, "x must"),
+    (lambda: threshold_crossing([1.0, 2.0, 3.0], [3.0, math.nan, 1.0], 2.0), ValueError, "y must"),
+    (lambda: threshold_crossing([1.0, 2.0], [3.0, 1.0], "2"), TypeError, "threshold"),
+])
+def test_truth_and_fit_helpers_bad_input_names_the_parameter(call, error, name):
+    """A NaN angle, a truthy force toggle, a radial velocity or a non-finite sweep point is named, not a NaN."""
     with pytest.raises(error, match=name):
         call()

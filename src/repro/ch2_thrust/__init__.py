@@ -18,8 +18,9 @@ Two halves, one folder each; :mod:`.environment` (satkit's offline data) serves 
   :mod:`.enkf.tables`.
 - :mod:`.linear` -- Part 2 (§2.7-2.9), the linear measurement model:
   :mod:`.linear.sensitivities` and :mod:`.linear.model` (Eqs. 2.19-2.40),
-  :mod:`.linear.pce` (the gravity-truncation process), :mod:`.linear.maps`
-  (Tables 2.5-2.6), :mod:`.linear.timing` (§2.9); the rules' glue in
+  :mod:`.linear.pce` and :mod:`.linear.truncation` (the gravity-truncation
+  process), :mod:`.linear.maps` (Tables 2.5-2.6), :mod:`.linear.timing`
+  (§2.9); the rules' glue in
   :mod:`.linear.curves`, :mod:`.linear.store`, :mod:`.linear.computed`,
   :mod:`.linear.figures`.
 """

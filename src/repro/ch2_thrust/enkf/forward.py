@@ -96,7 +96,17 @@ def step_grid(times: np.ndarray, max_step: float) -> np.ndarray:
     -------
     numpy.ndarray, shape (k,)
         Grid times (s) from 0, holding every output time exactly.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is not a 1-D array of finite numbers >= 0 in
+        non-decreasing order, or ``max_step`` is not one finite number > 0.
     """
+    times = _checks.nonnegative("times", times)
+    if times.ndim != 1 or np.any(np.diff(times) < 0):
+        raise ValueError(f"times must be a 1-D array in non-decreasing order (s), got {times!r}")
+    max_step = _checks.positive_scalar("max_step", max_step)
     knots = np.concatenate([[0.0], times])
     grid = [0.0]
     for t0, t1 in zip(knots[:-1], knots[1:]):
@@ -123,7 +133,19 @@ def gcrf_to_itrf_matrices(epoch: _dt.datetime, seconds: np.ndarray) -> np.ndarra
     -------
     numpy.ndarray, shape (n, 3, 3)
         Rotation matrices (dimensionless).
+
+    Raises
+    ------
+    TypeError
+        If ``epoch`` is not a ``datetime.datetime`` or ``seconds`` is not real.
+    ValueError
+        If ``seconds`` is not a finite 1-D array.
     """
+    if not isinstance(epoch, _dt.datetime):
+        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    seconds = _checks.finite("seconds", seconds)
+    if seconds.ndim != 1:
+        raise ValueError(f"seconds must be a 1-D array (s), got shape {seconds.shape}")
     seconds = np.ascontiguousarray(seconds, dtype=float)
     return _rotations(epoch.isoformat(), seconds.tobytes()).copy()
 
@@ -204,10 +226,14 @@ def propagate_ensemble(
     ------
     TypeError
         If a numeric argument is not a real number (or array of them), ``degree``
-        is not an integer, or ``epoch`` is not a ``datetime.datetime``.
+        is not an integer, ``epoch`` is not a ``datetime.datetime``,
+        ``process_noise`` is not a :class:`GaussianProcessNoise`, or
+        ``return_velocity`` or ``progress`` is not a bool.
     ValueError
-        If ``states`` is not finite with shape (members, 6) or a position lies
-        inside the gravity model's reference sphere; ``times`` is empty,
+        If ``states`` is not finite with shape (members, 6), a position lies
+        inside the gravity model's reference sphere, or (with a powered phase
+        or process noise, which need the along-track axis h x r) a velocity is
+        parallel to its position; ``times`` is empty,
         negative or not strictly increasing; ``mass`` or ``max_step`` is not
         > 0; ``powered_until`` is not finite; ``thrust`` or ``drag_coefficient``
         is not finite or has the wrong shape; ``degree`` is outside [1, 70].
@@ -230,12 +256,19 @@ def propagate_ensemble(
     mass = _checks.positive_scalar("mass", mass)
     max_step = _checks.positive_scalar("max_step", max_step)
     powered_until = _checks.finite_scalar("powered_until", powered_until)
+    if process_noise is not None and not isinstance(process_noise, GaussianProcessNoise):
+        raise TypeError(f"process_noise must be a GaussianProcessNoise or None, got {type(process_noise).__name__}")
+    _checks.flag("return_velocity", return_velocity), _checks.flag("progress", progress)  # "no" would switch them on
     radius, nmax, rec_a, rec_b, wrow = compiled_terms(degree)  # checks degree
     # the spherical-harmonic series converges only outside the reference sphere
     smallest = float(np.min(np.linalg.norm(states[:, :3], axis=1))) if members else np.inf
     if not smallest > radius:
         raise ValueError(f"states: every position must lie outside the gravity model's reference sphere "
                          f"(|r| > {radius} m), got |r| = {smallest} m")
+    # the thrust and noise axes divide by |h x r|: zero for a radial velocity
+    if (powered_until > 0 or process_noise is not None) and members:
+        if not np.all(np.linalg.norm(np.cross(states[:, :3], states[:, 3:]), axis=1) > 0):
+            raise ValueError("states: with thrust or process noise every velocity must have a component across its position")
     thrust = _per_member(thrust, members, "thrust")
     kappa = _per_member(drag_coefficient, members, "drag_coefficient")
     # a negative kappa is unphysical but a Gaussian prior can draw one; it is

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from repro import _checks
 from repro.ch2_thrust.enkf.update import enkf_update
 from repro.ch2_thrust.enkf.forward import propagate_ensemble
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
@@ -46,6 +47,17 @@ class Scenario:
         C_D A, C_R A of the truth model (m^2).
     truth_forces : Forces
         satkit force model of the data.
+
+    Raises
+    ------
+    TypeError
+        If ``epoch`` is not a ``datetime.datetime``, ``truth_forces`` is not a
+        :class:`Forces`, or a number is not real.
+    ValueError
+        If ``state0`` is not 6 finite numbers, ``mass``, ``duration`` or
+        ``interval`` is not finite and > 0, ``interval`` exceeds ``duration``,
+        ``thrust``, ``sigma`` or an area coefficient is not finite and >= 0, or
+        ``powered_until`` is not finite.
     """
 
     epoch: _dt.datetime
@@ -59,6 +71,21 @@ class Scenario:
     drag_area_coefficient: float = 0.1
     srp_area_coefficient: float = 0.1
     truth_forces: Forces = Forces()
+
+    def __post_init__(self):
+        if not isinstance(self.epoch, _dt.datetime):
+            raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(self.epoch).__name__}")
+        if _checks.finite("state0", self.state0).shape != (6,):
+            raise ValueError(f"state0 must have shape (6,), got {np.shape(self.state0)}")
+        for name in ("mass", "duration", "interval"):
+            _checks.positive_scalar(name, getattr(self, name))
+        for name in ("thrust", "sigma", "drag_area_coefficient", "srp_area_coefficient"):
+            _checks.nonnegative_scalar(name, getattr(self, name))
+        _checks.finite_scalar("powered_until", self.powered_until)
+        if self.interval > self.duration:  # the measurements would be the initial state alone
+            raise ValueError(f"interval ({self.interval} s) must not exceed duration ({self.duration} s)")
+        if not isinstance(self.truth_forces, Forces):
+            raise TypeError(f"truth_forces must be a Forces, got {type(self.truth_forces).__name__}")
 
     @property
     def times(self) -> np.ndarray:
@@ -164,14 +191,21 @@ def prior_ensemble(scenario: Scenario, prior: dict, members: int, rng: np.random
     Raises
     ------
     TypeError
-        If ``members`` is not an integer.
+        If ``members`` is not an integer, ``rng`` is not a
+        ``numpy.random.Generator`` or a ``prior`` value is not one real number.
     ValueError
-        If ``members`` < 2.
+        If ``members`` < 2, a ``prior`` sd is not finite and >= 0 or a mean is
+        not finite.
+    KeyError
+        If ``prior`` lacks a setting.
     """
-    if isinstance(members, bool) or not isinstance(members, (int, np.integer)):
-        raise TypeError(f"members must be an integer, got {members!r}")
-    if members < 2:
-        raise ValueError(f"members must be >= 2, got {members}")
+    members = _checks.integer("members", members, minimum=2)
+    _checks.generator("rng", rng)
+    # a negative sd would be silently mirrored, a NaN only caught (as "ensemble") in the update
+    for key in ("position_sd", "velocity_sd", "thrust_sd_fraction") + (("drag_coefficient_sd",) if with_drag else ()):
+        _checks.nonnegative_scalar(f"prior[{key!r}]", prior[key])
+    for key in ("thrust_mean_fraction",) + (("drag_coefficient_mean",) if with_drag else ()):
+        _checks.finite_scalar(f"prior[{key!r}]", prior[key])
     sd_state = np.array([prior["position_sd"]] * 3 + [prior["velocity_sd"]] * 3)
     centre = scenario.state0 + sd_state * rng.standard_normal(6)
     cols = [centre + sd_state * rng.standard_normal((members, 6))]
@@ -220,7 +254,18 @@ def posterior(
     Returns
     -------
     prior_psi, posterior_psi : ndarray, shape (members, 8 or 7)
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``measured`` is not a finite array of shape (len(scenario.times), 3),
+        or as :func:`prior_ensemble`,
+        :func:`repro.ch2_thrust.enkf.forward.propagate_ensemble` and
+        :func:`repro.ch2_thrust.enkf.update.enkf_update`.
     """
+    measured = _checks.finite("measured", measured)
+    if measured.shape != (scenario.times.size, 3):
+        raise ValueError(f"measured must have shape ({scenario.times.size}, 3) (one position per measurement time), got {measured.shape}")
     psi = prior_ensemble(scenario, prior, members, rng, with_drag)
     noise = None
     if process_noise is not None:
@@ -249,12 +294,17 @@ def power_law_exponent(x, y) -> float:
 
     Raises
     ------
+    TypeError
+        If ``x`` or ``y`` is not real.
     ValueError
-        If there are fewer than two points or a value is <= 0.
+        If a value is not finite or is <= 0, ``x`` and ``y`` are not 1-D of one
+        length, there are fewer than two points, or the ``x`` are all equal.
     """
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    if x.size < 2 or np.any(x <= 0) or np.any(y <= 0):
-        raise ValueError("need at least two positive points")
+    x, y = _checks.positive("x", x), _checks.positive("y", y)
+    if x.ndim != 1 or x.shape != y.shape:
+        raise ValueError(f"x and y must be 1-D arrays of one length, got shapes {x.shape} and {y.shape}")
+    if x.size < 2 or np.all(x == x[0]):  # one abscissa fixes no slope
+        raise ValueError("need at least two positive points with distinct x")
     return float(np.polyfit(np.log(x), np.log(y), 1)[0])
 
 
@@ -286,8 +336,11 @@ def threshold_crossing(x, y, threshold: float) -> float:
         If the inputs are not positive and increasing, or the crossing is not
         inside the sweep (``y[0]`` already at or below ``threshold``, or no
         point reaches it): extrapolating past the sweep would be a guess.
+    TypeError
+        If an argument is not real, or ``threshold`` is not one number.
     """
-    x, y = np.asarray(x, float), np.asarray(y, float)
+    x, y = _checks.finite("x", x), _checks.finite("y", y)
+    threshold = _checks.finite_scalar("threshold", threshold)
     if x.ndim != 1 or x.shape != y.shape or x.size < 2:
         raise ValueError("x and y must be 1-D arrays of the same length >= 2")
     if np.any(x <= 0) or np.any(np.diff(x) <= 0):

@@ -14,7 +14,7 @@ import datetime as _dt
 
 import numpy as np
 
-from repro._checks import finite, finite_scalar, positive_scalar
+from repro._checks import finite, finite_scalar, integer, positive_scalar
 from repro.ch2_thrust.environment import satkit as _satkit
 from repro.ch2_thrust.enkf.forward import gcrf_to_itrf_matrices
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration
@@ -74,7 +74,18 @@ def rtn_basis(positions: np.ndarray, velocities: np.ndarray) -> np.ndarray:
     -------
     numpy.ndarray, shape (n, 3, 3)
         Unit vectors (dimensionless); ``[:, k]`` is axis k.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If the arrays are not finite with one shape (..., 3), or a position is
+        zero or parallel to its velocity (no radial or cross-track axis).
     """
+    positions, velocities = finite("positions", positions), finite("velocities", velocities)
+    if positions.shape != velocities.shape or positions.ndim == 0 or positions.shape[-1] != 3:
+        raise ValueError(f"positions and velocities must share a shape (..., 3), got {positions.shape} and {velocities.shape}")
+    if not np.all(np.linalg.norm(np.cross(positions, velocities), axis=-1) > 0):
+        raise ValueError("positions: every position must be non-zero and not parallel to its velocity")
     radial = positions / np.linalg.norm(positions, axis=-1, keepdims=True)
     h = np.cross(positions, velocities)
     cross = h / np.linalg.norm(h, axis=-1, keepdims=True)
@@ -104,13 +115,26 @@ def truncation_error(epoch: _dt.datetime, altitude: float, inclination: float, d
     error : ndarray, shape (n, 3)
         g_high - g_low in radial/along-track/cross-track axes (m/s^2).
 
+    Raises
+    ------
+    TypeError
+        If ``duration`` or ``interval`` is not one real number, a degree is
+        not an integer, or ``epoch`` is not a ``datetime.datetime``.
+    ValueError
+        If not ``duration > interval > 0`` (finite), not
+        ``1 <= low < high <= 70``, or as :func:`circular_state`.
+
     Notes
     -----
     Thesis §2.4, Fig. 2-1. The orbit is propagated by satkit with the
     ``high``-degree field only.
     """
+    finite_scalar("duration", duration), finite_scalar("interval", interval)
     if not duration > interval > 0:
         raise ValueError("need duration > interval > 0 (s)")
+    high, low = integer("high", high), integer("low", low)
+    if not 1 <= low < high <= 70:  # swapped degrees would flip the error's sign
+        raise ValueError(f"need 1 <= low < high <= 70 (JGM-3 degrees), got low={low}, high={high}")
     times = np.arange(0.0, duration + 0.5 * interval, interval)
     forces = Forces(gravity_degree=high, drag=False, srp=False, sun=False, moon=False, tides=False, relativity=False)
     pos, vel = satkit_trajectory(circular_state(altitude, inclination), epoch, times, forces=forces, return_velocity=True)
@@ -140,11 +164,14 @@ def gaussian_fit(samples: np.ndarray) -> tuple[float, float]:
     Raises
     ------
     TypeError, ValueError
-        If ``samples`` is not real or not finite.
+        If ``samples`` is not real or not finite, or holds fewer than two values.
     """
     from scipy import stats  # here, not at the top: most ensemble jobs never fit
 
-    mean, std = stats.norm.fit(finite("samples", samples))
+    samples = finite("samples", samples)
+    if samples.size < 2:  # none gives a NaN fit, one a zero sd
+        raise ValueError(f"samples must hold at least two values, got {samples.size}")
+    mean, std = stats.norm.fit(samples)
     return float(mean), float(std)
 
 
@@ -174,6 +201,8 @@ def sample_autocovariance(samples: np.ndarray, interval: float, max_lag: float):
         ``max_lag`` is not shorter than the record.
     """
     x = finite("samples", samples)
+    if x.ndim != 1:
+        raise ValueError(f"samples must be a 1-D record, got shape {x.shape}")
     x = x - np.mean(x)
     n_lag = int(round(positive_scalar("max_lag", max_lag) / positive_scalar("interval", interval)))
     if not 0 < n_lag < x.size:
@@ -198,7 +227,18 @@ def squared_exponential(lag, scale, length):
     -------
     numpy.ndarray
         Autocovariance (the data's unit squared), shape of ``lag``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``lag`` is not finite, ``scale`` is not one finite number, or
+        ``length`` is not one finite number > 0.
     """
+    return _squared_exponential(finite("lag", lag), finite_scalar("scale", scale), positive_scalar("length", length))
+
+
+def _squared_exponential(lag, scale, length):
+    """:func:`squared_exponential` unchecked: curve_fit's trial parameters may leave the range."""
     return scale**2 * np.exp(-0.5 * (np.asarray(lag) / length) ** 2)
 
 
@@ -228,7 +268,8 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     ValueError
         If an argument is not finite, ``lags`` and ``autocovariance`` differ in
         length, ``lags`` does not start at 0 and increase, ``fit_lag`` is not
-        > 0, or fewer than three lags are <= ``fit_lag``.
+        > 0, fewer than three lags are <= ``fit_lag``, or the zero-lag
+        autocovariance (the variance) is not > 0.
 
     Notes
     -----
@@ -247,8 +288,11 @@ def fit_kernel(lags: np.ndarray, autocovariance: np.ndarray, fit_lag: float = 12
     keep = lags <= fit_lag
     if keep.sum() < 3:
         raise ValueError("need at least three lags below fit_lag")
+    # a zero (or negative) variance has no kernel to fit: curve_fit would return its start values
+    if not autocovariance[0] > 0:
+        raise ValueError(f"autocovariance at lag 0 (the variance) must be > 0, got {autocovariance[0]}")
     p0 = (np.sqrt(max(autocovariance[0], 1e-300)), max(lags[keep][-1] / 3, lags[1]))
-    (scale, length), _ = optimize.curve_fit(squared_exponential, lags[keep], autocovariance[keep], p0=p0, maxfev=10000)
+    (scale, length), _ = optimize.curve_fit(_squared_exponential, lags[keep], autocovariance[keep], p0=p0, maxfev=10000)
     return float(abs(scale)), float(abs(length))
 
 
@@ -280,8 +324,22 @@ def force_accelerations(epoch: _dt.datetime, altitude: float, inclination: float
     dict
         RMS acceleration per source (m/s^2): ``gravity_truncation``,
         ``drag``, ``moon``, ``sun``, ``srp``, ``planets``.
+
+    Raises
+    ------
+    TypeError
+        If ``epoch`` is not a ``datetime.datetime``, ``points`` is not an
+        integer, or a number is not real.
+    ValueError
+        If ``points`` < 1, ``dt`` is not finite and > 0, or as
+        :func:`circular_state` and :func:`repro.ch2_thrust.enkf.truth.satkit_trajectory`.
     """
     sk = _satkit()
+    if not isinstance(epoch, _dt.datetime):
+        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    points = integer("points", points, minimum=1)  # no states: the RMS of nothing is a NaN
+    positive_scalar("dt", dt)
+    finite_scalar("altitude", altitude)
     if epoch.tzinfo is None:
         epoch = epoch.replace(tzinfo=_dt.timezone.utc)
     base = dict(gravity_degree=30, drag=False, srp=False, sun=False, moon=False, tides=False, relativity=False)

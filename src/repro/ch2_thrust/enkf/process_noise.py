@@ -38,6 +38,15 @@ class GaussianProcessNoise:
         its strength depends on ``hold``, not on the integration step). With
         None, each step holds the exact *average* of the process over the
         step (:func:`gp_step_averages`; the continuous GP's impulse).
+
+    Raises
+    ------
+    TypeError
+        If ``scale`` or ``length`` is not a sequence of real numbers, or
+        ``rng`` is not a ``numpy.random.Generator``.
+    ValueError
+        If ``scale`` or ``length`` does not hold three values, a scale is not
+        finite and >= 0, a length or ``hold`` is not finite and > 0.
     """
 
     scale: tuple
@@ -46,6 +55,13 @@ class GaussianProcessNoise:
     hold: float | None = None
 
     def __post_init__(self):
+        for name in ("scale", "length"):
+            try:
+                len(getattr(self, name))
+            except TypeError:
+                raise TypeError(f"process_noise {name} must be a sequence of three numbers, got {getattr(self, name)!r}") from None
+        # checked here: a wrong rng would only fail at the first draw, inside the propagation
+        _checks.generator("process_noise rng", self.rng)
         if len(self.scale) != 3 or len(self.length) != 3:
             raise ValueError("process_noise scale and length need three axes (radial, along-track, cross-track)")
         for scale, length in zip(self.scale, self.length):
@@ -87,8 +103,9 @@ def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng:
     Raises
     ------
     TypeError, ValueError
-        If ``times`` is not finite, ``scale`` is not >= 0 or ``length`` is not > 0
-        (finite numbers).
+        If ``times`` is not a finite 1-D array, ``scale`` is not >= 0 or
+        ``length`` is not > 0 (finite numbers), ``n`` is not an integer >= 0,
+        or ``rng`` is not a ``numpy.random.Generator``.
 
     Notes
     -----
@@ -97,7 +114,10 @@ def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng:
     Cholesky factor of the near-singular squared-exponential matrix finite.
     """
     times = _checks.finite("times", times)
+    if times.ndim != 1:
+        raise ValueError(f"times must be a 1-D array (s), got shape {times.shape}")
     _check_kernel(scale, length)
+    _check_draws(n, rng)
     lag = times[:, None] - times[None, :]
     cov = np.exp(-0.5 * (lag / length) ** 2) + 1e-9 * np.eye(times.size)
     return scale * rng.standard_normal((n, times.size)) @ np.linalg.cholesky(cov).T
@@ -106,6 +126,11 @@ def gp_realisations(times: np.ndarray, scale: float, length: float, n: int, rng:
 def _check_kernel(scale, length):
     _checks.nonnegative_scalar("process_noise scale", scale)  # m/s^2
     _checks.positive_scalar("process_noise length", length)  # s
+
+
+def _check_draws(n, rng):
+    n = _checks.integer("n", n, minimum=0)
+    _checks.generator("rng", rng)
 
 
 def _se_double_integral(u, length):
@@ -137,7 +162,8 @@ def gp_step_averages(edges: np.ndarray, scale: float, length: float, n: int, rng
     ------
     TypeError, ValueError
         If ``edges`` is not finite and strictly increasing, ``scale`` is not >= 0 or
-        ``length`` is not > 0 (finite numbers).
+        ``length`` is not > 0 (finite numbers), ``n`` is not an integer >= 0,
+        or ``rng`` is not a ``numpy.random.Generator``.
 
     Notes
     -----
@@ -153,6 +179,7 @@ def gp_step_averages(edges: np.ndarray, scale: float, length: float, n: int, rng
     if edges.ndim != 1 or edges.size < 2 or np.any(np.diff(edges) <= 0):
         raise ValueError(f"edges must be at least two strictly increasing times (s), got shape {edges.shape}")
     _check_kernel(scale, length)
+    _check_draws(n, rng)
     a, b = edges[:-1], edges[1:]
     h = b - a
 

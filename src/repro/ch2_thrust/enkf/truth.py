@@ -29,11 +29,28 @@ from repro.ch2_thrust.environment import satkit as _satkit
 
 #: Earth's gravitational parameter of JGM-3 (m^3/s^2), header of JGM3.gfc.
 MU_JGM3 = 3.986004415e14
+#: Reference (equatorial) radius of JGM-3 (m), header of JGM3.gfc.
+RADIUS_JGM3 = 6378136.3
 
 
 @dataclass(frozen=True)
 class Forces:
-    """Which forces the satkit truth model includes (all on = the §2.3 high-fidelity model)."""
+    """Which forces the satkit truth model includes (all on = the §2.3 high-fidelity model).
+
+    Attributes
+    ----------
+    gravity_degree : int
+        Degree and order of the JGM-3 field, 0 to 70.
+    drag, srp, sun, moon, tides, relativity : bool
+        Force toggles.
+
+    Raises
+    ------
+    TypeError
+        If ``gravity_degree`` is not an integer or a toggle is not a bool.
+    ValueError
+        If ``gravity_degree`` is outside [0, 70].
+    """
 
     gravity_degree: int = 70
     drag: bool = True
@@ -42,6 +59,11 @@ class Forces:
     moon: bool = True
     tides: bool = True
     relativity: bool = True
+
+    def __post_init__(self):
+        _checks.integer("gravity_degree", self.gravity_degree, 0, 70)  # JGM-3's degrees
+        for name in ("drag", "srp", "sun", "moon", "tides", "relativity"):
+            _checks.flag(name, getattr(self, name))  # "no" would switch the force on
 
 
 def keplerian_to_state(a, e, inclination, raan, argument_of_perigee, mean_anomaly, mu=MU_JGM3):
@@ -62,7 +84,19 @@ def keplerian_to_state(a, e, inclination, raan, argument_of_perigee, mean_anomal
     -------
     ndarray, shape (6,)
         Position (m) and velocity (m/s).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a single real number.
+    ValueError
+        If an argument is not finite, ``a`` or ``mu`` is not > 0, or ``e`` is
+        outside [0, 1).
     """
+    a, e, mu = _checks.finite_scalar("a", a), _checks.finite_scalar("e", e), _checks.positive_scalar("mu", mu)
+    inclination, raan = _checks.finite_scalar("inclination", inclination), _checks.finite_scalar("raan", raan)
+    argument_of_perigee = _checks.finite_scalar("argument_of_perigee", argument_of_perigee)
+    mean_anomaly = _checks.finite_scalar("mean_anomaly", mean_anomaly)
     if not a > 0:
         raise ValueError(f"a must be > 0 (m), got {a}")
     if not 0 <= e < 1:
@@ -137,10 +171,12 @@ def satkit_trajectory(
     Raises
     ------
     TypeError
-        If a numeric argument is not a real number (or array of them), or
-        ``epoch`` is not a ``datetime.datetime``.
+        If a numeric argument is not a real number (or array of them),
+        ``epoch`` is not a ``datetime.datetime`` or ``forces`` is not a
+        :class:`Forces`.
     ValueError
-        If ``state0`` is not 6 finite numbers, ``times`` is empty, negative or
+        If ``state0`` is not 6 finite numbers with the position outside the
+        JGM-3 reference sphere, ``times`` is empty, negative or
         not strictly increasing, ``mass`` is not > 0, ``thrust`` or an area
         coefficient is < 0, or ``powered_until`` is not finite.
     """
@@ -148,6 +184,12 @@ def satkit_trajectory(
     state0 = _checks.finite("state0", state0)
     if state0.shape != (6,):
         raise ValueError(f"state0 must have shape (6,), got {state0.shape}")
+    # inside it satkit's integrator fails with an opaque "step error is not finite"
+    if not np.linalg.norm(state0[:3]) > RADIUS_JGM3:
+        raise ValueError(f"state0: the position must lie outside the JGM-3 reference sphere (|r| > {RADIUS_JGM3} m), "
+                         f"got |r| = {np.linalg.norm(state0[:3])} m")
+    if not isinstance(forces, Forces):
+        raise TypeError(f"forces must be a Forces, got {type(forces).__name__}")
     mass = _checks.positive_scalar("mass", mass)
     thrust = _checks.nonnegative_scalar("thrust", thrust)
     powered_until = _checks.finite_scalar("powered_until", powered_until)
@@ -205,12 +247,14 @@ def noisy_measurements(positions, sigma: float, rng: np.random.Generator) -> np.
     Raises
     ------
     TypeError
-        If ``positions`` or ``sigma`` is not real.
+        If ``positions`` or ``sigma`` is not real, or ``rng`` is not a
+        ``numpy.random.Generator``.
     ValueError
         If ``positions`` is not finite or ``sigma`` is not finite and >= 0.
     """
     sigma = _checks.nonnegative_scalar("sigma", sigma)
     positions = _checks.finite("positions", positions)
+    _checks.generator("rng", rng)
     return positions + sigma * rng.standard_normal(positions.shape)
 
 
@@ -235,11 +279,25 @@ def geodetic_radius(positions, epoch: _dt.datetime, times) -> np.ndarray:
     -------
     ndarray, shape (k,)
         ``6378137 m + h`` (m), h the WGS-84 geodetic altitude (satkit ITRF).
+
+    Raises
+    ------
+    TypeError
+        If ``positions`` or ``times`` is not real, or ``epoch`` is not a
+        ``datetime.datetime``.
+    ValueError
+        If ``positions`` is not finite with shape (k, 3), or ``times`` is not a
+        finite 1-D array of length k.
     """
     sk = _satkit()
-    positions = np.asarray(positions, dtype=float)
+    positions = _checks.finite("positions", positions)
     if positions.ndim != 2 or positions.shape[1] != 3:
         raise ValueError(f"positions must have shape (k, 3), got {positions.shape}")
+    if not isinstance(epoch, _dt.datetime):
+        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    times = _checks.finite("times", times)
+    if times.ndim != 1:
+        raise ValueError(f"times must be a 1-D array (s), got shape {times.shape}")
     _, stamps = _times(epoch, times)
     if len(stamps) != positions.shape[0]:
         raise ValueError(f"times ({len(stamps)}) and positions ({positions.shape[0]}) differ in length")

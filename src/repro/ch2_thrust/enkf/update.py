@@ -50,8 +50,9 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
         If an array is not real or ``rng`` is not a ``numpy.random.Generator``.
     ValueError
         If an array is not finite or has the wrong shape, there are fewer
-        members than parameters + 1, or ``noise_cov`` is not symmetric with a
-        non-negative diagonal, or ``C_yy + noise_cov`` is not positive definite.
+        than two members or fewer than parameters + 1, ``noise_cov`` is not
+        symmetric with a non-negative diagonal, ``noise_cov`` is neither zero
+        nor positive definite, or ``C_yy + noise_cov`` is not positive definite.
 
     Notes
     -----
@@ -67,8 +68,9 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
     if psi.ndim != 2:
         raise ValueError(f"ensemble must be 2-D (members x parameters), got shape {psi.shape}")
     members, params = psi.shape
-    if members < params + 1:
-        raise ValueError(f"ensemble needs at least parameters + 1 = {params + 1} members, got {members}")
+    # one member has no sample covariance (the n - 1 divisor is zero)
+    if members < max(2, params + 1):
+        raise ValueError(f"ensemble needs at least max(2, parameters + 1) = {max(2, params + 1)} members, got {members}")
     if sim.ndim != 2 or sim.shape[0] != members:
         raise ValueError(f"simulated must have shape (members={members}, measurements), got {sim.shape}")
     n_meas = sim.shape[1]
@@ -78,8 +80,7 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
         raise ValueError(f"noise_cov must have shape ({n_meas}, {n_meas}), got {cov.shape}")
     if not np.allclose(cov, cov.T) or np.any(np.diag(cov) < 0):
         raise ValueError("noise_cov must be symmetric with a non-negative diagonal")
-    if not isinstance(rng, np.random.Generator):
-        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
+    _checks.generator("rng", rng)
 
     dpsi = psi - psi.mean(axis=0)
     dy = sim - sim.mean(axis=0)
@@ -89,7 +90,10 @@ def enkf_update(ensemble, simulated, observed, noise_cov, rng: np.random.Generat
         chol = linalg.cho_factor(c_yy + cov, lower=True)
     except linalg.LinAlgError as err:
         raise ValueError("C_yy + noise_cov is not positive definite (is noise_cov positive definite?)") from err
-    perturbed = obs + rng.multivariate_normal(np.zeros(n_meas), cov, size=members, method="cholesky") if np.any(cov) else np.tile(obs, (members, 1))
+    try:
+        perturbed = obs + rng.multivariate_normal(np.zeros(n_meas), cov, size=members, method="cholesky") if np.any(cov) else np.tile(obs, (members, 1))
+    except np.linalg.LinAlgError as err:  # C_yy can make C_yy + R definite when R itself is not
+        raise ValueError("noise_cov must be positive definite (or zero) to draw the observation perturbations") from err
     innovation = sim - perturbed  # members x measurements
     return psi - linalg.cho_solve(chol, innovation.T).T @ c_psi_y.T
 
@@ -99,22 +103,36 @@ def kalman_update(mean, cov, h, observed, noise_cov):
 
     Parameters
     ----------
-    mean : ndarray, shape (p,)
-        Prior mean.
-    cov : ndarray, shape (p, p)
-        Prior covariance.
-    h : ndarray, shape (m, p)
-        Measurement matrix.
-    observed : ndarray, shape (m,)
-        Observed measurements.
-    noise_cov : ndarray, shape (m, m)
-        Noise covariance.
+    mean : array_like, shape (p,)
+        Prior mean (parameter units).
+    cov : array_like, shape (p, p)
+        Prior covariance (parameter units squared).
+    h : array_like, shape (m, p)
+        Measurement matrix (measurement units per parameter unit).
+    observed : array_like, shape (m,)
+        Observed measurements (measurement units).
+    noise_cov : array_like, shape (m, m)
+        Noise covariance (measurement units squared).
 
     Returns
     -------
     tuple of ndarray
         Posterior mean (p,) and covariance (p, p).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not an array of real numbers.
+    ValueError
+        If an argument is not finite or the shapes disagree.
     """
+    mean, cov, h = _checks.finite("mean", mean), _checks.finite("cov", cov), _checks.finite("h", h)
+    observed, noise_cov = _checks.finite("observed", observed), _checks.finite("noise_cov", noise_cov)
+    if mean.ndim != 1 or cov.shape != (mean.size, mean.size):
+        raise ValueError(f"mean must have shape (p,) and cov (p, p), got {mean.shape} and {cov.shape}")
+    if h.ndim != 2 or h.shape[1] != mean.size or observed.shape != (h.shape[0],) or noise_cov.shape != (h.shape[0],) * 2:
+        raise ValueError(f"h must have shape (m, p={mean.size}), observed (m,) and noise_cov (m, m), "
+                         f"got {h.shape}, {observed.shape} and {noise_cov.shape}")
     s = h @ cov @ h.T + noise_cov
     gain = np.linalg.solve(s, h @ cov).T
     return mean + gain @ (observed - h @ mean), cov - gain @ h @ cov

@@ -59,11 +59,13 @@ def measurement_times(firing_time, interval):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
-        If an argument is not > 0, or ``interval`` exceeds ``2 T_s``.
+        If an argument is not finite and > 0, or ``interval`` exceeds ``2 T_s``.
     """
-    ts = float(_checks.positive("firing_time", firing_time))
-    dt = float(_checks.positive("interval", interval))
+    ts = _checks.positive_scalar("firing_time", firing_time)
+    dt = _checks.positive_scalar("interval", interval)
     if dt > 2 * ts:
         raise ValueError(f"interval ({dt} s) exceeds the maneuver duration ({2 * ts} s)")
     count = int(np.floor(2 * ts / dt + 1e-9)) + 1
@@ -114,15 +116,32 @@ def predict_thrust_uncertainty(
     float
         1σ of ``a_1`` (m/s²).
 
+    Raises
+    ------
+    TypeError
+        If ``model_error`` is not a bool, or a number is not real (or not a
+        single number where one is expected).
+    ValueError
+        If ``times`` is invalid (:func:`repro.ch2_thrust.linear.model.check_times`),
+        ``switch_time`` is not finite and >= 0, an sd or ``radius`` is not > 0,
+        or ``gp_radial``/``gp_along`` is not a pair (sd >= 0, length > 0).
+
     Notes
     -----
     Thesis Eqs. 2.15, 2.95-2.98.
     """
-    sigma = float(_checks.positive("sensor_noise_sd", sensor_noise_sd))
+    _checks.flag("model_error", model_error)
+    # without T_s the one-acceleration H_1 would meet the two-acceleration prior
+    _checks.nonnegative_scalar("switch_time", switch_time)
+    sigma = _checks.positive_scalar("sensor_noise_sd", sensor_noise_sd)
     h = sensitivity_matrix(times, radius, switch_time, mu)
     prior = prior_covariance(prior_position_sd, prior_velocity_sd, prior_acceleration_sd, 2)
     if not model_error:
         return float(np.sqrt(posterior_covariance(h, prior, np.eye(h.shape[0]) * sigma**2)[4, 4]))
+    for name, gp in (("gp_radial", gp_radial), ("gp_along", gp_along)):
+        pair = _checks.nonnegative(name, gp)
+        if pair.shape != (2,) or not pair[1] > 0:
+            raise ValueError(f"{name} must be a pair (sd >= 0 (m/s²), length > 0 (s)), got {gp!r}")
     # the O(m) Kalman-filter form of the same posterior (R_model never formed)
     post = posterior_covariance_sequential(
         times, h, prior, sigma, radius, white_noise_intensity(*gp_radial), white_noise_intensity(*gp_along), mu
@@ -130,11 +149,10 @@ def predict_thrust_uncertainty(
     return float(np.sqrt(post[4, 4]))
 
 
-@lru_cache(maxsize=32)
 def truncation_gp(altitude):
     """Modeling-error GP fitted at ``altitude`` (m): ``{"radial": (sd, L), "along": …, "cross": …}`` (m/s², s).
 
-    :func:`repro.ch2_thrust.linear.pce.gravity_truncation_gp` (satkit 70×70 − 30×30
+    :func:`repro.ch2_thrust.linear.truncation.gravity_truncation_gp` (satkit 70×70 − 30×30
     along a circular orbit), cached per altitude.
 
     Parameters
@@ -146,10 +164,21 @@ def truncation_gp(altitude):
     -------
     dict
         Axis (``radial``, ``along``, ``cross``) to (sd (m/s²), length (s)).
-    """
-    from repro.ch2_thrust.linear.pce import gravity_truncation_gp
 
-    return gravity_truncation_gp(float(altitude))
+    Raises
+    ------
+    TypeError, ValueError
+        If ``altitude`` is not one finite real number > 0.
+    """
+    # checked before the cache: a list is unhashable and 2 == 2.0 == True would share a slot
+    return _truncation_gp(_checks.positive_scalar("altitude", altitude))
+
+
+@lru_cache(maxsize=32)
+def _truncation_gp(altitude: float):
+    from repro.ch2_thrust.linear.truncation import gravity_truncation_gp
+
+    return gravity_truncation_gp(altitude)
 
 
 def predict_acceleration_sd(altitude, firing_time, interval, sensor_noise, model_error=True, **kwargs):
@@ -188,8 +217,7 @@ def predict_acceleration_sd(altitude, firing_time, interval, sensor_noise, model
     ValueError
         If ``altitude`` is not > 0, or as :func:`predict_thrust_uncertainty`.
     """
-    if not isinstance(model_error, (bool, np.bool_)):
-        raise TypeError(f"model_error must be True or False, got {model_error!r}")
+    _checks.flag("model_error", model_error)
     alt = float(_checks.positive("altitude", altitude))
     times = measurement_times(firing_time, interval)
     if model_error and ("gp_radial" not in kwargs or "gp_along" not in kwargs):
@@ -220,7 +248,16 @@ def uncertainty_map(altitude, firing_times, intervals, sensor_noise, model_error
     ndarray
         Shape ``(len(intervals), len(firing_times))``, rows = intervals as in
         Tables 2.5-2.6.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``firing_times`` or ``intervals`` is not a 1-D sequence of finite
+        numbers > 0, or as :func:`predict_acceleration_sd`.
     """
+    for name, values in (("firing_times", firing_times), ("intervals", intervals)):
+        if _checks.positive(name, values).ndim != 1:
+            raise ValueError(f"{name} must be a 1-D sequence of values (s), got {values!r}")
     out = np.empty((len(intervals), len(firing_times)))
     for i, dt in enumerate(intervals):
         for j, ts in enumerate(firing_times):

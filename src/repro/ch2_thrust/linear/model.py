@@ -81,7 +81,7 @@ def sensitivity_matrix(times, radius, switch_time=None, mu=MU_EARTH):
         for ``t < T_s``, ``a_2`` always); without it, ``H_1`` (one
         acceleration always on).
     mu : float, optional
-        Gravitational parameter (m³/s²).
+        Gravitational parameter (m³/s²), > 0.
 
     Returns
     -------
@@ -89,13 +89,19 @@ def sensitivity_matrix(times, radius, switch_time=None, mu=MU_EARTH):
         ``2m × 5`` (``H_1``) or ``2m × 6`` (``H_2``); rows ``r(t_1) … r(t_m),
         s(t_1) … s(t_m)``, columns ``(Δr0, Δs0, Δv_r0, Δv_s0, Δa_1[, Δa_2])``.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is invalid (:func:`check_times`), or ``radius`` (> 0) or
+        ``switch_time`` (>= 0) is not one finite real number in its range.
+
     Notes
     -----
     Thesis Eqs. 2.13 and 2.15 with Eqs. 2.16-2.23 (initial state), 2.40 and
     2.43 (one acceleration) and 2.87-2.90 (two accelerations).
     """
     t = check_times(times)
-    r0 = float(_checks.positive("radius", radius))
+    r0 = _checks.positive_scalar("radius", radius)
     radial, along = initial_state_sensitivities(t, r0, mu)
     if switch_time is None:
         dr, ds = one_acceleration_sensitivities(t, r0, mu=mu)
@@ -106,6 +112,14 @@ def sensitivity_matrix(times, radius, switch_time=None, mu=MU_EARTH):
         radial = np.column_stack([radial, dr1, dr2])
         along = np.column_stack([along, ds1, ds2])
     return np.vstack([np.atleast_2d(radial), np.atleast_2d(along)])
+
+
+def _matrix_h(H) -> np.ndarray:
+    """``H`` as a finite 2-D float array (a vector is one row)."""
+    H = np.atleast_2d(_checks.finite("H", H))
+    if H.ndim != 2:
+        raise ValueError(f"H must be a 2-D matrix (measurements x parameters), got shape {H.shape}")
+    return H
 
 
 def _cholesky(name: str, matrix: np.ndarray) -> np.ndarray:
@@ -146,8 +160,15 @@ def posterior_covariance(H, prior_cov, noise_cov):
     prior standard deviation: the parameters span 13 orders of magnitude
     (metres and nm/s²), and ``(I - K H) P`` loses the small variances to
     cancellation.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not a finite real array, ``H`` is not 2-D,
+        ``prior_cov`` or ``noise_cov`` is not a square, symmetric,
+        positive-definite matrix, or the shapes disagree.
     """
-    H = np.atleast_2d(_checks.finite("H", H))
+    H = _matrix_h(H)
     chol_p = _cholesky("prior_cov", prior_cov)
     chol_r = _cholesky("noise_cov", noise_cov)
     k, p = H.shape
@@ -194,7 +215,7 @@ def kalman_gain(H, prior_cov, noise_cov):
     TypeError
         If an argument is not an array of real numbers.
     """
-    H = np.atleast_2d(_checks.finite("H", H))
+    H = _matrix_h(H)
     post = posterior_covariance(H, prior_cov, noise_cov)
     chol_r = _cholesky("noise_cov", noise_cov)
     rinv_h = linalg.cho_solve((chol_r, True), H)
@@ -222,18 +243,25 @@ def prior_covariance(position_sd, velocity_sd, acceleration_sd, n_accelerations=
 
     Raises
     ------
+    TypeError
+        If ``n_accelerations`` is not an integer, or ``position_sd`` or
+        ``velocity_sd`` is not a single real number.
     ValueError
-        If ``n_accelerations`` is not 1 or 2, or an sd is not > 0.
+        If ``n_accelerations`` is not 1 or 2, an sd is not finite and > 0, or
+        ``acceleration_sd`` holds neither one value nor ``n_accelerations``.
 
     Notes
     -----
     §2.7.4: independent parameters, (3.33 m)², (33.3 mm/s)², (100 ng)².
     """
-    if n_accelerations not in (1, 2):
-        raise ValueError(f"n_accelerations must be 1 or 2, got {n_accelerations!r}")
-    ps = float(_checks.positive("position_sd", position_sd))
-    vs = float(_checks.positive("velocity_sd", velocity_sd))
-    acc = np.broadcast_to(_checks.positive("acceleration_sd", acceleration_sd), (n_accelerations,))
+    # True == 1 and 2.0 == 2 would pass the range test below
+    _checks.integer("n_accelerations", n_accelerations, 1, 2)
+    ps = _checks.positive_scalar("position_sd", position_sd)
+    vs = _checks.positive_scalar("velocity_sd", velocity_sd)
+    acc = _checks.positive("acceleration_sd", acceleration_sd)
+    if acc.ndim > 1 or acc.size not in (1, n_accelerations):
+        raise ValueError(f"acceleration_sd must be one value or {n_accelerations}, got shape {acc.shape}")
+    acc = np.broadcast_to(acc, (n_accelerations,))
     return np.diag(np.concatenate([[ps, ps, vs, vs], acc]) ** 2)
 
 
@@ -252,13 +280,18 @@ def cw_transition(dt, n):
     ndarray
         Shape ``dt.shape + (4, 4)``.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``dt`` is not finite, or ``n`` is not one finite real number > 0.
+
     Notes
     -----
     The first two rows are Eqs. 2.16-2.23 (``r`` radial, ``s`` along-track,
     ``r̈ = 3n²r + 2n ṡ``, ``s̈ = -2n ṙ``); the last two their time derivatives.
     """
     dt = np.asarray(_checks.finite("dt", dt))
-    n = float(_checks.positive("n", n))
+    n = _checks.positive_scalar("n", n)
     nt = n * dt
     c, s = np.cos(nt), np.sin(nt)
     z, o = np.zeros_like(nt), np.ones_like(nt)
@@ -296,12 +329,18 @@ def process_noise_covariance(times, radius, intensity_radial, intensity_along, m
         ``sd² exp(-Δt²/2L²)`` of Eq. 2.8 the equivalent is
         :func:`white_noise_intensity` ``= sd² L sqrt(2π)``.
     mu : float, optional
-        Gravitational parameter (m³/s²).
+        Gravitational parameter (m³/s²), > 0.
 
     Returns
     -------
     ndarray
         ``R_modeling error`` (m²), ``2m × 2m``, rows/columns ordered as ``H``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is invalid (:func:`check_times`), ``mu`` is not > 0, or
+        ``radius`` (> 0) or an intensity (>= 0) is not one finite real number.
 
     Notes
     -----
@@ -313,9 +352,9 @@ def process_noise_covariance(times, radius, intensity_radial, intensity_along, m
     The process starts at ``t = 0`` (no error at the initial state).
     """
     t = check_times(times)
-    qr = float(_checks.nonnegative("intensity_radial", intensity_radial))
-    qs = float(_checks.nonnegative("intensity_along", intensity_along))
-    n = mean_motion(float(_checks.positive("radius", radius)), mu)
+    qr = _checks.nonnegative_scalar("intensity_radial", intensity_radial)
+    qs = _checks.nonnegative_scalar("intensity_along", intensity_along)
+    n = mean_motion(_checks.positive_scalar("radius", radius), mu)
     steps = np.diff(np.concatenate([[0.0], t]))
     phis = cw_transition(steps, n)
     noise = _interval_noise(steps, n, qr, qs)
@@ -356,8 +395,8 @@ def white_noise_intensity(sd, length):
 
     Raises
     ------
-    ValueError
-        If ``sd`` < 0 or ``length`` <= 0.
+    TypeError, ValueError
+        If ``sd`` (>= 0) or ``length`` (> 0) is not one finite real number.
 
     Notes
     -----
@@ -365,8 +404,8 @@ def white_noise_intensity(sd, length):
     kernel, exact for responses slower than ``L`` (the orbital period is
     ~5500 s, ``L`` tens of seconds).
     """
-    sd = float(_checks.nonnegative("sd", sd))
-    length = float(_checks.positive("length", length))
+    sd = _checks.nonnegative_scalar("sd", sd)
+    length = _checks.positive_scalar("length", length)
     return sd**2 * length * np.sqrt(2.0 * np.pi)
 
 
@@ -397,6 +436,14 @@ def posterior_covariance_sequential(times, H, prior_cov, sensor_noise_sd, radius
         :func:`posterior_covariance` with
         ``noise_cov = process_noise_covariance(...) + σ² I``.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is invalid (:func:`check_times`), ``H`` is not 2-D with
+        ``2m`` rows and one column per parameter of the symmetric positive
+        definite ``prior_cov``, or ``sensor_noise_sd``, ``radius`` (> 0) or an
+        intensity (>= 0) is not one finite real number.
+
     Notes
     -----
     The position error the process noise causes is the state ``e`` of the
@@ -408,15 +455,17 @@ def posterior_covariance_sequential(times, H, prior_cov, sensor_noise_sd, radius
     ``2m × 2m`` covariance.
     """
     t = check_times(times)
-    H = np.atleast_2d(_checks.finite("H", H))
+    H = _matrix_h(H)
     m = t.size
     if H.shape[0] != 2 * m:
         raise ValueError(f"H must have 2 * len(times) = {2 * m} rows, got {H.shape[0]}")
     chol_p = _cholesky("prior_cov", prior_cov)
-    sigma = float(_checks.positive("sensor_noise_sd", sensor_noise_sd))
-    qr = float(_checks.nonnegative("intensity_radial", intensity_radial))
-    qs = float(_checks.nonnegative("intensity_along", intensity_along))
-    n = mean_motion(float(_checks.positive("radius", radius)), mu)
+    if chol_p.shape[0] != H.shape[1]:
+        raise ValueError(f"prior_cov must be {H.shape[1]} x {H.shape[1]} for H of shape {H.shape}")
+    sigma = _checks.positive_scalar("sensor_noise_sd", sensor_noise_sd)
+    qr = _checks.nonnegative_scalar("intensity_radial", intensity_radial)
+    qs = _checks.nonnegative_scalar("intensity_along", intensity_along)
+    n = mean_motion(_checks.positive_scalar("radius", radius), mu)
     p = H.shape[1]
     prior = chol_p @ chol_p.T
     scale = np.sqrt(np.diag(prior))

@@ -51,11 +51,12 @@ def squared_exponential(lag, sd, length):
 
     Raises
     ------
-    ValueError
-        If ``sd`` < 0, ``length`` <= 0 or ``lag`` is not finite.
+    TypeError, ValueError
+        If ``lag`` is not finite, or ``sd`` (>= 0) or ``length`` (> 0) is not
+        one finite real number.
     """
-    sd = float(_checks.nonnegative("sd", sd))
-    length = float(_checks.positive("length", length))
+    sd = _checks.nonnegative_scalar("sd", sd)
+    length = _checks.positive_scalar("length", length)
     lag = _checks.finite("lag", lag)
     return sd**2 * np.exp(-0.5 * (lag / length) ** 2)
 
@@ -86,7 +87,6 @@ class KarhunenLoeve:
         return np.asarray(xi) @ (self.eigenvectors * np.sqrt(self.eigenvalues)).T
 
 
-@lru_cache(maxsize=8)
 def karhunen_loeve(duration, step, sd, length, modes):
     """KL expansion of the Eq. 2.8 GP over ``[0, duration]``.
 
@@ -97,7 +97,7 @@ def karhunen_loeve(duration, step, sd, length, modes):
     step : float
         Grid step (s), > 0; must resolve ``length`` (``step <= length``).
     sd, length : float
-        Kernel standard deviation (m/s²) and length (s).
+        Kernel standard deviation (m/s²), > 0, and length (s), > 0.
     modes : int
         Truncation ``P`` (number of modes kept), >= 1.
 
@@ -108,10 +108,12 @@ def karhunen_loeve(duration, step, sd, length, modes):
 
     Raises
     ------
+    TypeError
+        If ``modes`` is not an integer, or another argument is not one real number.
     ValueError
         If ``step`` exceeds ``length``, the span holds fewer than two steps,
-        ``modes`` is not an integer in [1, grid points], or an argument is out
-        of range.
+        ``modes`` is not in [1, grid points], or an argument is not finite
+        and > 0.
 
     Notes
     -----
@@ -120,15 +122,22 @@ def karhunen_loeve(duration, step, sd, length, modes):
     shift-invert, on its band above a rounding unit of the peak), each
     eigenvector signed to a positive projection on a fixed seeded vector.
     """
-    duration = float(_checks.positive("duration", duration))
-    step = float(_checks.positive("step", step))
-    if step > float(_checks.positive("length", length)):
+    # checked before the cache, which would hand a cached 3 to a 3.0 (or a 1 to True)
+    duration = _checks.positive_scalar("duration", duration)
+    step = _checks.positive_scalar("step", step)
+    length = _checks.positive_scalar("length", length)
+    sd = _checks.positive_scalar("sd", sd)  # a zero-sd process has no modes (0/0 captured fraction)
+    if step > length:
         raise ValueError(f"step ({step} s) must not exceed the kernel length ({length} s)")
     count = int(round(duration / step))
     if count < 2:
         raise ValueError("duration must span at least two grid steps")
-    if not isinstance(modes, (int, np.integer)) or not 1 <= modes <= count:
-        raise ValueError(f"modes must be an integer in [1, {count}], got {modes!r}")
+    _checks.integer("modes", modes, 1, count)
+    return _karhunen_loeve(step, sd, length, modes, count)
+
+
+@lru_cache(maxsize=8)
+def _karhunen_loeve(step, sd, length, modes, count):
     column = squared_exponential(np.arange(count) * step, sd, length)
     values, vectors = _largest_eigenpairs(column, modes)
     # An eigenvector's sign is the solver's choice; fix it (a positive projection on a fixed
@@ -181,11 +190,12 @@ def multi_indices(dimension, degree):
 
     Raises
     ------
+    TypeError
+        If ``dimension`` or ``degree`` is not an integer.
     ValueError
         If ``dimension`` < 1 or ``degree`` < 0.
     """
-    if dimension < 1 or degree < 0:
-        raise ValueError("dimension must be >= 1 and degree >= 0")
+    dimension, degree = _checks.integer("dimension", dimension, minimum=1), _checks.integer("degree", degree, minimum=0)
     out = [np.zeros(dimension, dtype=int)]
     for total in range(1, degree + 1):
         for combo in itertools.combinations_with_replacement(range(dimension), total):
@@ -210,8 +220,19 @@ def hermite_basis(xi, indices):
     -------
     ndarray
         ``V[k, j] = Π_i He_{α_j,i}(ξ_i^k)``, shape ``(m, N)``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``xi`` is not a finite real array of shape ``(m, d)``, or
+        ``indices`` is not a non-empty array of non-negative integers of shape ``(N, d)``.
     """
-    xi = np.atleast_2d(np.asarray(xi, dtype=float))
+    xi = np.atleast_2d(_checks.finite("xi", xi))
+    indices = np.asarray(indices)
+    if indices.dtype.kind not in "iu":
+        raise TypeError(f"indices must be an array of integers, got dtype {indices.dtype}")
+    if xi.ndim != 2 or indices.ndim != 2 or indices.shape[1] != xi.shape[1] or not indices.size or indices.min() < 0:
+        raise ValueError(f"xi (m, d) and indices (N, d) >= 0 must share d, got shapes {xi.shape} and {indices.shape}")
     top = int(indices.max())
     # He_0 .. He_top at every sample and variable: (top+1, m, d)
     tables = np.stack([hermite_e.hermeval(xi, np.eye(top + 1)[k]) for k in range(top + 1)])
@@ -243,18 +264,25 @@ def fit_pce(xi, values, degree):
     TypeError
         If ``xi`` or ``values`` is not real.
     ValueError
-        If ``xi`` or ``values`` is not finite, they hold different numbers of
-        samples, or there are fewer samples than PCE terms.
+        If ``xi`` or ``values`` is not finite, ``xi`` is not 2-D, they hold
+        different numbers of samples, ``degree`` < 0, or the samples do not
+        determine the coefficients (fewer samples than PCE terms, or a
+        rank-deficient basis).
     """
     xi = np.atleast_2d(_checks.finite("xi", xi))
     values = _checks.finite("values", values)
+    if xi.ndim != 2:
+        raise ValueError(f"xi must be 2-D (samples x variables), got shape {xi.shape}")
     if values.shape[:1] != xi.shape[:1]:
         raise ValueError(f"values must have one row per sample of xi ({xi.shape[0]}), got shape {values.shape}")
     indices = multi_indices(xi.shape[1], degree)
     if xi.shape[0] < len(indices):
         raise ValueError(f"need at least {len(indices)} samples for degree {degree} in {xi.shape[1]} variables")
     v = hermite_basis(xi, indices)
-    coefficients, *_ = np.linalg.lstsq(v, values, rcond=None)
+    coefficients, _, rank, _ = np.linalg.lstsq(v, values, rcond=None)
+    # a rank-deficient basis has no unique fit: lstsq's minimum-norm answer would pass for one
+    if rank < len(indices):
+        raise ValueError(f"xi: the samples determine only {rank} of the {len(indices)} PCE coefficients")
     return indices, coefficients
 
 
@@ -272,7 +300,15 @@ def pce_covariance(indices, coefficients):
     -------
     numpy.ndarray, shape (k, k)
         Covariance (output unit squared, m² here).
+
+    Raises
+    ------
+    ValueError
+        If ``coefficients`` is not finite or does not hold one row per multi-index.
     """
+    coefficients = _checks.finite("coefficients", coefficients)
+    if coefficients.ndim != 2 or coefficients.shape[0] != len(indices):
+        raise ValueError(f"coefficients must have shape ({len(indices)}, k), got {coefficients.shape}")
     norms = np.array([np.prod([factorial(int(a)) for a in alpha]) for alpha in indices], dtype=float)
     c = coefficients[1:] * np.sqrt(norms[1:])[:, None]
     return c.T @ c
@@ -298,7 +334,20 @@ def noisy_planar_orbit(radius, step, n_steps, noise_radial, noise_along, mu=MU_E
     -------
     r, theta : ndarray
         Radius (m) and polar angle (rad) at steps ``0 … n_steps``, shape ``(members, n_steps + 1)``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``radius``, ``step`` or ``mu`` is not one finite number > 0,
+        ``n_steps`` is not an integer >= 0, or a noise array is not finite
+        with shape ``(members, n_steps)``.
     """
+    radius, step, mu = (_checks.positive_scalar(k, v) for k, v in (("radius", radius), ("step", step), ("mu", mu)))
+    n_steps = _checks.integer("n_steps", n_steps, minimum=0)
+    noise_radial, noise_along = _checks.finite("noise_radial", noise_radial), _checks.finite("noise_along", noise_along)
+    if noise_radial.ndim != 2 or noise_radial.shape[1] != n_steps or noise_along.shape != noise_radial.shape:
+        raise ValueError(f"noise_radial and noise_along must both have shape (members, n_steps={n_steps}), "
+                         f"got {noise_radial.shape} and {noise_along.shape}")
     members = noise_radial.shape[0]
     v0 = np.sqrt(mu / radius)
     # state: r, theta, r_dot, theta_dot
@@ -369,11 +418,14 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
     Raises
     ------
     TypeError
-        If ``rng`` is not a ``numpy.random.Generator``.
+        If ``rng`` is not a ``numpy.random.Generator``, ``modes``, ``degree`` or
+        ``samples`` is not an integer, or a number is not real.
     ValueError
         If ``times`` is invalid (see
         :func:`repro.ch2_thrust.linear.model.check_times`) or not multiples of
-        ``step``.
+        ``step``, ``radius``, ``step`` or ``mu`` is not > 0, a GP is not a pair
+        (sd > 0, length > 0), ``degree`` < 1, or as :func:`karhunen_loeve` and
+        :func:`fit_pce`.
 
     Notes
     -----
@@ -384,12 +436,20 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
     from repro.ch2_thrust.linear.model import check_times
 
     t = check_times(times)
-    if not isinstance(rng, np.random.Generator):
-        raise TypeError("rng must be a numpy.random.Generator")
+    _checks.generator("rng", rng)
+    _checks.positive_scalar("radius", radius)
+    step = _checks.positive_scalar("step", step)
+    for name, gp in (("gp_radial", gp_radial), ("gp_along", gp_along)):
+        if _checks.positive(name, gp).shape != (2,):
+            raise ValueError(f"{name} must be a pair (sd (m/s²), length (s)), got {gp!r}")
+    samples = _checks.integer("samples", samples)
+    degree = _checks.integer("degree", degree, minimum=1)  # degree 0 is the mean alone: a zero covariance
     k_index = np.rint(t / step).astype(int)
     if not np.allclose(k_index * step, t, rtol=0, atol=1e-6):
         raise ValueError("times must be multiples of step")
     n_steps = int(k_index[-1]) if k_index[-1] > 0 else 1
+    if n_steps < 2:  # the KL grid needs two steps
+        raise ValueError(f"times must reach at least two steps (2 * {step} s), got a last time of {t[-1]} s")
     duration = n_steps * step
     kl = [karhunen_loeve(duration, step, sd, length, modes) for sd, length in (gp_radial, gp_along)]
     xi = rng.standard_normal((samples, 2 * modes))
@@ -404,71 +464,3 @@ def model_error_pce(times, radius, gp_radial, gp_along, modes, degree, samples, 
     fitted = hermite_basis(xi, indices) @ coefficients
     residual = float(np.sqrt(np.mean((fitted - values) ** 2)) / np.sqrt(np.mean(values**2)))
     return ModelErrorPCE(t, indices, coefficients, (kl[0].captured, kl[1].captured), residual)
-
-
-def gravity_truncation_gp(altitude, inclination=np.radians(51.6441), duration=86400.0, step=10.0, max_lag=120.0,
-                          degree_high=70, degree_low=30, mu=MU_EARTH):
-    """Fit the Eq. 2.8 kernel to the gravity-truncation acceleration error along a circular orbit.
-
-    Parameters
-    ----------
-    altitude : float
-        Circular-orbit altitude above 6378136.3 m (m), > 0.
-    inclination : float, optional
-        Orbit inclination (rad); default the ISS orbit of Table 2.2.
-    duration, step : float, optional
-        Sampled span and sample step (s).
-    max_lag : float, optional
-        Largest lag used in the fit (s); §2.4: the kernel represents lags of
-        about two minutes and below.
-    degree_high, degree_low : int, optional
-        The "true" and the truncated JGM-3 degree (satkit).
-    mu : float, optional
-        Gravitational parameter (m³/s²).
-
-    Returns
-    -------
-    dict
-        ``{"radial": (sd, length), "along": (...), "cross": (...)}`` in
-        (m/s², s).
-
-    Notes
-    -----
-    Thesis §2.4, §2.5 (Table 2.3 lost its numbers in the text); the orbit is
-    a Keplerian circle, Earth-fixed positions by a uniform rotation at
-    7.292115e-5 rad/s (adequate for the error statistics). Uses satkit's
-    ``gravity`` (JGM-3) offline.
-    """
-    from scipy.optimize import curve_fit
-
-    from repro.ch2_thrust import environment  # noqa: F401  (offline satkit data paths)
-    import satkit
-
-    alt = float(_checks.positive("altitude", altitude))
-    r0 = 6378136.3 + alt
-    n = np.sqrt(mu / r0**3)
-    t = np.arange(0.0, float(duration), float(step))
-    u = n * t
-    raan = np.radians(76.2242)
-    ci, si = np.cos(inclination), np.sin(inclination)
-    rhat = np.stack([np.cos(raan) * np.cos(u) - np.sin(raan) * np.sin(u) * ci,
-                     np.sin(raan) * np.cos(u) + np.cos(raan) * np.sin(u) * ci, np.sin(u) * si], axis=1)
-    that = np.stack([-np.cos(raan) * np.sin(u) - np.sin(raan) * np.cos(u) * ci,
-                     -np.sin(raan) * np.sin(u) + np.cos(raan) * np.cos(u) * ci, np.cos(u) * si], axis=1)
-    hhat = np.cross(rhat, that)
-    theta = 7.292115e-5 * t
-    c, s = np.cos(theta), np.sin(theta)
-    pos = r0 * rhat
-    fixed = np.stack([c * pos[:, 0] + s * pos[:, 1], -s * pos[:, 0] + c * pos[:, 1], pos[:, 2]], axis=1)
-    diff = np.array([satkit.gravity(p, degree=degree_high) - satkit.gravity(p, degree=degree_low) for p in fixed])
-    inertial = np.stack([c * diff[:, 0] - s * diff[:, 1], s * diff[:, 0] + c * diff[:, 1], diff[:, 2]], axis=1)
-    lags = np.arange(int(max_lag / step) + 1)
-    out = {}
-    for name, axis in (("radial", rhat), ("along", that), ("cross", hhat)):
-        a = np.sum(inertial * axis, axis=1)
-        a = a - a.mean()
-        sd = a.std()
-        acf = np.array([np.mean(a[: a.size - k] * a[k:]) for k in lags]) / sd**2
-        (length,), _ = curve_fit(lambda lag, ell: np.exp(-0.5 * (lag / ell) ** 2), lags * step, acf, p0=[30.0])
-        out[name] = (float(sd), float(abs(length)))
-    return out

@@ -77,6 +77,18 @@ def _times(times):
     return t
 
 
+def _radius(radius, t: np.ndarray) -> np.ndarray:
+    """``radius`` (m) checked > 0 and to be one value or one per time (the result takes the shape of ``times``)."""
+    r0 = _checks.positive("radius", radius)
+    try:
+        shape = np.broadcast_shapes(r0.shape, t.shape)
+    except ValueError:
+        shape = None
+    if shape != t.shape:
+        raise ValueError(f"radius must be a single value or broadcast to the shape of times {t.shape}, got shape {r0.shape}")
+    return r0
+
+
 def initial_state_sensitivities(times, radius, mu=MU_EARTH):
     """Sensitivities of ``r(t)`` and ``s(t)`` to ``(r0, s0, v_r0, v_s0)``.
 
@@ -87,7 +99,7 @@ def initial_state_sensitivities(times, radius, mu=MU_EARTH):
     radius : float
         Orbit radius ``r0`` (m), > 0.
     mu : float, optional
-        Gravitational parameter (m³/s²).
+        Gravitational parameter (m³/s²), > 0.
 
     Returns
     -------
@@ -95,12 +107,21 @@ def initial_state_sensitivities(times, radius, mu=MU_EARTH):
         Shape ``times.shape + (4,)``: columns d/dr0, d/ds0 (dimensionless),
         d/dv_r0, d/dv_s0 (s).
 
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If ``times`` is not finite and >= 0, ``radius`` or ``mu`` is not > 0,
+        or ``radius`` is an array that does not broadcast to ``times``.
+
     Notes
     -----
     Thesis Eqs. 2.16-2.19 (radial) and 2.20-2.23 (along-track), the
     Clohessy-Wiltshire solution with ``n`` the mean motion.
     """
     t = _times(times)
+    _radius(radius, t)
     n = mean_motion(radius, mu)
     nt = n * t
     c, s = np.cos(nt), np.sin(nt)
@@ -132,13 +153,25 @@ def one_acceleration_sensitivities(times, radius, acceleration=0.0, mu=MU_EARTH,
     dr_da, ds_da : float or ndarray
         ``∂r/∂a_p`` and ``∂s/∂a_p = r0 ∂θ/∂a_p`` (s²).
 
+    Raises
+    ------
+    TypeError
+        If a number is not real, ``acceleration`` is not a single number or
+        ``small`` is not a bool.
+    ValueError
+        If ``times`` is not finite and >= 0, ``radius`` or ``mu`` is not > 0,
+        ``radius`` does not broadcast to ``times``, ``acceleration`` is not
+        finite, or (``small=False``) ``acceleration * times / v0`` reaches 1.
+
     Notes
     -----
     Thesis Eqs. 2.37, 2.40 (radial), 2.42, 2.43 (angle) and 2.25 (``s = r0 θ``).
     """
     t = _times(times)
-    r0 = _checks.positive("radius", radius)
-    a = _checks.finite("acceleration", acceleration)
+    r0 = _radius(radius, t)
+    a = _checks.finite_scalar("acceleration", acceleration)
+    # a truthy string ("no") would silently pick the small-parameter forms
+    _checks.flag("small", small)
     v0 = circular_speed(r0, mu)
     if small:
         dr = 2.0 * r0 * t / v0
@@ -171,14 +204,22 @@ def two_acceleration_sensitivities(times, radius, switch_time, mu=MU_EARTH):
     dr_da1, dr_da2, ds_da1, ds_da2 : float or ndarray
         (s²), in the small-parameter limit ``a t / v0 << 1``.
 
+    Raises
+    ------
+    TypeError
+        If a number is not real, or ``switch_time`` is not a single number.
+    ValueError
+        If ``times`` or ``switch_time`` is not finite and >= 0, ``radius`` or
+        ``mu`` is not > 0, or ``radius`` does not broadcast to ``times``.
+
     Notes
     -----
     Thesis Eqs. 2.87-2.90 (from Eqs. 2.47, 2.53, 2.55, 2.59, 2.84, 2.86
     and 2.91, ``s = r0 θ``).
     """
     t = _times(times)
-    r0 = _checks.positive("radius", radius)
-    ts = float(_checks.nonnegative("switch_time", switch_time))
+    r0 = _radius(radius, t)
+    ts = _checks.nonnegative_scalar("switch_time", switch_time)
     v0 = circular_speed(r0, mu)
     powered = t < ts
     dr1 = np.where(powered, 2.0 * r0 * t / v0, 2.0 * r0 * ts / v0)

@@ -64,14 +64,21 @@ def acceleration_variance(times, radius, switch_time, prior_cov, sensor_noise_sd
 
     Raises
     ------
+    TypeError
+        If ``gradient`` is not a bool, or a number is not real.
     ValueError
-        If ``times`` is invalid or ``sensor_noise_sd`` is not > 0.
+        If ``times`` is invalid, ``switch_time`` is not finite and >= 0,
+        ``sensor_noise_sd`` is not > 0, or ``prior_cov`` is not a 6 × 6
+        symmetric positive-definite matrix.
 
     Notes
     -----
     Eq. 2.107 objective; ``∂Σ/∂τ_k = -Σ (∂J/∂τ_k) Σ`` with
     ``J = P⁻¹ + Hᵀ H / σ²``.
     """
+    _checks.flag("gradient", gradient)
+    # without T_s the one-acceleration H_1 (5 columns) would be built
+    _checks.nonnegative_scalar("switch_time", switch_time)
     t = check_times(times)
     h = sensitivity_matrix(t, radius, switch_time, mu)
     sigma = float(_checks.positive("sensor_noise_sd", sensor_noise_sd))
@@ -111,8 +118,18 @@ def variance_at_trial_times(times, duration, radius, switch_time, prior_cov, sen
     -------
     tuple
         (Σ_a1 ((m/s²)²), ndarray (M,) gradient ((m/s²)²/s)).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` is not a non-empty 1-D array of finite numbers,
+        ``duration`` is not one finite number > 0, or as
+        :func:`acceleration_variance`.
     """
-    x = np.asarray(times, dtype=float)
+    duration = _checks.positive_scalar("duration", duration)
+    x = _checks.finite("times", times)
+    if x.ndim != 1 or x.size == 0:
+        raise ValueError(f"times must be a non-empty 1-D array (s), got shape {x.shape}")
     order = np.argsort(x, kind="stable")
     t = _strictly_increasing(x[order], duration)
     value, grad_sorted = acceleration_variance(t, radius, switch_time, prior_cov, sensor_noise_sd, mu, gradient=True)
@@ -162,12 +179,14 @@ def uniform_times(duration, count):
 
     Raises
     ------
+    TypeError
+        If ``duration`` is not a single real number or ``count`` is not an
+        integer.
     ValueError
-        If ``duration`` is not > 0 or ``count`` < 2.
+        If ``duration`` is not finite and > 0 or ``count`` < 2.
     """
-    duration = float(_checks.positive("duration", duration))
-    if count < 2:
-        raise ValueError("count must be >= 2")
+    duration = _checks.positive_scalar("duration", duration)
+    count = _checks.integer("count", count, minimum=2)
     return np.linspace(0.0, duration, count)
 
 
@@ -177,11 +196,11 @@ def random_feasible_times(duration, count, min_spacing, rng):
     Parameters
     ----------
     duration : float
-        Span (s).
+        Span (s), > 0.
     count : int
-        Number of times.
+        Number of times, >= 1.
     min_spacing : float
-        Smallest gap (s).
+        Smallest gap (s), >= 0.
     rng : numpy.random.Generator
         Source of the gaps.
 
@@ -192,9 +211,19 @@ def random_feasible_times(duration, count, min_spacing, rng):
 
     Raises
     ------
+    TypeError
+        If ``duration`` or ``min_spacing`` is not a single real number,
+        ``count`` is not an integer or ``rng`` is not a ``numpy.random.Generator``.
     ValueError
-        If ``count`` gaps of ``min_spacing`` do not fit in ``duration``.
+        If ``duration`` is not finite and > 0, ``min_spacing`` is not finite
+        and >= 0, ``count`` < 1, or ``count`` gaps of ``min_spacing`` do not
+        fit in ``duration``.
     """
+    duration = _checks.positive_scalar("duration", duration)
+    # a negative spacing would let the times decrease
+    min_spacing = _checks.nonnegative_scalar("min_spacing", min_spacing)
+    count = _checks.integer("count", count, minimum=1)
+    _checks.generator("rng", rng)
     slack = duration - (count - 1) * min_spacing
     if slack < 0:
         raise ValueError("count * min_spacing does not fit in the duration")
@@ -232,10 +261,27 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
     Returns
     -------
     list of TimingResult
-        One per start, best (smallest sd) first.
+        One per start, best (smallest sd) first; ``success`` is SLSQP's own
+        convergence flag.
+
+    Raises
+    ------
+    TypeError
+        If ``count``, ``starts`` or ``maxiter`` is not an integer, a number is
+        not real, or ``rng`` is not a ``numpy.random.Generator`` when
+        ``starts > 1``.
+    ValueError
+        If ``duration`` or ``min_spacing`` is not finite and > 0, ``count`` < 2,
+        ``starts`` or ``maxiter`` < 1, ``count`` measurements ``min_spacing``
+        apart do not fit in ``duration``, or as :func:`acceleration_variance`.
     """
-    duration = float(_checks.positive("duration", duration))
-    spacing = float(_checks.positive("min_spacing", min_spacing))
+    duration = _checks.positive_scalar("duration", duration)
+    spacing = _checks.positive_scalar("min_spacing", min_spacing)
+    count = _checks.integer("count", count)
+    # starts < 1 would still run the uniform start, maxiter < 1 would return the start as the optimum
+    starts, maxiter = _checks.integer("starts", starts, minimum=1), _checks.integer("maxiter", maxiter, minimum=1)
+    if count >= 2 and (count - 1) * spacing > duration:
+        raise ValueError(f"count ({count}) measurements min_spacing ({spacing} s) apart do not fit in duration ({duration} s)")
     if starts > 1 and not isinstance(rng, np.random.Generator):
         raise TypeError("rng must be a numpy.random.Generator when starts > 1")
     ts = 0.5 * duration
@@ -293,10 +339,18 @@ def acceleration_gain(times, radius, switch_time, prior_cov, sensor_noise_sd, at
     radial, along : ndarray
         Gain of ``a_1`` per metre of radial / along-track error at each time.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If ``times`` or ``at`` is invalid
+        (:func:`repro.ch2_thrust.linear.model.check_times`), or as
+        :func:`acceleration_variance`.
+
     Notes
     -----
     Eq. 2.95, ``K = P Hᵀ (H P Hᵀ + R)⁻¹ = Σ_post Hᵀ R⁻¹``.
     """
+    _checks.nonnegative_scalar("switch_time", switch_time)  # H_2, not H_1
     t = check_times(times)
     sigma = float(_checks.positive("sensor_noise_sd", sensor_noise_sd))
     h = sensitivity_matrix(t, radius, switch_time, mu)
