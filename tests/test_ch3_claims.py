@@ -29,6 +29,17 @@ def test_radius_change_profile_is_what_the_maneuver_flies():
     np.testing.assert_array_equal(p["radius"], s.radius)
 
 
+@pytest.mark.parametrize("args, name", [
+    ((np.linspace(0.0, 1.0, 5), 10.0, 5.0, 1e-3, 0.0), "duration"),  # a division by t_p^5
+    ((np.linspace(0.0, 1.0, 5), 10.0, -12.0, 1e-3, 1.0), "delta_radius"),
+    ((np.linspace(0.0, 1.0, 5), math.nan, 5.0, 1e-3, 1.0), "radius"),
+    ((np.array([0.0, math.nan]), 10.0, 5.0, 1e-3, 1.0), "t"),
+])
+def test_radius_change_profile_bad_input_is_named(args, name):
+    with pytest.raises(ValueError, match=name):
+        radius_change_profile(*args)
+
+
 def test_a_profile_time_shorter_than_eq_3_76_exceeds_the_limit():
     # where Eq. 3.76 sets the time, one half as long breaks the acceleration limit: the measure can fail
     # (Eq. 3.73 is a triangle-inequality bound, so only a much shorter time does)

@@ -25,7 +25,7 @@ from repro.ch3_proxops import (
     join_orbit,
     leave_orbit,
 )
-from repro.ch3_proxops.dynamics import reintegrate, reintegration_error
+from repro.ch3_proxops.dynamics import reintegrate, reintegration_error, rotating_position
 from repro.ch3_proxops.joining import join_profile_time
 from repro.ch3_proxops.maneuver import heading_and_rate
 from repro.ch3_proxops.plume import maneuver_plume_map
@@ -306,6 +306,28 @@ def test_bad_types_and_times():
         maneuver_plume_map(m, 0.5, np.linspace(-20.0, 20.0, 5), np.linspace(-20.0, 20.0, 5), n_samples=2.5)
     with pytest.raises(ValueError, match="frame_rate"):
         maneuver_plume_map(m, 0.5, np.linspace(-20.0, 20.0, 5), np.linspace(-20.0, 20.0, 5), frame_rate=math.nan)
+
+
+@pytest.mark.parametrize("call, error, name", [
+    (lambda: join_orbit(10.0, 1e-3, 2.5e-5, n="3"), TypeError, "n"),  # float("3") used to read it as 3.0
+    (lambda: leave_orbit(10.0, 1e-3, 2.5e-5, n=True), TypeError, "n"),
+    (lambda: heading_and_rate([1e-5], [1e-5, 2e-5], [0.0], [0.0, 0.0, 0.0]), ValueError, "ax, ay, dax and day"),
+    (lambda: reintegrate(coast(10.0, 1e-3, 100.0), []), ValueError, "t_eval"),
+    (lambda: reintegrate(coast(10.0, 1e-3, 0.0), [0.0]), ValueError, "maneuver"),
+    (lambda: reintegrate("coast", [0.0]), TypeError, "maneuver"),
+    (lambda: reintegrate(coast(10.0, 1e-3, 100.0), [0.0, 50.0], rtol=math.nan), ValueError, "rtol"),
+    (lambda: reintegrate(coast(10.0, 1e-3, 100.0), [0.0, 50.0], rtol=-1.0), ValueError, "rtol"),
+    (lambda: reintegrate(coast(10.0, 1e-3, 100.0), [0.0, 50.0], atol=0.0), ValueError, "atol"),
+    (lambda: reintegration_error(coast(10.0, 1e-3, 100.0), n_points=0), ValueError, "n_points"),
+    (lambda: reintegration_error(coast(10.0, 1e-3, 100.0), n_points=2.5), TypeError, "n_points"),
+    (lambda: rotating_position(coast(10.0, 1e-3, 100.0).sample([0.0, 50.0]), math.nan), ValueError, "frame_rate"),
+    (lambda: maneuver_plume_map("coast", 0.5, np.linspace(-20.0, 20.0, 5), np.linspace(-20.0, 20.0, 5)),
+     TypeError, "maneuver"),
+])
+def test_bad_input_is_refused_before_the_integrator(call, error, name):
+    """Strings, NaN tolerances, empty output times and ragged shapes are named, not passed to numpy or solve_ivp."""
+    with pytest.raises(error, match=name):
+        call()
 
 
 def test_sample_fields_are_vectorised_arrays():

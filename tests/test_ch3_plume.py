@@ -47,6 +47,27 @@ def test_plume_map_bad_input_is_named(change, name):
         plume_map(**args)
 
 
+@pytest.mark.parametrize("change, error, name", [
+    ({"plume_half_angle": 10.0}, ValueError, "plume_half_angle"),  # degrees for radians: cos repeats
+    ({"plume_half_angle": math.pi / 2}, ValueError, "plume_half_angle"),
+    ({"chunk": -1}, ValueError, "chunk"),  # a negative step skipped every sample: an all-zero map
+    ({"chunk": 0}, ValueError, "chunk"),
+    ({"chunk": 2.5}, TypeError, "chunk"),
+])
+def test_plume_map_bad_angle_and_chunk(change, error, name):
+    args = {"positions": _P, "accel": _A, "weights": _W, "plume_half_angle": 0.5, "x_edges": _EDGES, "y_edges": _EDGES}
+    args.update(change)
+    with pytest.raises(error, match=name):
+        plume_map(**args)
+
+
+def test_plume_clearance_angle_bad_shapes():
+    with pytest.raises(ValueError, match="positions and accel"):
+        plume_clearance_angle([[10.0, 0.0]], [[1.0, 0.0, 0.0]], 1.0)
+    with pytest.raises(ValueError, match="accel"):
+        plume_clearance_angle(10.0, 1.0, 1.0)
+
+
 def test_trapezoid_weights_need_increasing_times():
     with pytest.raises(ValueError, match="t must"):
         trapezoid_weights([0.0, 2.0, 1.0])

@@ -74,6 +74,14 @@ def test_bad_stitch_input():
         stitch([])
     with pytest.raises(TypeError, match="maneuvers"):
         stitch([coast(10.0, 1e-3, 1.0), "coast"])
+    with pytest.raises(TypeError, match="maneuvers must be a sequence"):
+        stitch(coast(10.0, 1e-3, 1.0))  # one maneuver, not a list of them
+
+
+def test_examples_refuse_a_massless_spacecraft():
+    cfg = {**CFG, "spacecraft": {**CFG["spacecraft"], "mass": 0.0}}
+    with pytest.raises(ValueError, match="mass"):
+        examples.accel_max(cfg)
 
 
 @pytest.mark.parametrize("name", list(examples.EXAMPLES))

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite
-from repro.ch3_proxops.maneuver import ManeuverSample
+from repro._checks import finite, finite_scalar, integer, positive_scalar
+from repro.ch3_proxops.maneuver import Maneuver, ManeuverSample
 
 
 def inertial_position(sample: ManeuverSample) -> np.ndarray:
@@ -81,8 +81,15 @@ def rotating_position(sample: ManeuverSample, frame_rate: float) -> np.ndarray:
     -------
     numpy.ndarray, shape (N, 3)
         Positions (m).
+
+    Raises
+    ------
+    TypeError
+        If ``frame_rate`` is not a single real number.
+    ValueError
+        If ``frame_rate`` is not finite.
     """
-    angle = sample.angle - frame_rate * sample.time
+    angle = sample.angle - finite_scalar("frame_rate", frame_rate) * sample.time
     return np.column_stack([sample.radius * np.cos(angle), sample.radius * np.sin(angle), sample.height])
 
 
@@ -92,12 +99,13 @@ def reintegrate(maneuver, t_eval, rtol: float = 1e-12, atol: float | None = None
     Parameters
     ----------
     maneuver : Maneuver
+        The planned maneuver, of duration > 0.
     t_eval : array_like
-        Output times (s) within [0, duration].
+        Output times (s) within [0, duration], at least one.
     rtol : float
-        Relative tolerance of ``solve_ivp`` (DOP853).
+        Relative tolerance of ``solve_ivp`` (DOP853) (dimensionless), > 0.
     atol : float, optional
-        Absolute tolerance (m, m/s); default 1e-13 of the initial radius.
+        Absolute tolerance (m, m/s), > 0; default 1e-13 of the initial radius.
 
     Returns
     -------
@@ -107,13 +115,25 @@ def reintegrate(maneuver, t_eval, rtol: float = 1e-12, atol: float | None = None
     Raises
     ------
     TypeError
-        If ``t_eval`` is not real.
+        If ``maneuver`` is not a Maneuver, or ``t_eval``, ``rtol`` or ``atol``
+        is not real.
     ValueError
-        If ``t_eval`` is not finite, not 1-D and increasing, or leaves [0, duration].
+        If ``t_eval`` is empty, not finite, not 1-D and increasing, or leaves
+        [0, duration]; if the maneuver lasts no time; if ``rtol`` or ``atol``
+        is not > 0.
     """
+    if not isinstance(maneuver, Maneuver):
+        raise TypeError(f"maneuver must be a Maneuver, got {type(maneuver).__name__}")
+    # solve_ivp cannot integrate over an empty span, and returns no rows for no output times
+    if not maneuver.duration > 0:
+        raise ValueError(f"maneuver must last > 0 s to be re-integrated, got duration = {maneuver.duration!r} s")
     t_eval = finite("t_eval", t_eval)
-    if t_eval.ndim != 1 or np.any(np.diff(t_eval) <= 0) or (t_eval.size and (t_eval[0] < 0 or t_eval[-1] > maneuver.duration)):
-        raise ValueError(f"t_eval must be increasing times within [0, duration = {maneuver.duration:.6g} s]")
+    if t_eval.ndim != 1 or t_eval.size == 0 or np.any(np.diff(t_eval) <= 0) or t_eval[0] < 0 or t_eval[-1] > maneuver.duration:
+        raise ValueError(f"t_eval must be one or more increasing times within [0, duration = {maneuver.duration:.6g} s]")
+    # a NaN or negative tolerance is not refused by solve_ivp: it is clipped, or it drives the step to NaN
+    rtol = positive_scalar("rtol", rtol)
+    if atol is not None:
+        atol = positive_scalar("atol", atol)
     start = maneuver.sample([0.0])
     y0 = np.concatenate([inertial_position(start)[0], inertial_velocity(start)[0]])
     scale = max(float(start.radius[0]), 1.0)
@@ -141,15 +161,25 @@ def reintegration_error(maneuver, n_points: int = 200, rtol: float = 1e-12) -> f
     maneuver : Maneuver or Segment
         The planned maneuver.
     n_points : int
-        Number of comparison times.
+        Number of comparison times, >= 2.
     rtol : float
-        Relative tolerance of the integrator (dimensionless).
+        Relative tolerance of the integrator (dimensionless), > 0.
 
     Returns
     -------
     float
         The largest position error (m).
+
+    Raises
+    ------
+    TypeError
+        If ``n_points`` is not an integer, or as :func:`reintegrate`.
+    ValueError
+        If ``n_points`` < 2, or as :func:`reintegrate`.
     """
+    n_points = integer("n_points", n_points, minimum=2)
+    if not isinstance(maneuver, Maneuver):
+        raise TypeError(f"maneuver must be a Maneuver, got {type(maneuver).__name__}")
     t = np.linspace(0.0, maneuver.duration, n_points)
     planned = inertial_position(maneuver.sample(t))
     return float(np.max(np.linalg.norm(reintegrate(maneuver, t, rtol=rtol) - planned, axis=1)))

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+from repro._checks import positive_scalar
 from repro.ch3_proxops.coasting import coast
 from repro.ch3_proxops.frequency_change import change_frequency
 from repro.ch3_proxops.joining import join_orbit, leave_orbit
@@ -30,9 +31,16 @@ def accel_max(cfg: dict) -> float:
     -------
     float
         F_max/m (m/s²).
+
+    Raises
+    ------
+    TypeError
+        If ``spacecraft.thrust_max`` or ``spacecraft.mass`` is not a real number.
+    ValueError
+        If either is not finite or not > 0.
     """
     sc = cfg["spacecraft"]
-    return sc["thrust_max"] / sc["mass"]
+    return positive_scalar("thrust_max", sc["thrust_max"]) / positive_scalar("mass", sc["mass"])
 
 
 def _fill(angle_needed: float, angle_flown: float) -> float:

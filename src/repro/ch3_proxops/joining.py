@@ -87,11 +87,9 @@ class JoinOrbit(Maneuver):
         self.radius = positive_scalar("radius", radius)
         self.omega_d = positive_scalar("omega", omega)
         self.accel_max = positive_scalar("accel_max", accel_max)
-        try:
-            n = float(n)
-        except (TypeError, ValueError):
-            raise TypeError(f"n must be a real number, got {n!r}") from None
-        if not np.isfinite(n) or n <= 1.0:
+        # the shared check: a bare float() would read the string "3" as 3.0
+        n = finite_scalar("n", n)
+        if n <= 1.0:
             raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
         self.n = n
         holds_orbit(self.accel_max, self.radius, self.omega_d)

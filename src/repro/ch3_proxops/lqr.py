@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import nonnegative, positive, positive_scalar
+from repro._checks import finite, integer, nonnegative, nonnegative_scalar, positive, positive_scalar
 from repro.ch3_proxops.controllability import rotating_linear_model
+from repro.ch3_proxops.maneuver import Maneuver
 
 
 def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.ndarray:
@@ -23,11 +24,12 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
     radius : float
         Orbit radius r_d (m).
     omega : float
-        Orbit frequency Ω (rad/s).
+        Orbit frequency Ω (rad/s), > 0 (at Ω = 0 the along-track position of
+        Eq. 3.16 is not controllable).
     mass : float
-        Mass m (kg).
+        Mass m (kg), > 0.
     inertia : float
-        Moment of inertia I (kg m²).
+        Moment of inertia I (kg m²), > 0.
     state_weights : sequence of 6 floats
         Weights on [x (m), y (m), v_x (m/s), v_y (m/s), φ (rad), ω (rad/s)] (SI⁻²).
     input_weights : sequence of 2 floats
@@ -41,10 +43,16 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
     Raises
     ------
     ValueError
-        If ``state_weights`` is not 6 non-negative numbers or ``input_weights``
-        not 2 positive numbers.
+        If ``radius``, ``omega``, ``mass`` or ``inertia`` is not > 0,
+        ``state_weights`` is not 6 non-negative numbers or ``input_weights``
+        not 2 positive numbers, or the weights admit no stabilising gain (the
+        Riccati solver fails, or its gain leaves the closed loop unstable).
+    TypeError
+        If an argument is not real.
     """
     a, b = rotating_linear_model(radius, omega, mass, inertia)
+    # checked after the model, which names radius, mass and inertia; Ω = 0 leaves (A, B) not stabilisable
+    positive_scalar("omega", omega)
     state_weights = nonnegative("state_weights", state_weights)
     input_weights = positive("input_weights", input_weights)
     if state_weights.shape != (6,):
@@ -54,8 +62,18 @@ def lqr_gain(radius, omega, mass, inertia, state_weights, input_weights) -> np.n
     q, r = np.diag(state_weights), np.diag(input_weights)
     from scipy.linalg import solve_continuous_are  # imported here, as solve_ivp in the LQR run
 
-    p = solve_continuous_are(a, b, q, r)
-    return np.linalg.solve(r, b.T @ p)
+    try:
+        p = solve_continuous_are(a, b, q, r)
+    except (np.linalg.LinAlgError, ValueError) as exc:
+        raise ValueError(f"no stabilising LQR gain for state_weights = {state_weights.tolist()} and input_weights = "
+                         f"{input_weights.tolist()}: the Riccati solver failed ({exc}); weight the modes of Eq. 3.16 "
+                         "that are not asymptotically stable (positions and velocities)") from exc
+    gain = np.linalg.solve(r, b.T @ p)
+    # the solver checks only that P is finite; near an undetectable weighting its P need not be the stabilising one
+    if np.max(np.linalg.eigvals(a - b @ gain).real) >= 0.0:
+        raise ValueError(f"the LQR gain for state_weights = {state_weights.tolist()} does not stabilise Eq. 3.16: "
+                         "weight the positions and velocities")
+    return gain
 
 
 def nonlinear_rhs(state, thrust, torque, omega, mass, inertia):
@@ -99,19 +117,46 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
     ----------
     reference : callable
         t (s) -> (x_ref (6,), u_ref (2,)): reference state and feed-forward [F (N), τ (N m)].
-    gain : ndarray (2, 6)
+    gain : array_like, shape (2, 6)
+        Feedback gain K (SI input per SI state).
     t_final : float
-        Flight time (s).
+        Flight time (s), > 0.
     x0 : array_like (6,)
         Initial state (SI).
     omega, mass, inertia, thrust_max, torque_max : float
-        Frame frequency (rad/s), mass (kg), inertia (kg m²), thrust limit (N), torque limit (N m).
+        Frame frequency (rad/s), >= 0; mass (kg), inertia (kg m²), thrust
+        limit (N) and torque limit (N m), each > 0.
+    n_out : int
+        Output times (count), >= 2.
 
     Returns
     -------
     dict
         ``time`` (s), ``state`` (N, 6), ``reference`` (N, 6), ``thrust`` (N), ``torque`` (N m).
+
+    Raises
+    ------
+    TypeError
+        If ``reference`` is not callable, ``n_out`` is not an integer, or
+        another argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, ``gain`` is not (2, 6) or ``x0`` not (6,).
+    RuntimeError
+        If the integrator fails.
     """
+    if not callable(reference):
+        raise TypeError(f"reference must be a callable t -> (x_ref, u_ref), got {type(reference).__name__}")
+    # a NaN gain or frequency does not stop solve_ivp: it shrinks the step for ever
+    gain = finite("gain", gain)
+    if gain.shape != (2, 6):
+        raise ValueError(f"gain must have shape (2, 6), got {gain.shape}")
+    x0 = finite("x0", x0)
+    if x0.shape != (6,):
+        raise ValueError(f"x0 must be the 6 states [x, y, v_x, v_y, phi, omega], got shape {x0.shape}")
+    omega = nonnegative_scalar("omega", omega)
+    mass, inertia = positive_scalar("mass", mass), positive_scalar("inertia", inertia)
+    n_out = integer("n_out", n_out, minimum=2)
     f_max = positive_scalar("thrust_max", thrust_max)
     t_max = positive_scalar("torque_max", torque_max)
 
@@ -129,7 +174,7 @@ def simulate(reference, gain, t_final, x0, omega, mass, inertia, thrust_max, tor
     from scipy.integrate import solve_ivp
 
     t_out = np.linspace(0.0, positive_scalar("t_final", t_final), n_out)
-    sol = solve_ivp(rhs, (0.0, t_final), np.asarray(x0, dtype=float), t_eval=t_out, rtol=1e-9, atol=1e-12, max_step=t_final / 200)
+    sol = solve_ivp(rhs, (0.0, t_final), x0, t_eval=t_out, rtol=1e-9, atol=1e-12, max_step=t_final / 200)
     if not sol.success:  # pragma: no cover
         raise RuntimeError(sol.message)
     states = sol.y.T
@@ -144,18 +189,27 @@ def hold_reference(radius, omega, mass):
     Parameters
     ----------
     radius : float
-        Orbit radius r_d (m).
+        Orbit radius r_d (m), > 0.
     omega : float
-        Orbit frequency Ω (rad/s).
+        Orbit frequency Ω (rad/s), >= 0.
     mass : float
-        Mass (kg).
+        Mass (kg), > 0.
 
     Returns
     -------
     callable
         t (s) -> (x_ref (6,), u_ref (2,)): the constant state and feed-forward
         [F* (N), 0 (N m)].
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a single real number.
+    ValueError
+        If an argument is not finite or outside the range given under Parameters.
     """
+    radius, omega = positive_scalar("radius", radius), nonnegative_scalar("omega", omega)
+    mass = positive_scalar("mass", mass)
     x_ref = np.array([0.0, radius, 0.0, 0.0, 0.0, 0.0])
     u_ref = np.array([mass * radius * omega**2, 0.0])
     return lambda t: (x_ref, u_ref)
@@ -170,22 +224,46 @@ def maneuver_reference(maneuver, mass, inertia, n_grid=2001):
     Parameters
     ----------
     maneuver : Maneuver
-        A constant-frequency maneuver.
+        A constant-frequency maneuver in its orbit plane (a coast, a radius
+        change, or a segment of them), of duration > 0.
     mass : float
-        Mass (kg).
+        Mass (kg), > 0.
     inertia : float
-        Moment of inertia (kg m²).
+        Moment of inertia (kg m²), > 0.
     n_grid : int
-        Points of the interpolation grid.
+        Points of the interpolation grid, >= 2.
 
     Returns
     -------
     callable
         t (s) -> (x_ref (6,), u_ref (2,)): state (SI) and feed-forward [F (N),
         τ (N m)], interpolated; t is clipped to [0, duration].
+
+    Raises
+    ------
+    TypeError
+        If ``maneuver`` is not a Maneuver, ``n_grid`` is not an integer, or
+        ``mass`` or ``inertia`` is not a real number.
+    ValueError
+        If ``mass``, ``inertia`` or the maneuver's duration is not > 0,
+        ``n_grid`` < 2, or the maneuver changes its frequency or leaves its
+        orbit plane (the reference is in one frame rotating at constant Ω).
     """
+    if not isinstance(maneuver, Maneuver):
+        raise TypeError(f"maneuver must be a Maneuver, got {type(maneuver).__name__}")
+    if not maneuver.duration > 0:
+        raise ValueError(f"maneuver must last > 0 s, got duration = {maneuver.duration!r} s")
+    mass, inertia = positive_scalar("mass", mass), positive_scalar("inertia", inertia)
+    n_grid = integer("n_grid", n_grid, minimum=2)  # np.gradient needs two points
     t = np.linspace(0.0, maneuver.duration, n_grid)
     s = maneuver.sample(t)
+    # the state [0, r, 0, ṙ, φ, φ̇] is only the rotating-frame state if Ω is constant and z is
+    if np.ptp(s.omega) > 1e-12 * np.max(np.abs(s.omega)):
+        raise ValueError(f"maneuver must fly at constant frequency, {maneuver.name} goes from "
+                         f"{s.omega.min():.6g} to {s.omega.max():.6g} rad/s")
+    if np.ptp(s.height) > 1e-12 * np.max(s.radius):
+        raise ValueError(f"maneuver must stay in its orbit plane (the plant is planar), {maneuver.name} "
+                         f"moves {np.ptp(s.height):.6g} m along the normal")
     phi_ddot = np.gradient(s.heading_rate, t)
     thrust = mass * np.hypot(s.accel_radial, s.accel_tangential)
 

@@ -76,9 +76,15 @@ def heading_and_rate(ax, ay, dax, day):
     TypeError
         If an input is not real.
     ValueError
-        If an input is not finite.
+        If an input is not finite, or the shapes of ``ax``, ``ay``, ``dax`` and
+        ``day`` do not broadcast together.
     """
     ax, ay, dax, day = (finite_array(name, v) for name, v in (("ax", ax), ("ay", ay), ("dax", dax), ("day", day)))
+    try:
+        np.broadcast_shapes(ax.shape, ay.shape, dax.shape, day.shape)
+    except ValueError:
+        raise ValueError(f"ax, ay, dax and day must have shapes that broadcast together, got "
+                         f"{ax.shape}, {ay.shape}, {dax.shape}, {day.shape}") from None
     a2 = ax**2 + ay**2
     off = a2 <= 0.0
     heading = np.where(off, 0.0, np.arctan2(ax, -ay))

@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from repro._checks import finite, finite_scalar, nonnegative, positive_scalar
+from repro._checks import finite, finite_scalar, integer, nonnegative, positive_scalar
+from repro.ch3_proxops.maneuver import Maneuver
 
 
 def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
@@ -37,10 +38,7 @@ def minimum_safe_radius(target_radius: float, plume_half_angle: float) -> float:
     from r > r_min cannot meet the sphere.
     """
     r = positive_scalar("target_radius", target_radius)
-    psi = positive_scalar("plume_half_angle", plume_half_angle)
-    if psi >= math.pi / 2:
-        raise ValueError(f"plume_half_angle must be below pi/2 rad, got {plume_half_angle!r}")
-    return r / math.cos(psi)
+    return r / math.cos(_half_angle(plume_half_angle))
 
 
 def exhaust_directions(accel: np.ndarray) -> np.ndarray:
@@ -58,10 +56,14 @@ def exhaust_directions(accel: np.ndarray) -> np.ndarray:
 
     Raises
     ------
-    TypeError, ValueError
-        If ``accel`` is not real or not finite.
+    TypeError
+        If ``accel`` is not real.
+    ValueError
+        If ``accel`` is not finite, or is a single number rather than rows.
     """
     accel = finite("accel", accel)
+    if accel.ndim == 0:
+        raise ValueError("accel must be an array of acceleration vectors (..., 3) or (..., 2), got a single number")
     norm = np.linalg.norm(accel, axis=-1, keepdims=True)
     return np.where(norm > 0, -accel / np.where(norm > 0, norm, 1.0), 0.0)
 
@@ -92,11 +94,14 @@ def plume_clearance_angle(positions: np.ndarray, accel: np.ndarray, target_radiu
     TypeError
         If an argument is not real.
     ValueError
-        If ``target_radius`` is not > 0, an input is not finite, or a position
-        is at the target's centre.
+        If ``target_radius`` is not > 0, an input is not finite, ``positions``
+        and ``accel`` do not share one (N, d) shape, or a position is at the
+        target's centre.
     """
     p = finite("positions", positions)
     e = exhaust_directions(accel)
+    if p.ndim != 2 or e.shape != p.shape:
+        raise ValueError(f"positions and accel must both have shape (N, d), got {p.shape} and {e.shape}")
     dist = np.linalg.norm(p, axis=-1)
     if np.any(dist == 0):
         raise ValueError("positions must not be at the target's centre (|r| > 0)")
@@ -119,12 +124,12 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     weights : array_like, shape (N,)
         Time each sample stands for (s), e.g. trapezoid weights.
     plume_half_angle : float
-        Cone half-angle ψ (rad).
+        Cone half-angle ψ (rad), in (0, π/2).
     x_edges, y_edges : array_like
         Cell edges (m); cells are tested at their centres.
     chunk : int, optional
-        Samples handled per vectorised block; default keeps a block near 4e6
-        elements (memory bound).
+        Samples handled per vectorised block, >= 1; default keeps a block near
+        4e6 elements (memory bound).
 
     Returns
     -------
@@ -134,11 +139,11 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     Raises
     ------
     TypeError
-        If an input is not real.
+        If an input is not real, or ``chunk`` is not an integer.
     ValueError
         If an input is not finite, the shapes differ, a weight is < 0,
-        ``plume_half_angle`` is not > 0, or the edges are not strictly
-        increasing.
+        ``plume_half_angle`` is not in (0, π/2), the edges are not strictly
+        increasing, or ``chunk`` < 1.
 
     Notes
     -----
@@ -151,7 +156,7 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     w = nonnegative("weights", weights)
     if p.ndim != 2 or p.shape[1] != 2 or e.shape != p.shape or w.shape != p.shape[:1]:
         raise ValueError(f"positions and accel must have shape (N, 2) and weights (N,), got {p.shape}, {e.shape}, {w.shape}")
-    cos_psi = math.cos(positive_scalar("plume_half_angle", plume_half_angle))
+    cos_psi = math.cos(_half_angle(plume_half_angle))
     x_edges, y_edges = _edges("x_edges", x_edges), _edges("y_edges", y_edges)
     xc = 0.5 * (x_edges[1:] + x_edges[:-1])
     yc = 0.5 * (y_edges[1:] + y_edges[:-1])
@@ -162,6 +167,8 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
     total = np.zeros(cx.size)
     if chunk is None:
         chunk = max(1, int(4e6 // cx.size))
+    else:  # a negative step would skip every sample and return an all-zero map
+        chunk = integer("chunk", chunk, minimum=1)
     for start in range(0, p.shape[0], chunk):
         sl = slice(start, start + chunk)
         dx = cx[None, :] - p[sl, 0, None]  # (k, cells)
@@ -170,6 +177,18 @@ def plume_map(positions, accel, weights, plume_half_angle, x_edges, y_edges, chu
         inside = along >= np.sqrt(dx * dx + dy * dy) * cos_psi  # inside the cone: (c - p)·e >= |c - p| cos ψ
         total += w[sl] @ inside
     return total.reshape(gy.shape)
+
+
+def _half_angle(plume_half_angle) -> float:
+    """Plume half-angle ψ (rad) after checking it is in (0, π/2), as Eq. 3.114 needs.
+
+    Past π/2 the "cone" is more than a half-space, and cos ψ repeats past π, so a
+    wrong unit (degrees) would still draw a map.
+    """
+    psi = positive_scalar("plume_half_angle", plume_half_angle)
+    if psi >= math.pi / 2:
+        raise ValueError(f"plume_half_angle must be in (0, pi/2) rad, got {plume_half_angle!r}")
+    return psi
 
 
 def _edges(name: str, edges) -> np.ndarray:
@@ -215,7 +234,7 @@ def maneuver_plume_map(maneuver, plume_half_angle, x_edges, y_edges, n_samples: 
     ----------
     maneuver : Maneuver or Segment
     plume_half_angle : float
-        Cone half-angle ψ (rad).
+        Cone half-angle ψ (rad), in (0, π/2).
     x_edges, y_edges : array_like
         Cell edges (m) in the orbit plane.
     n_samples : int
@@ -232,7 +251,8 @@ def maneuver_plume_map(maneuver, plume_half_angle, x_edges, y_edges, n_samples: 
     Raises
     ------
     TypeError
-        If ``n_samples`` is not an integer or ``frame_rate`` not a real number.
+        If ``maneuver`` is not a Maneuver, ``n_samples`` is not an integer or
+        ``frame_rate`` not a real number.
     ValueError
         If ``n_samples`` < 2, ``frame_rate`` is not finite, or as :func:`plume_map`.
 
@@ -242,10 +262,9 @@ def maneuver_plume_map(maneuver, plume_half_angle, x_edges, y_edges, n_samples: 
     """
     from repro.ch3_proxops.dynamics import inertial_acceleration, inertial_position
 
-    if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)):
-        raise TypeError(f"n_samples must be an integer, got {n_samples!r}")
-    if n_samples < 2:
-        raise ValueError(f"n_samples must be >= 2, got {n_samples}")
+    if not isinstance(maneuver, Maneuver):
+        raise TypeError(f"maneuver must be a Maneuver, got {type(maneuver).__name__}")
+    n_samples = integer("n_samples", n_samples, minimum=2)
     t = np.linspace(0.0, maneuver.duration, int(n_samples))
     s = maneuver.sample(t)
     rot = -finite_scalar("frame_rate", frame_rate) * t

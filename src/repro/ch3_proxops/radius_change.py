@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from repro._checks import finite_scalar, positive_scalar
+from repro._checks import finite, finite_scalar, nonnegative_scalar, positive_scalar
 from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
 
 
@@ -90,7 +90,7 @@ class ChangeRadius(Maneuver):
         self.omega_start = self.omega_end = self.omega_d
 
     def _profile(self, t):
-        return radius_change_profile(t, self.y0, self.dr, self.omega_d, self.duration)
+        return _radius_profile(t, self.y0, self.dr, self.omega_d, self.duration)
 
 
 def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
@@ -105,11 +105,11 @@ def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
     t : numpy.ndarray
         Times (s), within [0, ``duration``].
     radius : float
-        Initial radius y₀ (m).
+        Initial radius y₀ (m), > 0.
     delta_radius : float
-        Radius change Δr (m).
+        Radius change Δr (m); y₀ + Δr > 0.
     omega : float
-        Orbit frequency Ω_d (rad/s).
+        Orbit frequency Ω_d (rad/s), >= 0.
     duration : float
         Profile time t_p,2 (s), > 0; a₂ = 120 Δr / t_p,2⁵ (Eq. 3.63).
 
@@ -120,7 +120,26 @@ def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
         ``height_rate`` (zero), ``omega`` (rad/s), the thesis components ``ax``,
         ``ay``, ``az`` (m/s²) and ``dax``, ``day`` (m/s³), and ``yddot``, the
         cubic term of a_y (m/s²), each shaped like ``t``.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real (or a scalar one is an array).
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters.
     """
+    t = finite("t", t)
+    radius, delta_radius = positive_scalar("radius", radius), finite_scalar("delta_radius", delta_radius)
+    omega, duration = nonnegative_scalar("omega", omega), positive_scalar("duration", duration)
+    if radius + delta_radius <= 0.0:
+        raise ValueError(f"delta_radius = {delta_radius:g} m would take the radius {radius:g} m to "
+                         f"{radius + delta_radius:g} m <= 0")
+    return _radius_profile(t, radius, delta_radius, omega, duration)
+
+
+def _radius_profile(t, radius, delta_radius, omega, duration) -> dict:
+    """:func:`radius_change_profile` on checked arguments (the maneuver samples it at every step)."""
     tp, w = duration, omega
     a2 = 120.0 * delta_radius / tp**5  # Eq. 3.63
     y = radius + a2 / 120.0 * t**3 * (6.0 * t**2 - 15.0 * tp * t + 10.0 * tp**2)  # Eq. 3.62

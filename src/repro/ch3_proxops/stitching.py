@@ -106,9 +106,15 @@ def stitch(maneuvers) -> Segment:
     Raises
     ------
     ValueError
-        A boundary mismatch, naming the two maneuvers and the quantity
-        (radius, height, frequency, angle, heading, heading rate).
+        If ``maneuvers`` is empty, or a boundary mismatch, naming the two
+        maneuvers and the quantity (radius, height, frequency, angle, heading,
+        heading rate).
+    TypeError
+        If ``maneuvers`` is a single maneuver or not a sequence, or holds
+        something that is not a Maneuver.
     """
+    if isinstance(maneuvers, Maneuver) or not hasattr(maneuvers, "__iter__"):
+        raise TypeError(f"maneuvers must be a sequence of Maneuver, got {type(maneuvers).__name__}")
     maneuvers = list(maneuvers)
     if not maneuvers:
         raise ValueError("maneuvers must hold at least one maneuver")
