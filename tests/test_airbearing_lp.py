@@ -142,3 +142,71 @@ def test_random_feasible_waypoints_meet_every_constraint(points):
     for wp, k in zip(plan.waypoints, plan.sample_index):
         if wp.stop:
             assert abs(plan.vx[k]) <= TOL and abs(plan.vy[k]) <= TOL
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        # bool("False") is True: the waypoint would silently become a stop
+        ({"waypoints": [(0, 0.5, 1.0, "False")], "dt": 0.1, "u_max": 1.0}, r"waypoints\[0\]\.stop"),
+        ({"waypoints": [(0, 0.5, 1.0, np.nan)], "dt": 0.1, "u_max": 1.0}, r"waypoints\[0\]\.stop"),
+        ({"waypoints": [([0, 1], 0.5, 1.0, False)], "dt": 0.1, "u_max": 1.0}, r"waypoints\[0\]\.x"),
+        ({"waypoints": [(0, 0.5, 1.0, False)], "dt": 0.1, "u_max": 1.0, "printed_transition_matrix": "no"},
+         "printed_transition_matrix"),
+        ({"waypoints": (w for w in [(0, 0.5, 1.0, False)]), "dt": 0.1, "u_max": 1.0}, "waypoints"),
+        ({"waypoints": [(0, 0.5, 1.0, False)], "dt": [0.1, 0.2], "u_max": 1.0}, "dt"),
+    ],
+)
+def test_wrong_types_raise_type_errors_naming_the_parameter(kwargs, match):
+    with pytest.raises(TypeError, match=match):
+        plan_waypoints(**kwargs)
+
+
+def test_transition_matrix_printed_must_be_a_bool():
+    # a truthy string would return the printed (wrong) matrix
+    with pytest.raises(TypeError, match="printed"):
+        transition_matrix(0.1, printed="no")
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, match",
+    [
+        ({"time_limit": -1.0}, ValueError, "time_limit"),
+        ({"time_limit": np.nan}, ValueError, "time_limit"),
+        ({"time_limit": "60"}, TypeError, "time_limit"),
+        ({"obstacles": None}, TypeError, "obstacles"),
+        ({"waypoints": [(0.0, 0.0, 0.0, False)]}, ValueError, "total time"),
+    ],
+)
+def test_milp_bad_input_names_the_parameter(kwargs, error, match):
+    from repro.airbearing.waypoint_lp import plan_waypoints_avoiding
+
+    args = {"waypoints": [(0, 0.5, 1.0, False)], "dt": 0.1, "u_max": 1.0, "obstacles": [(0.2, 0.3, 0.2, 0.3)]}
+    with pytest.raises(error, match=match):
+        plan_waypoints_avoiding(**(args | kwargs))
+
+
+def test_milp_stopped_by_its_time_limit_is_an_error_not_a_plan(monkeypatch):
+    # HiGHS can stop at the time limit holding a feasible, unproven incumbent (status 1 with x set):
+    # returning it would pass off a suboptimal trajectory as the plan
+    import scipy.optimize
+
+    from repro.airbearing.waypoint_lp import plan_waypoints_avoiding
+
+    solve = scipy.optimize.milp
+
+    def stopped(c, **kwargs):
+        result = solve(c, **kwargs)
+        result.status, result.message = 1, "Time limit reached."
+        return result
+
+    monkeypatch.setattr(scipy.optimize, "milp", stopped)
+    with pytest.raises(RuntimeError, match="time_limit"):
+        plan_waypoints_avoiding([(0, 0.5, 1.0, False)], 0.1, 1.0, [(0.2, 0.3, 0.2, 0.3)])
+
+
+def test_milp_without_a_time_limit_solves():
+    from repro.airbearing.waypoint_lp import plan_waypoints_avoiding
+
+    plan = plan_waypoints_avoiding([(0, 0.5, 1.0, False)], 0.1, 1.0, [(0.2, 0.3, 0.2, 0.3)], time_limit=np.inf)
+    assert plan.y[-1] == pytest.approx(0.5, abs=TOL)

@@ -56,3 +56,32 @@ def test_occlusion_tests_reproduce_the_spike_range_of_fig9(config):
 def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        # True is an int: it ran one occlusion
+        (lambda: mocap.occlusion_test(np.random.default_rng(0), True, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
+        # numpy's diff and lfilter failed on these without naming the argument
+        (lambda: mocap.difference_velocity(1.0, 100.0), "position"),
+        (lambda: mocap.difference_velocity(np.zeros((0, 3)), 100.0), "position"),
+        (lambda: mocap.filter_velocity([], [1.0], 100.0), "position"),
+    ],
+)
+def test_bad_samples_name_the_parameter(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: mocap.occlusion_test(0, 2, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "rng"),
+        (lambda: mocap.velocity_filter(30, [5.0, 6.0], 100.0), "cutoff"),
+        (lambda: mocap.spike_peaks(np.arange(3.0), np.ones(3), [0.0], [1.0, 2.0]), "window"),
+    ],
+)
+def test_wrong_types_are_type_errors_naming_the_parameter(call, name):
+    with pytest.raises(TypeError, match=name):
+        call()

@@ -226,3 +226,87 @@ def test_no_end_spike_because_the_masked_force_is_under_the_minimum_thrust(confi
 def test_bad_platform_parameters(field, value):
     with pytest.raises(ValueError, match=field):
         PlatformParameters(**{field: value})
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        # a negative limit would flip every thrust's sign, a NaN one make them all NaN
+        (lambda: allocate_thrust([0.1, 0.0, 0.0], mixing_matrix(0.25), -1.0), "thrust_max"),
+        (lambda: allocate_thrust([0.1, 0.0, 0.0], mixing_matrix(0.25), np.nan), "thrust_max"),
+        (lambda: allocate_thrust([0.1, 0.0], mixing_matrix(0.25), 0.5), "wrench"),
+        (lambda: allocate_thrust([0.1, 0.0, 0.0], mixing_matrix(0.25)[:2], 0.5), "mix"),
+        # NaN, negative and excessive requests were dropped or clipped without a word
+        (lambda: pwm_open_steps([np.nan] + [0.0] * 7, PlatformParameters()), "thrust"),
+        (lambda: pwm_open_steps([-0.3] + [0.0] * 7, PlatformParameters()), "thrust"),
+        (lambda: pwm_open_steps([5.0] + [0.0] * 7, PlatformParameters()), "thrust"),
+        (lambda: pwm_open_steps([0.1] * 3, PlatformParameters()), "thrust"),
+    ],
+)
+def test_bad_allocation_and_pwm_input_names_the_parameter(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()
+
+
+def test_pwm_accepts_the_rescaled_peak_of_a_saturated_allocation():
+    mix = mixing_matrix(0.25)
+    thrust, scale = allocate_thrust(np.array([0.05, 0.0, 0.2 * np.pi]), mix, 0.5)
+    assert scale < 1.0
+    assert pwm_open_steps(thrust, PlatformParameters()).max() == 20
+    with pytest.raises(TypeError, match="params"):
+        pwm_open_steps(thrust, {"thruster_force": 0.5})
+
+
+def _short_run(config, vicon=None, **kwargs):
+    cfg = config["airbearing"]
+    args = {"rng": np.random.default_rng(0), "total_time": 0.5} | kwargs
+    return simulate_escape_tracking(curves.flat_floor_design(cfg), PlatformParameters(),
+                                    dict(cfg["vicon"], **(vicon or {})), theta0=-np.pi / 2, **args)
+
+
+@pytest.mark.parametrize(
+    "vicon, kwargs, name",
+    [
+        # a probability of 2 lost every packet, a NaN one none; numpy named neither scale nor rate
+        ({"packet_loss_probability": 2.0}, {}, "packet_loss_probability"),
+        ({"packet_loss_probability": np.nan}, {}, "packet_loss_probability"),
+        ({"noise_std": -1.0}, {}, "noise_std"),
+        ({"occlusion_rate": np.nan}, {}, "occlusion_rate"),
+        ({"occlusion_duration": -1.0}, {}, "occlusion_duration"),
+        ({"occlusion_min_jump": 1.0, "occlusion_max_jump": 0.0}, {}, "occlusion_max_jump"),
+        ({"heading_noise_std": np.nan}, {}, "heading_noise_std"),
+        ({}, {"rotation_time": np.nan}, "rotation_time"),  # was: no rotation at all
+        ({}, {"rotation_time": 5.0}, "rotation_time"),
+        ({}, {"rotation_time": 0.1, "rotation_angle": np.nan}, "rotation_angle"),
+    ],
+)
+def test_bad_simulation_input_names_the_parameter(config, vicon, kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        _short_run(config, vicon, **kwargs)
+
+
+def test_simulation_needs_a_generator_and_summary_windows_inside_the_run(config):
+    with pytest.raises(TypeError, match="rng"):
+        _short_run(config, rng=0)
+    run = _short_run(config)
+    assert tracking_summary(run, 0.04, 0.5)["fraction_within"] == 1.0
+    # outside the run a window is empty: a NaN fraction (after) or numpy's zero-size error (before)
+    for transient_time in (1.0, -1.0, np.nan):
+        with pytest.raises(ValueError, match="transient_time"):
+            tracking_summary(run, 0.04, transient_time)
+    with pytest.raises(TypeError, match="rotation_time"):
+        tracking_summary(run, 0.04, rotation_time="0.2")
+
+
+@pytest.mark.parametrize("seed", [1.7, "1", True, None])
+def test_seed_must_be_an_integer(seed):
+    # int() would truncate 1.7 and read "1" or True as the seed 1
+    with pytest.raises(TypeError, match="seed"):
+        curves.rng_for(seed, "objects")
+
+
+def test_timing_scalars_reject_arrays_by_name():
+    with pytest.raises(TypeError, match="thruster_force"):
+        timing.min_impulse([0.5, 0.4], 0.04)
+    with pytest.raises(TypeError, match="floor_length"):
+        timing.scaled_error(1e-3, 1e10, np.ones(2))

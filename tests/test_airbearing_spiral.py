@@ -160,3 +160,44 @@ def test_bad_input_names_the_parameter(call, name):
 def test_non_numbers_are_type_errors():
     with pytest.raises(TypeError, match="r0"):
         escape_time("0.4", 1e-4, 1.0)
+
+
+# the design of Fig. 3 (0.4 m -> 1.5 m, escape at 120 s), for the argument checks below
+_DESIGN = design_flat_floor_spiral(0.4, 1.5, 120.0)
+FLOOR = (_DESIGN.r0, _DESIGN.accel, _DESIGN.mu)
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        # past the escape time the waypoints would leave the spiral the design stands for
+        (lambda: spiral_waypoints(*FLOOR, 200.0, 4), "total_time"),
+        (lambda: spiral_waypoints(0.4, 0.6 * 1e-3 / 0.16, 1e-3, 10.0, 4), "gamma"),
+        (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, 1.0, 3, rtol=np.nan), "rtol"),
+        (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, 1.0, 3, rtol=10.0), "rtol"),
+        (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, 1.0, 3, atol_scale=0.0), "atol_scale"),
+        (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, 1.0, 3, atol_scale=np.nan), "atol_scale"),
+    ],
+)
+def test_bad_spiral_and_integrator_arguments_name_the_parameter(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: spiral_state([0.0, 1.0], [0.4, 0.5], *FLOOR[1:]), "r0"),
+        (lambda: spiral_waypoints(*FLOOR, 120.0, 4, stop_last="no"), "stop_last"),
+        (lambda: design_flat_floor_spiral([0.4, 0.5], 1.5, 120.0), "r_start"),
+        (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, [1.0, 2.0], 3), "t_end"),
+    ],
+)
+def test_wrong_types_and_shapes_are_type_errors_naming_the_parameter(call, name):
+    with pytest.raises(TypeError, match=name):
+        call()
+
+
+def test_spiral_waypoints_reach_the_escape_time_itself():
+    wps = spiral_waypoints(*FLOOR, escape_time(*FLOOR), 4, stop_last=True)
+    assert len(wps) == 5 and wps[-1][3] is True

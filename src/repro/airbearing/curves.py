@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from repro._checks import integer
 from repro.airbearing import mocap, spiral, spiral_design, timing, twobody, waypoint_lp
 from repro.airbearing.platform import PlatformParameters, simulate_escape_tracking, tracking_summary
 
@@ -26,7 +27,7 @@ def rng_for(seed: int, stream: str) -> np.random.Generator:
     Parameters
     ----------
     seed : int
-        Master seed.
+        Master seed, >= 0.
     stream : str
         A key of ``STREAMS``.
 
@@ -34,8 +35,13 @@ def rng_for(seed: int, stream: str) -> np.random.Generator:
     -------
     numpy.random.Generator
         The stream's generator.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``seed`` is not an integer >= 0 (``int`` would read a float, string or bool silently).
     """
-    return np.random.default_rng([int(seed), 4, STREAMS[stream]])
+    return np.random.default_rng([integer("seed", seed, minimum=0), 4, STREAMS[stream]])
 
 
 def flat_floor_design(cfg) -> spiral_design.SpiralDesign:

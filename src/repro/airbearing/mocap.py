@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite, nonnegative, positive
+from repro._checks import finite, generator, nonnegative_scalar, positive_scalar
 
 __all__ = [
     "difference_velocity",
@@ -45,11 +45,18 @@ def velocity_filter(order, cutoff, sample_rate):
     -------
     numpy.ndarray
         ``order + 1`` taps with unit DC gain.
+
+    Raises
+    ------
+    TypeError
+        If ``cutoff`` or ``sample_rate`` is not a single real number.
+    ValueError
+        If ``order`` is not an integer >= 1, or ``cutoff`` is not in (0, sample_rate / 2).
     """
     if not isinstance(order, (int, np.integer)) or isinstance(order, bool) or order < 1:
         raise ValueError(f"order must be an integer >= 1, got {order!r}")
-    cutoff = float(positive("cutoff", cutoff))
-    sample_rate = float(positive("sample_rate", sample_rate))
+    cutoff = positive_scalar("cutoff", cutoff)
+    sample_rate = positive_scalar("sample_rate", sample_rate)
     if cutoff >= sample_rate / 2:
         raise ValueError(f"cutoff must be < sample_rate / 2 = {sample_rate / 2:g} Hz, got {cutoff!r}")
     # imported here: scipy.signal is over a second of a figure job's start-up, and only Fig. 9 filters
@@ -66,7 +73,7 @@ def difference_velocity(position, sample_rate):
     Parameters
     ----------
     position : array_like, shape (N, ...)
-        Positions (m).
+        Positions (m), N >= 1.
     sample_rate : float
         Sample rate (Hz), > 0.
 
@@ -80,10 +87,12 @@ def difference_velocity(position, sample_rate):
     TypeError
         If ``position`` or ``sample_rate`` is not real.
     ValueError
-        If ``position`` is not finite or ``sample_rate`` is not > 0.
+        If ``position`` is not finite or holds no sample, or ``sample_rate`` is not > 0.
     """
     position = finite("position", position)
-    sample_rate = float(positive("sample_rate", sample_rate))
+    if position.ndim == 0 or position.shape[0] == 0:  # numpy's diff (here) or lfilter would fail unnamed
+        raise ValueError(f"position must hold at least one sample along axis 0, got shape {position.shape}")
+    sample_rate = positive_scalar("sample_rate", sample_rate)
     velocity = np.zeros_like(position)
     velocity[1:] = np.diff(position, axis=0) * sample_rate
     return velocity
@@ -95,7 +104,7 @@ def filter_velocity(position, taps, sample_rate):
     Parameters
     ----------
     position : array_like, shape (N, ...)
-        Positions (m).
+        Positions (m), N >= 1.
     taps : array_like
         FIR coefficients (dimensionless).
     sample_rate : float
@@ -111,7 +120,7 @@ def filter_velocity(position, taps, sample_rate):
     TypeError
         If an argument is not real.
     ValueError
-        If ``position`` or ``taps`` is not finite, ``taps`` is empty, or ``sample_rate`` is not > 0.
+        If ``position`` or ``taps`` is not finite, either is empty, or ``sample_rate`` is not > 0.
     """
     from scipy import signal  # imported here, as in velocity_filter
 
@@ -129,7 +138,7 @@ def occlusion_test(rng, n_occlusions, min_jump, max_jump, noise_std, sample_rate
     rng : numpy.random.Generator
         Source of noise and jumps.
     n_occlusions : int
-        Number of covered objects or cameras (4 objects, Fig. 7; 5 cameras, Fig. 8).
+        Number of covered objects or cameras (>= 1; 4 objects, Fig. 7; 5 cameras, Fig. 8).
     min_jump, max_jump : float
         Range of the discontinuity magnitude (m); the largest is the quoted
         3 mm (objects) or 4 mm (cameras). Each occlusion shifts the centroid by
@@ -150,17 +159,26 @@ def occlusion_test(rng, n_occlusions, min_jump, max_jump, noise_std, sample_rate
         ``offset`` (m, N x 3, the noise-free occlusion offset),
         ``cover_times``, ``uncover_times`` (s), ``jumps`` (m, magnitude of each
         discontinuity, in time order).
+
+    Raises
+    ------
+    TypeError
+        If ``rng`` is not a ``numpy.random.Generator`` or a number is not real.
+    ValueError
+        If ``n_occlusions`` is not an integer >= 1, ``min_jump > max_jump``, a
+        jump or ``noise_std`` is < 0, or a rate or time is not > 0.
     """
-    if not isinstance(n_occlusions, (int, np.integer)) or n_occlusions < 1:
+    generator("rng", rng)
+    if not isinstance(n_occlusions, (int, np.integer)) or isinstance(n_occlusions, bool) or n_occlusions < 1:
         raise ValueError(f"n_occlusions must be an integer >= 1, got {n_occlusions!r}")
-    min_jump = float(nonnegative("min_jump", min_jump))
-    max_jump = float(nonnegative("max_jump", max_jump))
+    min_jump = nonnegative_scalar("min_jump", min_jump)
+    max_jump = nonnegative_scalar("max_jump", max_jump)
     if min_jump > max_jump:
         raise ValueError(f"min_jump must be <= max_jump, got {min_jump!r} > {max_jump!r}")
-    noise_std = float(nonnegative("noise_std", noise_std))
-    sample_rate = float(positive("sample_rate", sample_rate))
-    covered_time = float(positive("covered_time", covered_time))
-    gap_time = float(positive("gap_time", gap_time))
+    noise_std = nonnegative_scalar("noise_std", noise_std)
+    sample_rate = positive_scalar("sample_rate", sample_rate)
+    covered_time = positive_scalar("covered_time", covered_time)
+    gap_time = positive_scalar("gap_time", gap_time)
     duration = gap_time + n_occlusions * (covered_time + gap_time)
     n = int(round(duration * sample_rate)) + 1
     t = np.arange(n) / sample_rate
@@ -212,7 +230,7 @@ def spike_peaks(t, speed, event_times, window):
     speed = finite("speed", speed)
     if t.shape != speed.shape:
         raise ValueError(f"t and speed must have the same shape, got {t.shape} and {speed.shape}")
-    window = float(positive("window", window))
+    window = positive_scalar("window", window)
     peaks = []
     for event in np.atleast_1d(finite("event_times", event_times)):
         mask = (t >= event) & (t <= event + window)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import finite, nonnegative, positive
+from repro._checks import finite, finite_scalar, generator, nonnegative, nonnegative_scalar, positive, positive_scalar
 from repro.airbearing import mocap, spiral, timing
 
 __all__ = [
@@ -151,7 +151,7 @@ def thruster_geometry(lever_arm):
     square of half-side ``lever_arm``, "two pointing in each cardinal
     direction" (§II.B).
     """
-    d = float(positive("lever_arm", lever_arm))
+    d = positive_scalar("lever_arm", lever_arm)
     positions = np.array([[-d, d], [-d, -d], [d, d], [d, -d], [d, -d], [-d, -d], [d, d], [-d, d]], dtype=float)
     directions = np.array([[1, 0], [1, 0], [-1, 0], [-1, 0], [0, 1], [0, 1], [0, -1], [0, -1]], dtype=float)
     return positions, directions
@@ -195,7 +195,7 @@ def allocate_thrust(wrench, mix, thrust_max):
     mix : numpy.ndarray, shape (3, 8)
         Thrust-to-wrench matrix of :func:`mixing_matrix` (N per N, N m per N).
     thrust_max : float
-        Largest thrust of one thruster (N).
+        Largest thrust of one thruster (N), > 0.
 
     Returns
     -------
@@ -206,9 +206,13 @@ def allocate_thrust(wrench, mix, thrust_max):
     Raises
     ------
     ValueError, TypeError
-        If ``wrench`` is not finite (ValueError) or not real numbers (TypeError).
+        If ``wrench`` or ``mix`` is not finite or of its shape, or ``thrust_max``
+        is not > 0 (ValueError), or one is not real numbers (TypeError).
     """
-    wrench = finite("wrench", wrench)
+    wrench, mix = finite("wrench", wrench), finite("mix", mix)
+    if wrench.shape != (3,) or mix.ndim != 2 or mix.shape[0] != 3:
+        raise ValueError(f"wrench must have shape (3,) and mix (3, n), got {wrench.shape} and {mix.shape}")
+    thrust_max = positive_scalar("thrust_max", thrust_max)  # a negative one would flip every thrust
     from scipy.optimize import linprog  # here: scipy.optimize is a third of a figure job's start-up
     result = linprog(np.ones(mix.shape[1]), A_eq=mix, b_eq=wrench, bounds=(0.0, None), method="highs")
     if result.status != 0:  # pragma: no cover - the eight thrusters span the wrench space positively
@@ -237,8 +241,21 @@ def pwm_open_steps(thrust, params: PlatformParameters, parity=0):
         step to the request. Requests under the minimum are dropped
         (undershoot); a pair whose two requests are both under the minimum but
         whose sum is not fires its sum on one thruster.
+
+    Raises
+    ------
+    TypeError
+        If ``params`` is not a :class:`PlatformParameters` or ``thrust`` not real numbers.
+    ValueError
+        If ``thrust`` is not of shape (8,) or not in [0, thruster_force] (a NaN
+        or an excess would be dropped or clipped without a word).
     """
-    thrust = np.asarray(thrust, dtype=float).copy()
+    if not isinstance(params, PlatformParameters):
+        raise TypeError(f"params must be a PlatformParameters, got {params!r}")
+    thrust = nonnegative("thrust", thrust)  # a new array: the pair consolidation below writes into it
+    # the tolerance admits allocate_thrust's rescaled peak, thrust_max up to rounding
+    if thrust.shape != (8,) or np.any(thrust > params.thruster_force * (1.0 + 1e-9)):
+        raise ValueError(f"thrust must be 8 thrusts in [0, {params.thruster_force:g}] N, got {thrust!r}")
     steps_f = thrust / params.thruster_force * params.steps_per_period
     n_min = params.min_open_steps
     for pair in range(4):
@@ -302,10 +319,32 @@ def simulate_escape_tracking(design, params: PlatformParameters, vicon: dict, rn
         ``force_cmd`` (N) and torque ``torque_cmd`` (N m), the applied force
         ``force_applied`` (N), ``packet_lost`` (bool) and ``thruster_steps``
         (open steps per period, per thruster).
+
+    Raises
+    ------
+    TypeError
+        If ``params`` or ``rng`` is not of its type, or a number is not real.
+    ValueError
+        If ``total_time`` is not > 0, ``rotation_time`` not in [0, total_time],
+        ``rotation_angle`` not finite, or a ``vicon`` entry out of range (named).
     """
-    total_time = float(positive("total_time", total_time))
+    total_time = positive_scalar("total_time", total_time)
+    if not isinstance(params, PlatformParameters):
+        raise TypeError(f"params must be a PlatformParameters, got a {type(params).__name__}")
+    generator("rng", rng)
+    # numpy rejects a negative scale or rate without naming it, and draws a NaN probability as "never"
+    for key in ("noise_std", "heading_noise_std", "occlusion_rate", "occlusion_duration", "occlusion_min_jump"):
+        nonnegative_scalar(f"vicon[{key!r}]", vicon[key])
+    jump_max, loss = vicon["occlusion_max_jump"], vicon["packet_loss_probability"]
+    if not vicon["occlusion_min_jump"] <= finite_scalar("vicon['occlusion_max_jump']", jump_max):
+        raise ValueError(f"vicon['occlusion_max_jump'] must be >= vicon['occlusion_min_jump'], got {jump_max!r}")
+    if not 0 <= finite_scalar("vicon['packet_loss_probability']", loss) <= 1:
+        raise ValueError(f"vicon['packet_loss_probability'] must be in [0, 1], got {loss!r}")
+    rotation_angle = finite_scalar("rotation_angle", rotation_angle)
+    if rotation_time is not None and not 0 <= finite_scalar("rotation_time", rotation_time) <= total_time:
+        raise ValueError(f"rotation_time must be in [0, total_time = {total_time:g}] s, got {rotation_time!r}")
     dt = params.control_step
-    if abs(vicon["sample_rate"] * dt - 1.0) > 1e-9:
+    if abs(finite_scalar("vicon['sample_rate']", vicon["sample_rate"]) * dt - 1.0) > 1e-9:
         raise ValueError(f"vicon sample_rate must be 1 / control_step = {1 / dt:g} Hz, got {vicon['sample_rate']!r}")
     m, inertia = params.mass, params.inertia
     mix = mixing_matrix(params.lever_arm)
@@ -431,9 +470,18 @@ def tracking_summary(run, band, transient_time=0.0, rotation_time=None):
         ``max_error_transient`` (m, per-axis, up to ``transient_time``),
         ``rms_error`` (m, norm) and, with ``rotation_time``,
         ``max_error_after_rotation`` (m, per-axis, from ``rotation_time`` on).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If ``band`` is not > 0, or ``transient_time`` or ``rotation_time`` is not a time of the run.
     """
-    band = float(positive("band", band))
+    band = positive_scalar("band", band)
     t = np.asarray(run["t"], float)
+    for name, value in (("transient_time", transient_time), ("rotation_time", rotation_time)):
+        # outside the run a window is empty: a NaN fraction or numpy's zero-size error
+        if value is not None and not t[0] <= finite_scalar(name, value) <= t[-1]:
+            raise ValueError(f"{name} must lie in the run, [{t[0]:g}, {t[-1]:g}] s, got {value!r}")
     ex = run["x"] - run["x_ref"]
     ey = run["y"] - run["y_ref"]
     per_axis = np.maximum(np.abs(ex), np.abs(ey))
@@ -448,7 +496,5 @@ def tracking_summary(run, band, transient_time=0.0, rotation_time=None):
         "rms_error": float(np.sqrt(np.mean(ex**2 + ey**2))),
     }
     if rotation_time is not None:
-        if not t[0] <= rotation_time <= t[-1]:
-            raise ValueError(f"rotation_time must lie in the run, [{t[0]:g}, {t[-1]:g}] s, got {rotation_time!r}")
         out["max_error_after_rotation"] = float(np.max(per_axis[t >= rotation_time]))
     return out

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite, positive, scalar_or_array
+from repro._checks import finite, positive, positive_scalar, scalar_or_array
 
 __all__ = [
     "escape_radius",
@@ -362,6 +362,14 @@ def spiral_state(t, r0, accel, mu, theta0=0.0):
         ``x, y`` (m), ``vx, vy`` (m/s), ``ax, ay`` (m/s^2), ``r`` (m),
         ``theta`` (rad) -- the exact time derivatives of Eqs. 1 and 2.35.
 
+    Raises
+    ------
+    TypeError
+        If an argument is not real, or ``r0`` is an array.
+    ValueError
+        If ``t`` is outside [0, v0 / a_p), or ``r0``, ``accel`` or ``mu`` is
+        not > 0, or ``theta0`` is not finite.
+
     Notes
     -----
     With ``s = 1 - a_p t / v0``: ``dr/dt = 2 r0 (a_p/v0) s^-3``,
@@ -371,8 +379,8 @@ def spiral_state(t, r0, accel, mu, theta0=0.0):
     ``-mu/r^2 + 6 r0 (a_p/v0)^2 s^-4``.
     """
     t = np.atleast_1d(finite("t", t))
+    r0 = positive_scalar("r0", r0)  # one spiral: the radius sets the arrays' shape through t alone
     s, v0, accel = _spiral_s(t, r0, accel, mu)
-    r0 = float(r0)
     r = r0 / s**2
     theta = np.asarray(spiral_angle(t, r0, accel, mu, theta0))
     k = accel / v0
@@ -409,6 +417,11 @@ def spiral_acceleration(t, r0, accel, mu, theta0=0.0):
     -------
     tuple
         (ax, ay) (m/s²), each of the shape of ``t``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`spiral_state`.
     """
     state = spiral_state(t, r0, accel, mu, theta0)
     return state["ax"], state["ay"]

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import positive
+from repro._checks import flag, is_number, positive_scalar
 from repro.airbearing.spiral import escape_time, radius_at_escape, spiral_state
 
 __all__ = ["SpiralDesign", "design_flat_floor_spiral", "spiral_waypoints"]
@@ -77,6 +77,8 @@ def design_flat_floor_spiral(r_start, r_escape, total_time):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         Non-positive argument (named), or ``r_escape <= r_start`` (gamma >= 1/2).
 
@@ -85,9 +87,9 @@ def design_flat_floor_spiral(r_start, r_escape, total_time):
     Paper §III.A, Fig. 3 (0.4 m -> 1.5 m in 120 s), "designed based on the
     method in Ref. [15]": Eqs. 3, 4 and 7 solved for gamma, mu and a_p.
     """
-    r_start = float(positive("r_start", r_start))
-    r_escape = float(positive("r_escape", r_escape))
-    total_time = float(positive("total_time", total_time))
+    r_start = positive_scalar("r_start", r_start)
+    r_escape = positive_scalar("r_escape", r_escape)
+    total_time = positive_scalar("total_time", total_time)
     if r_escape <= r_start:
         raise ValueError(f"r_escape must be > r_start (else gamma >= 1/2), got {r_escape!r} <= {r_start!r}")
     gamma = 0.5 * (r_start / r_escape) ** 2
@@ -103,9 +105,9 @@ def spiral_waypoints(r0, accel, mu, total_time, n, theta0=0.0, stop_last=False):
     Parameters
     ----------
     r0, accel, mu : float
-        Spiral parameters (m, m/s^2, m^3/s^2).
+        Spiral parameters (m, m/s^2, m^3/s^2), > 0, with ``gamma < 1/2``.
     total_time : float
-        Time of the last waypoint (s), <= escape time.
+        Time of the last waypoint (s), 0 < total_time <= escape time (Eq. 2).
     n : int
         Number of waypoints after the start (>= 1), equally spaced in time.
     theta0 : float, optional
@@ -119,13 +121,32 @@ def spiral_waypoints(r0, accel, mu, total_time, n, theta0=0.0, stop_last=False):
         ``(x (m), y (m), tau (s), delta)``; the first waypoint is the start
         with ``tau = 0``; ``tau`` is the time allowed from the previous one.
 
+    Raises
+    ------
+    TypeError
+        If ``r0``, ``accel``, ``mu``, ``total_time`` or ``theta0`` is not a
+        single real number, or ``stop_last`` is not a bool.
+    ValueError
+        If ``r0``, ``accel`` or ``mu`` is not > 0, ``gamma >= 1/2``, ``theta0``
+        is not finite, ``total_time`` is not in (0, escape time], or ``n`` is not
+        an integer >= 1.
+
     Notes
     -----
     Paper Eq. 8.
     """
-    total_time = float(positive("total_time", total_time))
+    r0, accel, mu = positive_scalar("r0", r0), positive_scalar("accel", accel), positive_scalar("mu", mu)
+    total_time = positive_scalar("total_time", total_time)
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 1:
         raise ValueError(f"n must be an integer >= 1, got {n!r}")
+    flag("stop_last", stop_last)
+    if not is_number(theta0):
+        raise TypeError(f"theta0 must be a single real number, got {theta0!r}")
+    # past the escape time the circular-orbit spiral no longer describes the motion it stands for;
+    # the tolerance lets the design's own escape time, recomputed, through
+    t_esc = escape_time(r0, accel, mu)
+    if total_time > t_esc * (1.0 + 1e-9):
+        raise ValueError(f"total_time must be <= the escape time {t_esc:.6g} s (Eq. 2), got {total_time!r}")
     t = np.linspace(0.0, total_time, n + 1)
     state = spiral_state(t, r0, accel, mu, theta0)
     tau = np.diff(t, prepend=0.0)

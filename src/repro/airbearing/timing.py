@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from repro._checks import nonnegative, positive
+from repro._checks import nonnegative_scalar, positive_scalar
 
 __all__ = [
     "critical_mass",
@@ -61,6 +61,8 @@ def min_open_time(driver_delay, control_step):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If ``driver_delay`` < 0 or ``control_step`` <= 0.
 
@@ -69,8 +71,8 @@ def min_open_time(driver_delay, control_step):
     §VI.B: "Effectively, the thrusters have a minimum open time of 40 ms". A
     zero delay gives one control step (the "theoretical minimum ... 10 ms").
     """
-    driver_delay = float(nonnegative("driver_delay", driver_delay))
-    control_step = float(positive("control_step", control_step))
+    driver_delay = nonnegative_scalar("driver_delay", driver_delay)
+    control_step = positive_scalar("control_step", control_step)
     steps = max(1, math.ceil(driver_delay / control_step - 1e-12))
     return steps * control_step
 
@@ -94,6 +96,8 @@ def min_thrust(thruster_force, open_time, firing_period):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not > 0, or ``open_time`` > ``firing_period``.
 
@@ -101,9 +105,9 @@ def min_thrust(thruster_force, open_time, firing_period):
     -----
     §V.B: "the 40 ms delay ... is 20% of the 200 ms period" -> 0.1 N.
     """
-    thruster_force = float(positive("thruster_force", thruster_force))
-    open_time = float(positive("open_time", open_time))
-    firing_period = float(positive("firing_period", firing_period))
+    thruster_force = positive_scalar("thruster_force", thruster_force)
+    open_time = positive_scalar("open_time", open_time)
+    firing_period = positive_scalar("firing_period", firing_period)
     if open_time > firing_period:
         raise ValueError(f"open_time must be <= firing_period, got {open_time!r} > {firing_period!r}")
     return thruster_force * open_time / firing_period
@@ -126,10 +130,12 @@ def min_impulse(thruster_force, open_time):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not finite or not > 0.
     """
-    return float(positive("thruster_force", thruster_force)) * float(positive("open_time", open_time))
+    return positive_scalar("thruster_force", thruster_force) * positive_scalar("open_time", open_time)
 
 
 def dead_zone(force_min, gain):
@@ -147,8 +153,15 @@ def dead_zone(force_min, gain):
     float
         ``force_min / gain`` (m or m/s). §V.B: 0.1 N / 4 N/m = 2.5 cm,
         0.1 N / 10 N/(m/s) = 1 cm/s.
+
+    Raises
+    ------
+    TypeError
+        If an argument is not a single real number.
+    ValueError
+        If an argument is not finite or not > 0.
     """
-    return float(positive("force_min", force_min)) / float(positive("gain", gain))
+    return positive_scalar("force_min", force_min) / positive_scalar("gain", gain)
 
 
 def critical_mass(kp, kd):
@@ -171,11 +184,13 @@ def critical_mass(kp, kd):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not finite or not > 0.
     """
-    kp = float(positive("kp", kp))
-    kd = float(positive("kd", kd))
+    kp = positive_scalar("kp", kp)
+    kd = positive_scalar("kd", kd)
     return kd**2 / (4.0 * kp)
 
 
@@ -198,6 +213,8 @@ def mass_for_damping_ratio(kp, kd, damping_ratio):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not finite or not > 0.
 
@@ -207,7 +224,7 @@ def mass_for_damping_ratio(kp, kd, damping_ratio):
     no mass; choosing ``zeta`` slightly above one fixes it (Table 1 gains:
     position 6.25 kg / zeta^2, attitude 0.3125 kg m^2 / zeta^2).
     """
-    zeta = float(positive("damping_ratio", damping_ratio))
+    zeta = positive_scalar("damping_ratio", damping_ratio)
     return critical_mass(kp, kd) / zeta**2
 
 
@@ -230,12 +247,14 @@ def position_loop_damping_ratio(kp, kd, mass):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not finite or not > 0.
     """
-    kp = float(positive("kp", kp))
-    kd = float(positive("kd", kd))
-    mass = float(positive("mass", mass))
+    kp = positive_scalar("kp", kp)
+    kd = positive_scalar("kd", kd)
+    mass = positive_scalar("mass", mass)
     return kd / (2.0 * np.sqrt(kp * mass))
 
 
@@ -258,6 +277,8 @@ def scaled_update_period(update_period, mission_time, floor_time):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If an argument is not finite or not > 0.
 
@@ -268,9 +289,8 @@ def scaled_update_period(update_period, mission_time, floor_time):
     sidereal day, 86164 s) gives 7.18 s -- the flat-floor spiral makes 1.04
     revolutions, the GEO orbit one a day. (A mean solar day gives exactly 7.2 s.)
     """
-    return float(positive("update_period", update_period)) * float(positive("mission_time", mission_time)) / float(
-        positive("floor_time", floor_time)
-    )
+    return (positive_scalar("update_period", update_period) * positive_scalar("mission_time", mission_time)
+            / positive_scalar("floor_time", floor_time))
 
 
 def scaled_error(floor_error, mission_length, floor_length):
@@ -296,12 +316,13 @@ def scaled_error(floor_error, mission_length, floor_length):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If ``floor_error`` < 0 or a length is not > 0.
     """
-    return float(nonnegative("floor_error", floor_error)) * float(positive("mission_length", mission_length)) / float(
-        positive("floor_length", floor_length)
-    )
+    return (nonnegative_scalar("floor_error", floor_error) * positive_scalar("mission_length", mission_length)
+            / positive_scalar("floor_length", floor_length))
 
 
 def spike_speed(jump, sample_rate):
@@ -321,7 +342,9 @@ def spike_speed(jump, sample_rate):
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
         If ``jump`` < 0 or ``sample_rate`` <= 0.
     """
-    return float(nonnegative("jump", jump)) * float(positive("sample_rate", sample_rate))
+    return nonnegative_scalar("jump", jump) * positive_scalar("sample_rate", sample_rate)

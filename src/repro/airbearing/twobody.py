@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite, positive
+from repro._checks import finite_scalar, positive_scalar
 from repro.airbearing import spiral
 
 __all__ = ["integrate_tangential_thrust", "compare_with_analytical"]
@@ -38,9 +38,10 @@ def integrate_tangential_thrust(r0, accel, mu, t_end, n, theta0=0.0, rtol=1e-11,
     theta0 : float, optional
         Initial angle (rad); motion is counter-clockwise.
     rtol : float, optional
-        Relative tolerance of the DOP853 integrator.
+        Relative tolerance of the DOP853 integrator (dimensionless), 0 < rtol < 1.
     atol_scale : float, optional
-        Absolute tolerance relative to ``r0`` (positions) and ``v0`` (speeds).
+        Absolute tolerance relative to ``r0`` (positions) and ``v0`` (speeds)
+        (dimensionless), > 0.
 
     Returns
     -------
@@ -48,14 +49,28 @@ def integrate_tangential_thrust(r0, accel, mu, t_end, n, theta0=0.0, rtol=1e-11,
         ``t`` (s), ``x, y`` (m), ``vx, vy`` (m/s), ``r`` (m), ``theta`` (rad,
         unwrapped), ``energy`` (J/kg), ``t_zero_energy`` (s, NaN if the
         specific energy stays negative).
+
+    Raises
+    ------
+    TypeError
+        If a number is not a single real number.
+    ValueError
+        If ``r0``, ``accel``, ``mu``, ``t_end`` or ``atol_scale`` is not > 0,
+        ``theta0`` is not finite, ``rtol`` is not in (0, 1), or ``n`` is not an
+        integer >= 2.
     """
-    r0 = float(positive("r0", r0))
-    accel = float(positive("accel", accel))
-    mu = float(positive("mu", mu))
-    t_end = float(positive("t_end", t_end))
-    theta0 = float(finite("theta0", theta0))
-    if not isinstance(n, (int, np.integer)) or n < 2:
+    r0 = positive_scalar("r0", r0)
+    accel = positive_scalar("accel", accel)
+    mu = positive_scalar("mu", mu)
+    t_end = positive_scalar("t_end", t_end)
+    theta0 = finite_scalar("theta0", theta0)
+    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 2:
         raise ValueError(f"n must be an integer >= 2, got {n!r}")
+    # a NaN tolerance never accepts a step (solve_ivp loops for ever), a zero atol_scale nearly so
+    # (the speeds pass through zero), and solve_ivp only warns before it replaces a negative rtol
+    if not 0 < positive_scalar("rtol", rtol) < 1:
+        raise ValueError(f"rtol must be in (0, 1), got {rtol!r}")
+    atol_scale = positive_scalar("atol_scale", atol_scale)
     v0 = np.sqrt(mu / r0)
 
     def rhs(_t, state):
@@ -113,9 +128,15 @@ def compare_with_analytical(r0, accel, mu, n, theta0=0.0, t_end=None):
         theta_numerical`` (rad); ``dr`` (m), ``dtheta`` (rad), ``position_error``
         (m, distance between the two points); ``t_escape`` (s, Eq. 2);
         ``t_zero_energy`` (s, numerical).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`integrate_tangential_thrust` and :func:`repro.airbearing.spiral.escape_time`
+        (``gamma >= 1/2``: no escape); ``t_end`` >= ``v0 / a_p`` (the spiral diverges).
     """
     t_esc = spiral.escape_time(r0, accel, mu)
-    t_end = t_esc if t_end is None else float(positive("t_end", t_end))
+    t_end = t_esc if t_end is None else positive_scalar("t_end", t_end)
     num = integrate_tangential_thrust(r0, accel, mu, t_end, n, theta0)
     if not np.isfinite(num["t_zero_energy"]):
         # the true orbit reaches zero energy later than Eq. 2: integrate on (coarse output) to find it

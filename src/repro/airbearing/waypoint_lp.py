@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import sparse
 
-from repro._checks import finite, positive
+from repro._checks import finite, finite_scalar, flag, positive_limit, positive_scalar
 
 __all__ = [
     "InfeasibleWaypointError",
@@ -112,6 +112,8 @@ def transition_matrix(dt, printed=False):
 
     Raises
     ------
+    TypeError
+        If ``dt`` is not a single real number or ``printed`` is not a bool.
     ValueError
         If ``dt`` is not > 0.
 
@@ -122,7 +124,8 @@ def transition_matrix(dt, printed=False):
     discretisation of ``x'' = u`` is ``[[1,0,dt,0],[0,1,0,dt],[0,0,1,0],[0,0,0,1]]``
     (docs/errata.md; the Fig. 4 problem is infeasible with the printed matrix).
     """
-    dt = float(positive("dt", dt))
+    dt = positive_scalar("dt", dt)
+    flag("printed", printed)  # a truthy string would pick the wrong matrix
     if printed:
         return np.array([[0, 0, 1, 0], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]], dtype=float)
     return np.array([[1, 0, dt, 0], [0, 1, 0, dt], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=float)
@@ -143,10 +146,12 @@ def input_matrix(dt):
 
     Raises
     ------
+    TypeError
+        If ``dt`` is not a single real number.
     ValueError
         If ``dt`` is not > 0.
     """
-    dt = float(positive("dt", dt))
+    dt = positive_scalar("dt", dt)
     return np.array([[dt**2 / 2, 0], [0, dt**2 / 2], [dt, 0], [0, dt]], dtype=float)
 
 
@@ -161,9 +166,10 @@ def _as_waypoint(index, wp) -> Waypoint:
         if len(items) not in (4, 5):
             raise ValueError(f"waypoints[{index}] must be (x, y, tau, stop[, (vx, vy)]), got {wp!r}")
         point = Waypoint(*items)
-    finite(f"waypoints[{index}].x", point.x)
-    finite(f"waypoints[{index}].y", point.y)
-    tau = float(finite(f"waypoints[{index}].tau", point.tau))
+    x = finite_scalar(f"waypoints[{index}].x", point.x)
+    y = finite_scalar(f"waypoints[{index}].y", point.y)
+    tau = finite_scalar(f"waypoints[{index}].tau", point.tau)
+    flag(f"waypoints[{index}].stop", point.stop)  # bool("False") is True: a silent stop
     if tau < 0 or (tau == 0 and index > 0):
         raise ValueError(f"waypoints[{index}].tau must be > 0 (only the first waypoint may have tau = 0), got {tau!r}")
     velocity = point.velocity
@@ -175,7 +181,7 @@ def _as_waypoint(index, wp) -> Waypoint:
             raise ValueError(f"waypoints[{index}]: stop is set but velocity is {velocity!r}, not (0, 0)")
     if point.stop:
         velocity = (0.0, 0.0)
-    return Waypoint(float(point.x), float(point.y), tau, bool(point.stop), velocity)
+    return Waypoint(x, y, tau, bool(point.stop), velocity)
 
 
 def _sample_indices(points, dt):
@@ -189,6 +195,24 @@ def _sample_indices(points, dt):
         total += whole
         indices.append(total)
     return indices
+
+
+def _check_problem(waypoints, dt, u_max, x0):
+    """The checked ``(points, indices, dt, u_max, x0)`` of a planning call (Eqs. 9-10, 16)."""
+    dt = positive_scalar("dt", dt)
+    u_max = positive_scalar("u_max", u_max)
+    x0 = finite("x0", x0).reshape(-1)
+    if x0.size != 4:
+        raise ValueError(f"x0 must be (x, y, vx, vy), got {x0!r}")
+    if isinstance(waypoints, (str, bytes)) or not hasattr(waypoints, "__len__"):
+        raise TypeError(f"waypoints must be a sequence of waypoints, got {waypoints!r}")
+    if len(waypoints) == 0:
+        raise ValueError("waypoints must hold at least one waypoint")
+    points = [_as_waypoint(j, wp) for j, wp in enumerate(waypoints)]
+    indices = _sample_indices(points, dt)
+    if indices[-1] == 0:
+        raise ValueError("waypoints: the total time (sum of tau, Eq. 9) must be > 0")
+    return points, indices, dt, u_max, x0
 
 
 def _build(points, indices, dt, u_max, x0, a_matrix):
@@ -283,8 +307,11 @@ def plan_waypoints(waypoints, dt, u_max, x0=(0.0, 0.0, 0.0, 0.0), printed_transi
 
     Raises
     ------
+    TypeError
+        A non-number (named), a waypoint's ``stop`` or ``printed_transition_matrix``
+        not a bool, or ``waypoints`` not a sequence.
     ValueError
-        Bad input (named), tau not a multiple of dt.
+        Bad input (named), tau not a multiple of dt, total time (sum of tau) zero.
     InfeasibleWaypointError
         (a ``ValueError``) naming the first waypoint that cannot be reached in
         its time with ``|u| <= u_max``.
@@ -297,17 +324,8 @@ def plan_waypoints(waypoints, dt, u_max, x0=(0.0, 0.0, 0.0, 0.0), printed_transi
     prefixes ``W[0..j]``: the first infeasible prefix names the waypoint.
     """
 
-    dt = float(positive("dt", dt))
-    u_max = float(positive("u_max", u_max))
-    x0 = finite("x0", x0).reshape(-1)
-    if x0.size != 4:
-        raise ValueError(f"x0 must be (x, y, vx, vy), got {x0!r}")
-    if len(waypoints) == 0:
-        raise ValueError("waypoints must hold at least one waypoint")
-    points = [_as_waypoint(j, wp) for j, wp in enumerate(waypoints)]
-    indices = _sample_indices(points, dt)
-    if indices[-1] == 0:
-        raise ValueError("waypoints: the total time (sum of tau, Eq. 9) must be > 0")
+    points, indices, dt, u_max, x0 = _check_problem(waypoints, dt, u_max, x0)
+    flag("printed_transition_matrix", printed_transition_matrix)
     a_matrix = transition_matrix(dt, printed=printed_transition_matrix)
     start = time.perf_counter()
     result, n = _solve(points, indices, dt, u_max, x0, a_matrix)
@@ -337,6 +355,8 @@ def plan_waypoints(waypoints, dt, u_max, x0=(0.0, 0.0, 0.0, 0.0), printed_transi
 
 
 def _check_obstacles(obstacles):
+    if isinstance(obstacles, (str, bytes)) or not hasattr(obstacles, "__iter__"):
+        raise TypeError(f"obstacles must be a sequence of (x_min, x_max, y_min, y_max), got {obstacles!r}")
     boxes = []
     for k, box in enumerate(obstacles):
         values = finite(f"obstacles[{k}]", box).reshape(-1)
@@ -360,9 +380,10 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
     obstacles : sequence of (x_min, x_max, y_min, y_max)
         Axis-aligned rectangles (m) no sample point may enter.
     big_m : float, optional
-        The big-M constant (m); default four times the extent of waypoints and obstacles plus 2 m.
+        The big-M constant (m), > 0; default four times the extent of waypoints and obstacles plus 2 m.
+        One smaller than the distances it must bridge cuts off feasible trajectories.
     time_limit : float, optional
-        HiGHS time limit (s).
+        HiGHS time limit (s), > 0 (``math.inf``: none).
 
     Returns
     -------
@@ -370,8 +391,17 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
 
     Raises
     ------
+    TypeError
+        As :func:`plan_waypoints`; ``obstacles`` not a sequence, ``big_m`` or
+        ``time_limit`` not a real number.
     ValueError
-        Bad input; ``InfeasibleWaypointError`` if no avoiding trajectory exists.
+        Bad input (named), as :func:`plan_waypoints`; a bad obstacle, a waypoint
+        inside one, ``big_m`` or ``time_limit`` not > 0.
+    InfeasibleWaypointError
+        (a ``ValueError``) if no avoiding trajectory exists (with the given ``big_m``).
+    RuntimeError
+        If HiGHS stops before it has proved a solution optimal (``time_limit``
+        reached, numerical trouble).
 
     Notes
     -----
@@ -385,16 +415,10 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
     by ``v_max dt / 2`` to be safe). Solved with ``scipy.optimize.milp`` (HiGHS).
     """
 
-    dt = float(positive("dt", dt))
-    u_max = float(positive("u_max", u_max))
-    x0 = finite("x0", x0).reshape(-1)
-    if x0.size != 4:
-        raise ValueError(f"x0 must be (x, y, vx, vy), got {x0!r}")
-    if len(waypoints) == 0:
-        raise ValueError("waypoints must hold at least one waypoint")
+    points, indices, dt, u_max, x0 = _check_problem(waypoints, dt, u_max, x0)
     boxes = _check_obstacles(obstacles)
-    points = [_as_waypoint(j, wp) for j, wp in enumerate(waypoints)]
-    indices = _sample_indices(points, dt)
+    time_limit = positive_limit("time_limit", time_limit)
+    given_m = big_m is not None
     for j, point in enumerate(points):
         for k, (x_min, x_max, y_min, y_max) in enumerate(boxes):
             if x_min < point.x < x_max and y_min < point.y < y_max:
@@ -405,7 +429,7 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
     if big_m is None:
         coords = [abs(v) for p in points for v in (p.x, p.y)] + [abs(v) for b in boxes for v in b] + [abs(x0[0]), abs(x0[1])]
         big_m = 4.0 * (max(coords) + 0.5)
-    big_m = float(positive("big_m", big_m))
+    big_m = positive_scalar("big_m", big_m)
     rows, cols, vals, upper = [], [], [], []
     r = 0
     for k, (x_min, x_max, y_min, y_max) in enumerate(boxes):
@@ -438,13 +462,17 @@ def plan_waypoints_avoiding(waypoints, dt, u_max, obstacles, x0=(0.0, 0.0, 0.0, 
     start = time.perf_counter()
     result = milp(np.concatenate([cost, np.zeros(n_bin)]), constraints=constraints, integrality=integrality,
                   bounds=Bounds(lower, upper_b),
-                  options={"time_limit": float(time_limit)})
+                  options={"time_limit": time_limit})
     elapsed = time.perf_counter() - start
     if result.status == 2:
         raise InfeasibleWaypointError("no trajectory through the waypoints avoids the obstacles with "
-                                      f"|u| <= u_max = {u_max:g} m/s^2", len(points) - 1)
-    if result.x is None:
-        raise RuntimeError(f"milp (HiGHS) found no solution: {result.message}")
+                                      f"|u| <= u_max = {u_max:g} m/s^2"
+                                      + (f" and big_m = {big_m:g} m (too small a big_m cuts off solutions)"
+                                         if given_m else ""), len(points) - 1)
+    if result.status != 0:
+        # a time limit can leave a feasible but unproven incumbent in result.x: not the plan asked for
+        raise RuntimeError(f"milp (HiGHS) did not solve the obstacle problem (time_limit = {time_limit:g} s): "
+                           f"{result.message}")
     z = result.x[:n_cont]
     states = z[: 4 * (n + 1)].reshape(n + 1, 4)
     u = z[4 * (n + 1): 4 * (n + 1) + 2 * n].reshape(n, 2)
