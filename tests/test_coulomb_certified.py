@@ -189,6 +189,13 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"final_time_guess": -5.0}, ValueError, "final_time_guess"),
     ({"final_time_guess": math.nan}, ValueError, "final_time_guess"),
     ({"final_time_guess": "5000"}, TypeError, "final_time_guess"),
+    ({"max_iter": "300"}, ValueError, "max_iter"),  # not a bare TypeError from min() with the knot limit
+    ({"mass1": 0.0}, ValueError, "mass1"),
+    ({"mass2": [150.0, 150.0]}, TypeError, "mass2"),
+    ({"omega": -7.2915e-5}, ValueError, "omega"),  # would solve to a negative final time
+    ({"debye_length": -180.0}, ValueError, "debye_length"),
+    ({"specific_impulse": "2000"}, TypeError, "specific_impulse"),
+    ({"name": 3}, TypeError, "name"),
 ])
 def test_coulomb_solve_reconfiguration_bad_input(kwargs, error, match):
     args = {"initial": {"separation": 25.0}, "final": {"separation": 35.0}, "cost": "time"}
@@ -206,6 +213,20 @@ def test_coulomb_random_problems_are_seeded_and_cover_every_cost():
         assert (p["final_time"] is not None) == (p["cost"] in ("acceleration", "fuel"))
     with pytest.raises(ValueError, match="count"):
         random_problems(0)
+    with pytest.raises(TypeError, match="seed"):  # None would draw a different, unseeded set each call
+        random_problems(8, seed=None)
+    with pytest.raises(ValueError, match="seed"):
+        random_problems(8, seed=-1)
+    with pytest.raises(ValueError, match="omega"):  # not a ZeroDivisionError, nor negative final times
+        random_problems(8, omega=0.0)
+
+
+@pytest.mark.parametrize("kwargs, error", [({"mass1": 0.0}, ValueError), ({"omega": math.nan}, ValueError),
+                                           ({"mass2": "150"}, TypeError)])
+def test_coulomb_default_limit_checks_the_craft(kwargs, error):
+    """A zero mass gave the margin alone (1 µN), a NaN rate a NaN limit: both are named instead."""
+    with pytest.raises(error, match=next(iter(kwargs))):
+        default_coulomb_limit({"separation": 25.0}, {"separation": 35.0}, **kwargs)
 
 
 # certificates no solve of 30 m -> 20 m can meet: what on_miss does is then the only question

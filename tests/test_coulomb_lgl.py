@@ -111,3 +111,24 @@ def test_lgl_interpolation_bad_input(call, match):
     """A shape mismatch or repeated node is named, not a reshape error or an inf weight."""
     with pytest.raises(ValueError, match=match):
         call()
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda: lgl.segment_interpolate((4, 4), (0.0,), np.ones(8), np.nan), ValueError, "x_eval"),  # in no segment
+    (lambda: lgl.lagrange_interpolate([0.0, 1.0], [1.0, 2.0], np.inf), ValueError, "x_eval"),
+    (lambda: lgl.lagrange_interpolate([0.0, 1.0], [1.0, 2.0], [[0.5]]), ValueError, "x_eval"),
+    (lambda: lgl.lagrange_interpolate([0.0, 1.0], [1.0, np.nan], 0.5), ValueError, "values"),
+    (lambda: lgl.barycentric_weights([True, False]), TypeError, "^x must"),
+    (lambda: lgl.barycentric_weights(["0", "1"]), TypeError, "^x must"),
+    (lambda: lgl.legendre_coefficients(1.0), ValueError, "values"),
+    (lambda: lgl.legendre_coefficients(np.ones((3, 2, 2))), ValueError, "values must have shape"),
+    (lambda: lgl.legendre_series(0.5, None), TypeError, "coefficients"),
+    (lambda: lgl.segment_mesh(5), TypeError, "segment_nodes"),
+    (lambda: lgl.segment_mesh((), ()), ValueError, "at least one segment"),
+    (lambda: lgl.segment_mesh((4,), None), TypeError, "knots"),
+    (lambda: lgl.segment_mesh((4, 4), [[0.0]]), ValueError, "knots must be a 1-D"),
+])
+def test_lgl_bad_input_is_named(call, error, match):
+    """A NaN point, a wrong shape or a non-number is named, not a NaN, uninitialised memory or a numpy error."""
+    with pytest.raises(error, match=match):
+        call()

@@ -241,6 +241,58 @@ def test_coulomb_reconfigure_refuses_a_bool_or_an_infinite_setting(kwargs, name)
         reconfigure(A, {"separation": 35.0}, **args)
 
 
+@pytest.mark.parametrize("kwargs, error, name", [
+    ({"mass1": 0.0}, ValueError, "mass1"),  # was a ZeroDivisionError
+    ({"mass2": "150"}, TypeError, "mass2"),
+    ({"mass1": True}, TypeError, "mass1"),  # was a 1 kg craft
+    ({"omega": -7.2915e-5}, ValueError, "omega"),  # was a solve to a negative final time
+    ({"omega": math.nan}, ValueError, "omega"),  # was an error inside IPOPT
+    ({"debye_length": -1.0}, ValueError, "debye_length"),  # was kept unchecked in the solution's record
+    ({"cost": "power", "debye_length": 0.0}, ValueError, "debye_length"),  # was a negative power cost
+    ({"cost": "power", "debye_length": math.inf}, ValueError, "debye_length"),  # was NaN in the adjoint fit
+    ({"specific_impulse": 0.0}, ValueError, "specific_impulse"),
+    ({"verbose": "no"}, TypeError, "verbose"),  # a truthy string printed IPOPT's log
+    ({"raise_on_failure": None}, TypeError, "raise_on_failure"),
+    ({"name": 3}, TypeError, "name"),
+    ({"guess": {"separation": 25.0}}, TypeError, "guess"),  # was an AttributeError
+])
+def test_coulomb_reconfigure_checks_the_physics_and_switches(kwargs, error, name):
+    args = {"cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}
+    args.update(kwargs)
+    with pytest.raises(error, match=name):
+        reconfigure(A, {"separation": 35.0}, **args)
+
+
+def test_coulomb_certificate_helpers_check_their_arguments():
+    """The certificates' helpers on a user's arrays: a count, a time or a shape out of range is named; a NaN
+    control or bound is not read as "within its bounds"."""
+    n = 8
+    s, U, X = lgl.lgl_nodes(n), np.zeros((3, n)), np.tile([0.0, 0.0, 1.0, 0.0, 0.0, 0.0], (n, 1)).T
+    mesh, box = ((n,), ()), np.array([[-1.0, 1.0]] * 3)
+    cases = [
+        (lambda: control_interpolant(s, U, 0.0), ValueError, "tau_f"),  # was a ZeroDivisionError at each call
+        (lambda: control_interpolant(s, U[:, :5], 1.0), ValueError, "U must have the shape"),
+        (lambda: propagate(mesh, X, U, 1.0, n_eval=0), ValueError, "n_eval"),  # was 2 points, silently
+        (lambda: propagate(mesh, X, U, 1.0, n_eval=2.5), TypeError, "n_eval"),
+        (lambda: propagate(mesh, X, U, -1.0), ValueError, "tau_f"),  # was a path run backwards
+        (lambda: propagate(mesh, X, np.zeros((3, n + 1)), 1.0), ValueError, "U must have the shape"),
+        (lambda: propagate(mesh, X[:5], U, 1.0), ValueError, "X must have the shape"),
+        (lambda: propagate(n, X, U, 1.0), TypeError, "mesh"),
+        (lambda: control_bound_excess(mesh, np.full((3, n), np.nan), box), ValueError, "U must be finite"),
+        (lambda: control_bound_excess(mesh, U, np.full((3, 2), np.nan)), ValueError, "box"),
+        (lambda: control_bound_excess(mesh, U, box[:, ::-1]), ValueError, "box"),  # lower above upper
+        (lambda: control_bound_excess(mesh, U, box, n_eval=0), ValueError, "n_eval"),
+        (lambda: minimised_hamiltonian(X, U, X, None, box, n_grid=0), ValueError, "n_grid"),
+        (lambda: minimised_hamiltonian(X, U, X, None, np.full((3, 2), np.nan)), ValueError, "box"),
+        (lambda: minimised_hamiltonian(X, U[:, 1:], X, None, box), ValueError, "U must have the shape"),
+        (lambda: adjoint_costate(mesh, X, U, 1.0, X[:, 1:], None), ValueError, "lam_nodes"),
+        (lambda: adjoint_costate(mesh, X, U, 0.0, X, None), ValueError, "tau_f"),
+    ]
+    for call, error, match in cases:
+        with pytest.raises(error, match=match):
+            call()
+
+
 def test_coulomb_reconfigure_takes_a_numpy_coulomb_limit():
     """A numpy float32 limit is accepted as the number it is."""
     r = reconfigure(A, {"separation": 35.0}, cost="time", nodes=12, coulomb_limit=np.float32(41.9e-6))

@@ -169,6 +169,24 @@ _STATE = [0.1, 0.0, 25.0, 0.0, 0.0, 0.0]
     (lambda: dynamics.equal_and_opposite_charge(1e-5, 25.0, coulomb_constant=-1.0), ValueError, "coulomb_constant"),
     (lambda: dynamics.coulomb_potential(1e-6, -1e-6, 25.0, coulomb_constant=0.0), ValueError, "coulomb_constant"),
     (lambda: equilibria.equilibrium_charge(25.0, coulomb_constant=math.nan), ValueError, "coulomb_constant"),
+    # an array where one number is meant: named, not numpy's "only 0-dimensional arrays" or a ragged result
+    (lambda: reduced_mass([150.0, 150.0], 150.0), TypeError, "mass1"),
+    (lambda: dynamics.coulomb_force(1e-6, -1e-6, 25.0, debye_length=[180.0, 200.0]), TypeError, "debye_length"),
+    (lambda: dynamics.coulomb_potential(1e-6, -1e-6, 25.0, coulomb_constant=[8.99e9]), TypeError, "coulomb_constant"),
+    (lambda: dynamics.jacobi_energy(_STATE, M, [1e-6, 1e-6], -1e-6), TypeError, "q1"),
+    (lambda: dynamics.eom_dimensional(_STATE, [1e-6, 2e-6], 0.0, 0.0, M), ValueError, "coulomb"),
+    (lambda: dynamics.eom_dimensional(np.tile(_STATE, (3, 1)).T, 1e-6, 0.0, 0.0, [M, M]), ValueError, "mass"),
+    (lambda: dynamics.to_nondimensional(_STATE, [1e-6, 0.0, 0.0], [M, M], LREF), TypeError, "mass"),
+    (lambda: dynamics.hill_free_drift(25.0, True), TypeError, "times"),
+    (lambda: dynamics.hill_free_drift(25.0, ["10"]), TypeError, "times"),
+    (lambda: dynamics.hill_free_drift([25.0, 30.0], [0.0]), TypeError, "initial_radial"),
+    (lambda: equilibria.equilibrium_charge(25.0, mass2=[150.0, 150.0]), TypeError, "mass2"),
+    (lambda: equilibria.equilibrium_force(25.0, omega=np.array([OMEGA, OMEGA])), TypeError, "omega"),
+    (lambda: equilibria.equilibrium_charge(25.0, kind=None), TypeError, "kind"),
+    # past L/λ_d ≈ 710 the charge overflows: named, not inf (nor NaN for the force, 0 * inf)
+    (lambda: equilibria.equilibrium_charge(2e5), ValueError, "separation"),
+    (lambda: equilibria.equilibrium_force(2e5), ValueError, "separation"),
+    (lambda: dynamics.equal_and_opposite_charge(0.0, 2e5), ValueError, "separation"),
 ])
 def test_coulomb_dynamics_bad_input(call, error, name):
     """The dimensional equations and energies name a bad argument instead of returning NaN or inf."""

@@ -94,6 +94,16 @@ def test_coulomb_power_model_bad_input(call, match):
         call()
 
 
+def test_coulomb_fit_power_constant_refuses_what_it_cannot_fit():
+    """No Coulomb force at a weighted node: every C_p gives 0 W (named, not a ZeroDivisionError); a boolean
+    force is not read as 1 N."""
+    force, separation, weights = _solution()
+    with pytest.raises(ValueError, match="force must be nonzero"):
+        fit_power_constant(np.zeros_like(force), separation, weights, 3.0, 0.5)
+    with pytest.raises(TypeError, match="force"):
+        fit_power_constant(force > 0, separation, weights, 3.0, 0.5)
+
+
 def test_coulomb_power_model_table_bad_input():
     registry = load_registry()
     with pytest.raises(ValueError, match="spacecraft_radii"):
@@ -125,6 +135,10 @@ def test_coulomb_printed_powers_want_the_high_voltage_limit(default_build, confi
     (lambda: coulomb_power(math.nan, 25.0, 208.32), ValueError, "force"),
     (lambda: coulomb_power(1e-6, 25.0, 208.32, debye_length=0.0), ValueError, "debye_length"),
     (lambda: coulomb_power("1e-6", 25.0, 208.32), TypeError, "force"),
+    (lambda: coulomb_power(1e-6, 2e5, 208.32), ValueError, "separation"),  # e^{L/λ} overflows: not an inf power
+    (lambda: coulomb_power_shape(1e-6, 25.0, [180.0, 200.0]), TypeError, "debye_length"),
+    (lambda: coulomb_power_finite_voltage("1e-5", 25.0, 208.0, 1e7, 0.5), TypeError, "force"),
+    (lambda: coulomb_power_finite_voltage(1e-5j, 25.0, 208.0, 1e7, 0.5), TypeError, "force"),  # not its magnitude
 ])
 def test_coulomb_power_bad_input(call, error, name):
     """Eqs. 28-33 name a bad argument instead of returning a NaN or a negative power."""

@@ -63,8 +63,26 @@ import casadi as ca
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from repro import _checks
 from repro.coulomb import lgl
 from repro.coulomb.dynamics import eom_nondimensional
+
+
+def _nodal(name, value, rows, n=None):
+    """``value`` as a float array of ``rows`` (None: any) rows by ``n`` (None: any) node columns, shape checked."""
+    arr = np.asarray(value, float)  # not its finiteness: a NaN from the NLP fails its certificate, as it always has
+    if arr.ndim != 2 or rows not in (None, arr.shape[0]) or n not in (None, arr.shape[1]):
+        raise ValueError(f"{name} must have the shape ({rows or 'k'}, {n or 'n'}), one column per node, got {arr.shape}")
+    return arr
+
+
+def _box(box, rows):
+    """``box`` checked: one (lower, upper) pair per control, lower <= upper, ±inf for none (NaN would read as none)."""
+    box = np.asarray(box, float)
+    if box.shape != (rows, 2) or np.isnan(box).any() or np.any(box[:, 0] > box[:, 1]):
+        raise ValueError(f"box must hold a (lower, upper) pair per control, lower <= upper (±inf: none), shape "
+                         f"({rows}, 2), got {box.tolist()!r}")
+    return box
 
 
 def control_interpolant(s, U, tau_f):
@@ -83,9 +101,16 @@ def control_interpolant(s, U, tau_f):
     -------
     callable
         τ -> u(τ), an array (3,) (non-dimensional).
+
+    Raises
+    ------
+    ValueError, TypeError
+        If ``s`` is not 1-D with distinct finite nodes, ``U`` has not one column
+        per node, or ``tau_f`` is not a number > 0.
     """
     bw = lgl.barycentric_weights(s)  # once: the O(n²) part
-    Ut = np.ascontiguousarray(U.T)
+    _checks.positive_scalar("tau_f", tau_f)
+    Ut = np.ascontiguousarray(_nodal("U", U, None, len(bw)).T)
 
     def control(tau):
         d = (2 * tau / tau_f - 1) - s
@@ -100,6 +125,8 @@ def control_interpolant(s, U, tau_f):
 
 def _segments(mesh, tau_f):
     """(nodes slice, node positions, τ start, τ end) of each segment of ``mesh`` = (segment_nodes, knots in [-1, 1])."""
+    if not isinstance(mesh, (tuple, list)) or len(mesh) != 2:
+        raise TypeError(f"mesh must be a pair (segment node counts, interior knots in [-1, 1]), got {mesh!r}")
     segment_nodes, knots = mesh
     nodes, _, slices = lgl.segment_mesh(segment_nodes, knots)
     edges = (np.concatenate([[-1.0], np.asarray(knots, float), [1.0]]) + 1) / 2 * tau_f
@@ -137,9 +164,16 @@ def propagate(mesh, X, U, tau_f, n_eval=400):
     ------
     RuntimeError
         If ``solve_ivp`` fails on a segment (its path would stop short of τ_f).
+    ValueError, TypeError
+        If the mesh is invalid, ``X`` or ``U`` has not one column per node,
+        ``tau_f`` is not a number > 0 or ``n_eval`` not an integer >= 2.
     """
+    _checks.positive_scalar("tau_f", tau_f)
+    _checks.integer("n_eval", n_eval, minimum=2)  # max(2, ...) below would hide a 0 or a negative count
+    segments = _segments(mesh, tau_f)
+    X, U = _nodal("X", X, 6, segments[-1][0].stop), _nodal("U", U, 3, segments[-1][0].stop)
     taus, ys, x = [], [], X[:, 0]
-    for sl, s, a, b in _segments(mesh, tau_f):
+    for sl, s, a, b in segments:
         control = control_interpolant(s, U[:, sl], tau_f)
 
         def rhs(tau, x, control=control):
@@ -213,12 +247,15 @@ def adjoint_costate(mesh, X, U, tau_f, lam_nodes, adjoint_rhs, state_multipliers
     Raises
     ------
     ValueError
-        If ``integrator`` is unknown, ``state_multipliers`` does not have the
-        states' shape, or an impulse is not a pair (τ in [0, τ_f], ν of 6).
+        If ``integrator`` is unknown, ``X``, ``U`` or ``lam_nodes`` has not one
+        column per node, ``tau_f`` is not > 0, ``state_multipliers`` does not
+        have the states' shape, or an impulse is not a pair (τ in [0, τ_f], ν of 6).
     """
     if integrator not in ("cvodes", "dop853"):
         raise ValueError(f"integrator must be 'cvodes' or 'dop853', got {integrator!r}")
+    _checks.positive_scalar("tau_f", tau_f)
     w = lgl.segment_mesh(*mesh)[1]
+    X, U, lam_nodes = _nodal("X", X, 6, len(w)), _nodal("U", U, 3, len(w)), _nodal("lam_nodes", lam_nodes, 6, len(w))
     eta = np.zeros_like(X) if state_multipliers is None else np.asarray(state_multipliers, float)
     if eta.shape != X.shape:
         raise ValueError(f"state_multipliers must have the states' shape {X.shape}, got {eta.shape}")
@@ -382,12 +419,13 @@ def control_bound_excess(mesh, U, box, n_eval=4000):
 
     Raises
     ------
-    ValueError
-        If ``box`` is not one (lower, upper) pair per control.
+    ValueError, TypeError
+        If ``box`` is not one (lower, upper) pair per control with lower <=
+        upper, ``U`` is not finite (a NaN would read as within its bounds)
+        with one column per node, or ``n_eval`` is not an integer >= 2.
     """
-    U, box = np.asarray(U, float), np.asarray(box, float)
-    if box.shape != (U.shape[0], 2):
-        raise ValueError(f"box must hold a (lower, upper) pair per control, shape ({U.shape[0]}, 2), got {box.shape}")
+    U = _nodal("U", _checks.finite("U", U), None, len(lgl.segment_mesh(*mesh)[0]))
+    box, n_eval = _box(box, U.shape[0]), _checks.integer("n_eval", n_eval, minimum=2)
     u = lgl.segment_interpolate(mesh[0], mesh[1], U.T, np.linspace(-1.0, 1.0, n_eval))
     excess = 0.0
     for i, (lo, hi) in enumerate(box):
@@ -432,8 +470,16 @@ def minimised_hamiltonian(X, U, lam, ham_fn, box, n_grid=401):
         Hamiltonian with the NLP's control (dimensionless).
     u_min : numpy.ndarray, shape (3, n)
         The minimising control (non-dimensional).
+
+    Raises
+    ------
+    ValueError, TypeError
+        If ``X``, ``U`` or ``lam`` is not (6, n), (3, n), (6, n), ``box`` not a
+        (lower, upper) pair per control or ``n_grid`` not an integer >= 2.
     """
-    n = X.shape[1]
+    n = _nodal("X", X, 6).shape[1]
+    X, U, lam, box = _nodal("X", X, 6, n), _nodal("U", U, 3, n), _nodal("lam", lam, 6, n), _box(box, 3)
+    _checks.integer("n_grid", n_grid, minimum=2)
     h_nlp = np.asarray(ham_fn.map(n)(X, U, lam)).ravel()
     h_min = h_nlp.copy()
     u_min = U.copy()

@@ -54,7 +54,7 @@ from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationNotCer
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.strategy import (CERTIFIED, CONTINUATION_STEPS, DEFAULT_LIMIT_MARGIN, KNOT_MAX_ITER,
                                     MIN_TIME_HESSIAN, REMESH_PASSES, REMESH_WITHIN, Strategy)
-from repro.coulomb.transcription import holding_force
+from repro.coulomb.transcription import _check_max_iter, holding_force
 
 #: The certificates' limits (the registry's certificate rows): final-state error / initial separation,
 #: and the Hamiltonian's largest node distance from its constant (dimensionless).
@@ -90,7 +90,7 @@ def default_coulomb_limit(initial, final, mass1=MASS1, mass2=MASS2, omega=OMEGA)
     Raises
     ------
     TypeError, ValueError
-        For a bad end state (as :func:`repro.coulomb.solve.reconfigure`).
+        For a bad end state, mass or ``omega`` (as :func:`repro.coulomb.solve.reconfigure`).
     """
     return holding_force(initial, final, mass1, mass2, omega) + DEFAULT_LIMIT_MARGIN
 
@@ -161,13 +161,13 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     ep_limit : float
         Largest |F_ψ|, |F_θ| (N), Table 1 (30 µN).
     mass1, mass2 : float
-        Craft masses (kg).
+        Craft masses (kg), > 0.
     omega : float
-        Orbit rate (rad/s).
+        Orbit rate (rad/s), > 0.
     debye_length : float
-        λ_d (m).
+        λ_d (m), > 0; ``math.inf`` (no shielding) except for the power cost.
     specific_impulse : float
-        EP I_sp (s), for the power cost.
+        EP I_sp (s), > 0, for the power cost.
     power_constant : float
         Coulomb power constant C_p (W N⁻¹ m⁻²) of the power cost (CALIBRATED default).
     max_separation, min_separation : float, optional
@@ -237,6 +237,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     if isinstance(refinements, bool) or not isinstance(refinements, int) or refinements < 0:
         raise ValueError(f"refinements must be a non-negative integer, got {refinements!r}")
     max_iter = strategy.max_iter if max_iter is None else max_iter
+    _check_max_iter(max_iter)  # before min() with the strategy's knot limit: a string there is a bare TypeError
     if trace is not None and not isinstance(trace, list):
         raise TypeError(f"trace must be a list (each solve is appended to it) or None, got {trace!r}")
     if coulomb_limit is not None:

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite, positive, scalar_or_array
+from repro._checks import finite, finite_scalar, nonnegative, positive, positive_scalar, scalar_or_array
 from repro.coulomb.parameters import _debye, COULOMB_CONSTANT, DEBYE_LENGTH, OMEGA
 
 _NP = {"cos": np.cos, "sin": np.sin}
@@ -56,13 +56,22 @@ def coulomb_force(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constan
     float or array
         F_cf (N); positive = attraction (opposite charges), see module notes.
 
+    Raises
+    ------
+    ValueError
+        If an argument is not finite, ``separation``, ``debye_length`` or
+        ``coulomb_constant`` is not > 0, or the shapes do not broadcast.
+    TypeError
+        If an argument is not real, or ``debye_length`` or
+        ``coulomb_constant`` is not a single number.
+
     Notes
     -----
     Eq. 15: F_cf = -k_c q1 q2 / L² · exp(-L/λ_d) (1 + L/λ_d).
     """
     q1, q2 = finite("q1", q1), finite("q2", q2)
     L = positive("separation", separation)
-    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
+    lam, k_c = _debye(debye_length), positive_scalar("coulomb_constant", coulomb_constant)
     shield = np.exp(-L / lam) * (1.0 + L / lam)
     return scalar_or_array(-k_c * q1 * q2 / L**2 * shield)
 
@@ -93,13 +102,22 @@ def equal_and_opposite_charge(force, separation, debye_length=DEBYE_LENGTH, coul
     Raises
     ------
     ValueError
-        If an argument is not finite or out of range.
+        If an argument is not finite or out of range, or the charge is not
+        representable: past L/λ_d ≈ 745 the shielding factor underflows to 0.
+    TypeError
+        If an argument is not real, or ``debye_length`` or
+        ``coulomb_constant`` is not a single number.
     """
     F = finite("force", force)
     L = positive("separation", separation)
-    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
+    lam, k_c = _debye(debye_length), positive_scalar("coulomb_constant", coulomb_constant)
     shield = np.exp(-L / lam) * (1.0 + L / lam)
-    return scalar_or_array(np.sign(F) * np.sqrt(np.abs(F) * L**2 / (k_c * shield)))
+    q = np.sign(F) * np.sqrt(np.abs(F) * L**2 / (k_c * shield))
+    if not np.all(np.isfinite(q)):  # an underflowed shield would read as an infinite (or 0/0: NaN) charge
+        raise ValueError(f"force, separation and debye_length give no representable charge (beyond L/λ_d ≈ 745 the "
+                         f"shielding factor underflows to 0), got force {force!r} N, separation {separation!r} m "
+                         f"and debye_length {debye_length!r} m")
+    return scalar_or_array(q)
 
 
 def coulomb_potential(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
@@ -125,10 +143,13 @@ def coulomb_potential(q1, q2, separation, debye_length=DEBYE_LENGTH, coulomb_con
     ------
     ValueError
         If an argument is not finite or out of range.
+    TypeError
+        If an argument is not real, or ``debye_length`` or
+        ``coulomb_constant`` is not a single number.
     """
     q1, q2 = finite("q1", q1), finite("q2", q2)
     L = positive("separation", separation)
-    lam, k_c = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
+    lam, k_c = _debye(debye_length), positive_scalar("coulomb_constant", coulomb_constant)
     return scalar_or_array(k_c * q1 * q2 / L * np.exp(-L / lam))
 
 
@@ -211,6 +232,12 @@ def jacobi_energy(state, mass, q1=0.0, q2=0.0, omega=OMEGA, debye_length=DEBYE_L
         Reduced mass (kg).
     q1, q2 : float
         Constant charges (C).
+    omega : float
+        Orbit rate Ω (rad/s).
+    debye_length : float
+        λ_d (m), > 0; ``math.inf`` for no shielding.
+    coulomb_constant : float
+        k_c (N m²/C²), > 0.
 
     Returns
     -------
@@ -222,11 +249,14 @@ def jacobi_energy(state, mass, q1=0.0, q2=0.0, omega=OMEGA, debye_length=DEBYE_L
     ValueError
         If ``state`` is not (6,) or (6, n), not finite or has L <= 0, or another
         argument is out of range.
+    TypeError
+        If an argument is not real, or ``q1``, ``q2``, ``debye_length`` or
+        ``coulomb_constant`` is not a single number.
     """
     psi, dpsi, L, dL, th, dth = _state(state)
     mass, omega = positive("mass", mass), finite("omega", omega)
-    q1, q2 = float(finite("q1", q1)), float(finite("q2", q2))
-    debye_length, coulomb_constant = _debye(debye_length), float(positive("coulomb_constant", coulomb_constant))
+    q1, q2 = finite_scalar("q1", q1), finite_scalar("q2", q2)
+    debye_length, coulomb_constant = _debye(debye_length), positive_scalar("coulomb_constant", coulomb_constant)
     t2 = 0.5 * mass * (dL**2 + L**2 * dth**2 + L**2 * dpsi**2 * np.cos(th) ** 2)
     t0 = 0.5 * mass * L**2 * omega**2 * np.cos(th) ** 2
     vc = coulomb_constant * q1 * q2 / L * np.exp(-L / debye_length) if (q1 and q2) else 0.0
@@ -252,7 +282,17 @@ def eom_dimensional(state, coulomb, ep_psi, ep_theta, mass, omega=OMEGA):
     Returns
     -------
     numpy.ndarray
-        d(state)/dt.
+        d(state)/dt, the shape of ``state``.
+
+    Raises
+    ------
+    ValueError
+        If ``state`` is not (6,) or (6, n), not finite, has L <= 0 or
+        cos θ = 0; another argument is not finite or ``mass`` not > 0; or
+        ``coulomb``, ``ep_psi``, ``ep_theta``, ``mass`` or ``omega`` is
+        neither a number nor an array of one value per column of ``state``.
+    TypeError
+        If an argument is not real.
 
     Notes
     -----
@@ -261,6 +301,12 @@ def eom_dimensional(state, coulomb, ep_psi, ep_theta, mass, omega=OMEGA):
     psi, dpsi, L, dL, th, dth = _state(state)
     coulomb, ep_psi, ep_theta = finite("coulomb", coulomb), finite("ep_psi", ep_psi), finite("ep_theta", ep_theta)
     mass, omega = positive("mass", mass), finite("omega", omega)
+    for label, value in (("coulomb", coulomb), ("ep_psi", ep_psi), ("ep_theta", ep_theta), ("mass", mass),
+                         ("omega", omega)):
+        # another shape would broadcast one derivative row alone and leave a ragged result
+        if value.ndim > L.ndim or value.shape not in ((), (1,), L.shape):
+            raise ValueError(f"{label} must be a number or an array of one value per state column, shape {L.shape}, "
+                             f"got shape {value.shape}")
     c, s = np.cos(th), np.sin(th)
     w = omega + dpsi
     ddL = L * (dth**2 + w**2 * c**2 - omega**2 * (1 - 3 * c**2 * np.cos(psi) ** 2)) - coulomb / mass
@@ -333,10 +379,13 @@ def to_nondimensional(state, forces, mass, length_ref, omega=OMEGA):
         cos θ = 0, ``forces`` is not finite, or ``mass``, ``length_ref`` or
         ``omega`` is not > 0.
     TypeError
-        If ``state``, ``forces``, ``mass``, ``length_ref`` or ``omega`` is not real.
+        If ``state``, ``forces``, ``mass``, ``length_ref`` or ``omega`` is not real,
+        or ``mass``, ``length_ref`` or ``omega`` is not a single number.
     """
     psi, dpsi, L, dL, th, dth = _state(state)
-    mass, length_ref, omega = positive("mass", mass), positive("length_ref", length_ref), positive("omega", omega)
+    # checked as single numbers (an array would make x ragged), kept 0-d arrays as the arithmetic below expects
+    mass, length_ref, omega = (np.asarray(positive_scalar(label, value)) for label, value in
+                               (("mass", mass), ("length_ref", length_ref), ("omega", omega)))
     x = np.array([psi, dpsi / omega, L / length_ref, dL / (omega * length_ref), th, dth / omega])
     u = finite("forces", forces) / (mass * omega**2 * length_ref)
     return x, u
@@ -363,10 +412,17 @@ def hill_free_drift(initial_radial, times, omega=OMEGA):
         ``x = x0 (4 - 3 cos Ωt)``, ``y = 6 x0 (sin Ωt - Ωt)`` (the paper's
         ref. 13). ψ = atan2(y, x) starts at 0 and turns negative: the natural
         direction of the radial -> along-track maneuver (ψ_f = -π/2).
+
+    Raises
+    ------
+    ValueError
+        If ``initial_radial`` or ``omega`` is not finite and > 0, or a time is
+        not finite and >= 0.
+    TypeError
+        If an argument is not real (``times`` a bool or a string), or
+        ``initial_radial`` or ``omega`` is not a single number.
     """
-    x0 = float(positive("initial_radial", initial_radial))
-    n = float(positive("omega", omega))
-    t = np.asarray(times, dtype=float)
-    if np.any(t < 0) or not np.all(np.isfinite(t)):
-        raise ValueError("times must be finite and >= 0 (s)")
+    x0 = positive_scalar("initial_radial", initial_radial)
+    n = positive_scalar("omega", omega)
+    t = nonnegative("times", times)
     return x0 * (4.0 - 3.0 * np.cos(n * t)), 6.0 * x0 * (np.sin(n * t) - n * t)

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from repro._checks import positive, scalar_or_array
+from repro._checks import positive, positive_scalar, scalar_or_array
 from repro.coulomb.parameters import _debye, COULOMB_CONSTANT, DEBYE_LENGTH, MASS1, MASS2, OMEGA
 
 #: Equilibrium kinds and the factor c of (q1 q2) = -c Ω² L³ m / k_c · λ/(L+λ) e^{L/λ}.
@@ -23,7 +23,9 @@ KINDS = {"radial": 3.0, "along-track": 0.0, "orbit-normal": -1.0}
 
 
 def _kind(kind):
-    key = str(kind).replace("_", "-").lower()
+    if not isinstance(kind, str):
+        raise TypeError(f"kind must be a string, one of {sorted(KINDS)}, got {kind!r}")
+    key = kind.replace("_", "-").lower()
     if key in ("alongtrack", "along"):
         key = "along-track"
     if key in ("orbitnormal", "normal"):
@@ -60,7 +62,11 @@ def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MAS
     Raises
     ------
     ValueError
-        If ``kind`` is unknown or an argument is not > 0.
+        If ``kind`` is unknown, an argument is not finite and > 0, or the
+        product overflows (e^{L/λ_d} does beyond L/λ_d ≈ 710).
+    TypeError
+        If ``kind`` is not a string, an argument is not real, or one other than
+        ``separation`` is not a single number.
 
     Notes
     -----
@@ -69,13 +75,17 @@ def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MAS
     """
     factor = KINDS[_kind(kind)]
     L = positive("separation", separation)
-    m1, m2 = float(positive("mass1", mass1)), float(positive("mass2", mass2))
+    m1, m2 = positive_scalar("mass1", mass1), positive_scalar("mass2", mass2)
     m = m1 * m2 / (m1 + m2)
-    om = float(positive("omega", omega))
+    om = positive_scalar("omega", omega)
     lam = _debye(debye_length)
-    k_c = float(positive("coulomb_constant", coulomb_constant))
+    k_c = positive_scalar("coulomb_constant", coulomb_constant)
     shield = np.exp(L / lam) * (lam / (L + lam)) if math.isfinite(lam) else np.ones_like(L)
-    return scalar_or_array(-factor * om**2 * L**3 / k_c * m * shield)
+    product = -factor * om**2 * L**3 / k_c * m * shield
+    if not np.all(np.isfinite(product)):  # an infinite charge product is no equilibrium (and 0 * inf is NaN)
+        raise ValueError(f"separation and debye_length give a charge product beyond float range, got separation "
+                         f"{separation!r} m and debye_length {debye_length!r} m")
+    return scalar_or_array(product)
 
 
 def equilibrium_charge(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega=OMEGA,
@@ -107,8 +117,8 @@ def equilibrium_charge(separation, kind="radial", mass1=MASS1, mass2=MASS2, omeg
 
     Raises
     ------
-    ValueError
-        If ``kind`` is unknown or an argument is not > 0.
+    ValueError, TypeError
+        As :func:`equilibrium_charge_product`.
     """
     prod = equilibrium_charge_product(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant)
     return scalar_or_array(np.sqrt(np.abs(prod)))
@@ -133,8 +143,8 @@ def equilibrium_force(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega
 
     Raises
     ------
-    ValueError
-        If ``kind`` is unknown or an argument is not > 0.
+    ValueError, TypeError
+        As :func:`equilibrium_charge_product`.
     """
     from repro.coulomb.dynamics import coulomb_force
 

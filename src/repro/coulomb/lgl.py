@@ -17,13 +17,11 @@ import functools
 import numpy as np
 from numpy.polynomial import legendre as leg
 
+from repro._checks import finite, integer
+
 
 def _check_n(n):
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
-        raise TypeError(f"n must be an integer, got {n!r}")
-    if n < 2:
-        raise ValueError(f"n must be >= 2, got {n!r}")
-    return int(n)
+    return integer("n", n, minimum=2)
 
 
 def lgl_nodes(n):
@@ -152,9 +150,11 @@ def barycentric_weights(x):
     ------
     ValueError
         If ``x`` is not 1-D with at least 2 finite, distinct nodes.
+    TypeError
+        If ``x`` is not real (booleans, strings).
     """
-    x = np.asarray(x, float)
-    if x.ndim != 1 or len(x) < 2 or not np.all(np.isfinite(x)):
+    x = finite("x", x)
+    if x.ndim != 1 or len(x) < 2:
         raise ValueError(f"x must be a 1-D array of at least 2 finite nodes, got shape {x.shape}")
     if len(np.unique(x)) != len(x):
         raise ValueError("x must hold distinct nodes (a repeated node has no interpolant)")
@@ -187,11 +187,17 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     Raises
     ------
     ValueError
-        If ``values`` does not have n rows, or the nodes are invalid.
+        If ``values`` does not have n rows, ``x_eval`` is not a number or 1-D,
+        an input is not finite (an infinite point would return NaN), or the
+        nodes are invalid.
+    TypeError
+        If an input is not real (booleans, strings).
     """
-    x_nodes = np.asarray(x_nodes, float)
-    values = np.asarray(values, float)
-    xe = np.atleast_1d(np.asarray(x_eval, float))
+    x_nodes = finite("x_nodes", x_nodes)
+    values = finite("values", values)
+    xe = np.atleast_1d(finite("x_eval", x_eval))
+    if xe.ndim != 1:
+        raise ValueError(f"x_eval must be a number or a 1-D array, got shape {np.shape(x_eval)}")
     if values.ndim not in (1, 2) or x_nodes.ndim != 1 or values.shape[0] != len(x_nodes):
         raise ValueError(f"values must have shape (n,) or (n, k) with n = len(x_nodes) = {len(x_nodes)}, "
                          f"got {values.shape}")
@@ -228,9 +234,13 @@ def legendre_coefficients(values):
     Raises
     ------
     ValueError
-        If ``values`` holds fewer than 2 rows.
+        If ``values`` is not (n,) or (n, k) with n >= 2, or not finite.
+    TypeError
+        If ``values`` is not real.
     """
-    values = np.asarray(values, float)
+    values = finite("values", values)
+    if values.ndim not in (1, 2) or len(values) < 2:
+        raise ValueError(f"values must have shape (n,) or (n, k) with n >= 2, got {values.shape}")
     n = _check_n(len(values))
     return np.linalg.solve(leg.legvander(lgl_nodes(n), n - 1), values)
 
@@ -257,7 +267,11 @@ def legendre_series(x, coefficients):
     ------
     ValueError
         If ``coefficients`` is empty.
+    TypeError
+        If ``coefficients`` is not a sequence.
     """
+    if not hasattr(coefficients, "__len__") or not hasattr(coefficients, "__getitem__"):
+        raise TypeError(f"coefficients must be a sequence c_0, c_1, ..., got {coefficients!r}")
     if len(coefficients) == 0:
         raise ValueError("coefficients must hold at least one term")
     p_prev, p = 1.0, x
@@ -286,13 +300,30 @@ def segment_mesh(segment_nodes, knots=()):
         segment k integrates exactly).
     slices : list of slice
         Each segment's columns in the concatenation.
+
+    Raises
+    ------
+    TypeError
+        If ``segment_nodes`` is not a sequence of integers, or ``knots`` is not
+        real.
+    ValueError
+        If ``segment_nodes`` is empty or a count is < 2, or ``knots`` is not a
+        1-D sequence of ``len(segment_nodes) - 1`` finite values ascending
+        inside (-1, 1).
     """
+    if isinstance(segment_nodes, (str, bytes)) or not hasattr(segment_nodes, "__iter__"):
+        raise TypeError(f"segment_nodes must be a sequence of integer node counts, got {segment_nodes!r}")
     segment_nodes = [_check_n(k) for k in segment_nodes]
-    edges = np.concatenate([[-1.0], np.asarray(knots, float), [1.0]])
+    if not segment_nodes:
+        raise ValueError("segment_nodes must hold at least one segment's node count")
+    knots = finite("knots", knots)
+    if knots.ndim != 1:
+        raise ValueError(f"knots must be a 1-D sequence, got shape {knots.shape}")
+    edges = np.concatenate([[-1.0], knots, [1.0]])
     if len(edges) != len(segment_nodes) + 1:
         raise ValueError(f"knots must hold len(segment_nodes) - 1 = {len(segment_nodes) - 1} values, got {len(knots)}")
     if not np.all(np.diff(edges) > 0):
-        raise ValueError(f"knots must be ascending inside (-1, 1), got {list(knots)!r}")
+        raise ValueError(f"knots must be ascending inside (-1, 1), got {knots.tolist()!r}")
     nodes, weights, slices, start = [], [], [], 0
     for k, nk in enumerate(segment_nodes):
         half = (edges[k + 1] - edges[k]) / 2
@@ -327,11 +358,17 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     Raises
     ------
     ValueError
-        If ``values`` does not have n_total rows, or the mesh is invalid.
+        If ``values`` does not have n_total rows, ``x_eval`` is not a number or
+        1-D, an input is not finite (a NaN point falls in no segment), or the
+        mesh is invalid.
+    TypeError
+        If an input is not real.
     """
     nodes, _, slices = segment_mesh(segment_nodes, knots)
-    xe = np.atleast_1d(np.asarray(x_eval, float))
-    values = np.asarray(values, float)
+    xe = np.atleast_1d(finite("x_eval", x_eval))
+    if xe.ndim != 1:
+        raise ValueError(f"x_eval must be a number or a 1-D array, got shape {np.shape(x_eval)}")
+    values = finite("values", values)
     if values.ndim not in (1, 2) or values.shape[0] != len(nodes):
         raise ValueError(f"values must have shape (n_total,) or (n_total, k) with n_total = sum(segment_nodes) = "
                          f"{len(nodes)}, got {values.shape}")

@@ -54,23 +54,25 @@ def reduced_mass(mass1=MASS1, mass2=MASS2):
     Raises
     ------
     ValueError
-        If a mass is not > 0.
+        If a mass is not finite or not > 0.
+    TypeError
+        If a mass is not a single real number (an array, a bool, a string).
     """
-    from repro._checks import positive
+    from repro._checks import positive_scalar
 
-    m1, m2 = float(positive("mass1", mass1)), float(positive("mass2", mass2))
+    m1, m2 = positive_scalar("mass1", mass1), positive_scalar("mass2", mass2)
     return m1 * m2 / (m1 + m2)
 
 
 def _debye(debye_length):
-    """λ_d (m) checked: > 0, ``math.inf`` allowed (no shielding)."""
+    """λ_d (m) checked: one number > 0, ``math.inf`` allowed (no shielding); an array is refused (TypeError)."""
     import math
 
-    from repro._checks import positive
+    from repro._checks import positive_scalar
 
     if isinstance(debye_length, float) and math.isinf(debye_length) and debye_length > 0:
         return math.inf
-    return float(positive("debye_length", debye_length))
+    return positive_scalar("debye_length", debye_length)
 
 
 #: CALIBRATED Coulomb power constant C_p = 4π k_c J_e0 e/(k T_e) (W N⁻¹ m⁻²) of the high-voltage

@@ -170,18 +170,25 @@ def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     Raises
     ------
     ValueError
-        Numeric inputs only: ``force`` not finite, ``separation`` not > 0 or
-        ``debye_length`` not > 0.
+        Numeric inputs only: ``force`` not finite, ``separation`` not > 0,
+        ``debye_length`` not > 0, or the shape beyond float range (e^{L/λ}
+        overflows beyond L/λ ≈ 710).
     TypeError
-        Numeric inputs only: ``force`` or ``separation`` not real.
+        Numeric inputs only: ``force`` or ``separation`` not real, or
+        ``debye_length`` not a single number.
     """
     if lib is not None:
         return force * separation**2 * lib.exp(separation / debye_length) * debye_length / (separation + debye_length)
     fabs, L = np.abs(finite("force", force)), positive("separation", separation)
     lam = _debye(debye_length)
     if np.isinf(lam):  # no shielding: e^{L/λ} λ/(L+λ) -> 1 (inf/inf would be NaN)
-        return scalar_or_array(fabs * L**2)
-    return scalar_or_array(fabs * L**2 * np.exp(L / lam) * lam / (L + lam))
+        shape = fabs * L**2
+    else:
+        shape = fabs * L**2 * np.exp(L / lam) * lam / (L + lam)
+    if not np.all(np.isfinite(shape)):  # an overflowed e^{L/λ}: an infinite power (or 0 * inf: NaN)
+        raise ValueError(f"force, separation and debye_length give a power beyond float range, got force {force!r} N, "
+                         f"separation {separation!r} m and debye_length {debye_length!r} m")
+    return scalar_or_array(shape)
 
 
 def coulomb_power(force, separation, power_constant, debye_length=DEBYE_LENGTH):
@@ -207,7 +214,10 @@ def coulomb_power(force, separation, power_constant, debye_length=DEBYE_LENGTH):
     ------
     ValueError
         If ``power_constant`` or ``separation`` is not > 0, or ``force`` is not
-        finite.
+        finite (or as :func:`coulomb_power_shape`).
+    TypeError
+        If an argument is not real, or ``power_constant`` or ``debye_length``
+        is not a single number.
     """
     return positive_scalar("power_constant", power_constant) * coulomb_power_shape(force, separation, debye_length)
 
@@ -327,13 +337,16 @@ def coulomb_power_finite_voltage(force, separation, power_constant, electron_tem
     Raises
     ------
     ValueError
-        If an argument is out of range.
+        If an argument is out of range (or as :func:`coulomb_power_shape`).
+    TypeError
+        If an argument is not real (a complex force would pass as its
+        magnitude), or a scalar argument is an array.
     """
     c_p = positive_scalar("power_constant", power_constant)
     kT_over_e = constants.k * positive_scalar("electron_temperature", electron_temperature) / constants.e  # V
     r_sc = nonnegative_scalar("spacecraft_radius", spacecraft_radius)
     k_c = positive_scalar("coulomb_constant", coulomb_constant)
-    s = coulomb_power_shape(np.abs(force), separation, debye_length)
+    s = coulomb_power_shape(np.abs(finite("force", force)), separation, debye_length)
     return c_p * (s + kT_over_e * r_sc * np.sqrt(s / k_c))
 
 
@@ -372,10 +385,15 @@ def fit_power_constant(force, separation, weights, target_rms, spacecraft_radius
     Raises
     ------
     ValueError
-        If the arrays are not 1-D of one length > 1, the weights are negative
-        or do not sum to 1, or a scalar is out of range.
+        If the arrays are not finite or not 1-D of one length > 1, a
+        separation is not > 0, the weights are negative or do not sum to 1,
+        the force is 0 at every node of positive weight (no C_p gives a
+        power), or a scalar is out of range.
+    TypeError
+        If an array is not real (booleans, strings) or a scalar is not a
+        single real number.
     """
-    force, separation, weights = (np.asarray(v, dtype=float) for v in (force, separation, weights))
+    force, separation, weights = finite("force", force), positive("separation", separation), finite("weights", weights)
     if not (force.shape == separation.shape == weights.shape and force.ndim == 1 and force.size > 1):
         raise ValueError(f"force, separation and weights must be 1-D arrays of one length > 1, got shapes "
                          f"{force.shape}, {separation.shape}, {weights.shape}")
@@ -389,7 +407,11 @@ def fit_power_constant(force, separation, weights, target_rms, spacecraft_radius
         p = coulomb_power_finite_voltage(force, separation, c_p, temperature, r_sc, debye_length, coulomb_constant)
         return float(np.sqrt(weights @ p**2))
 
-    high_voltage = target / float(np.sqrt(weights @ coulomb_power_shape(np.abs(force), separation, debye_length) ** 2))
+    rms_shape = float(np.sqrt(weights @ coulomb_power_shape(np.abs(force), separation, debye_length) ** 2))
+    if rms_shape == 0:  # a sum of squares: exactly 0 only where no weighted node has a force
+        raise ValueError("force must be nonzero at a node of positive weight: with no Coulomb force every C_p "
+                         "gives zero power")
+    high_voltage = target / rms_shape
     if r_sc == 0:
         c_p = high_voltage
     else:  # the finite-voltage term only adds power: the root lies below the high-voltage fit

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from repro import _checks
 from repro.coulomb.parameters import OMEGA
 from repro.coulomb.solution import COSTS
 
@@ -29,9 +30,9 @@ def random_problems(count=40, seed=2026, omega=OMEGA):
     count : int
         Number of problems (> 0).
     seed : int
-        Seed of the ``numpy.random.Generator``.
+        Seed of the ``numpy.random.Generator`` (>= 0).
     omega : float
-        Orbit rate (rad/s), to turn the drawn final times (orbits) into seconds.
+        Orbit rate (rad/s), > 0, to turn the drawn final times (orbits) into seconds.
 
     Returns
     -------
@@ -42,10 +43,16 @@ def random_problems(count=40, seed=2026, omega=OMEGA):
     Raises
     ------
     ValueError
-        If ``count`` is not a positive integer.
+        If ``count`` is not a positive integer, ``seed`` is negative or
+        ``omega`` is not finite and > 0.
+    TypeError
+        If ``seed`` is not an integer (None would draw an unseeded set) or
+        ``omega`` is not a single real number.
     """
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise ValueError(f"count must be a positive integer, got {count!r}")
+    _checks.integer("seed", seed, minimum=0)
+    _checks.positive_scalar("omega", omega)  # checked only: the final times use it as given
     rng = np.random.default_rng(seed)
     problems = []
     for i in range(count):

@@ -20,7 +20,8 @@ import numpy as np
 from repro import _checks
 from repro.blas import pin_solver_blas
 from repro.coulomb import lgl, power
-from repro.coulomb.parameters import DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE
+from repro.coulomb.parameters import (DEBYE_LENGTH, EP_LIMIT, MASS1, MASS2, OMEGA, POWER_CONSTANT, SPECIFIC_IMPULSE,
+                                      _debye)
 from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationError, ReconfigurationProblem
 from repro.coulomb.transcription import PATH_SAMPLES, _check_knots, _check_max_iter, _check_segment_ratio, transcribe
 
@@ -64,13 +65,13 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     final_time : float, optional
         Fixed final time (s); None = free (required for ``acceleration``).
     mass1, mass2 : float
-        Craft masses (kg).
+        Craft masses (kg), > 0.
     omega : float
-        Orbit rate (rad/s).
+        Orbit rate (rad/s), > 0.
     debye_length : float
-        λ_d (m).
+        λ_d (m), > 0; ``math.inf`` (no shielding) except for the power cost.
     specific_impulse : float
-        EP I_sp (s), for the power cost.
+        EP I_sp (s), > 0, for the power cost.
     power_constant : float
         Coulomb power constant C_p (W N⁻¹ m⁻²) of the ``power`` cost; default the
         CALIBRATED :data:`repro.coulomb.parameters.POWER_CONSTANT`.
@@ -131,7 +132,9 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
         If IPOPT did not converge and ``raise_on_failure`` (the message names the problem, status and
         iterations).
     ValueError, TypeError
-        For bad input, naming the parameter and its accepted range.
+        For bad input, naming the parameter and its accepted range (``guess`` not a
+        :class:`Reconfiguration`, ``name`` not a string, ``raise_on_failure`` or
+        ``verbose`` not a bool: TypeError).
     """
     import casadi as ca
 
@@ -139,10 +142,18 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
 
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
-    if isinstance(nodes, bool) or not isinstance(nodes, (int, np.integer)):
-        raise TypeError(f"nodes must be an integer, got {nodes!r}")
-    if nodes < 10:
-        raise ValueError(f"nodes must be >= 10, got {nodes!r}")
+    for label, value in (("mass1", mass1), ("mass2", mass2), ("omega", omega), ("specific_impulse", specific_impulse)):
+        # checked, not converted: the NLP and the solution record use them as given
+        _checks.positive_scalar(label, value)
+    if _debye(debye_length) == math.inf and cost == "power":
+        # the symbolic Eq. 29 shape has no λ_d -> inf limit: inf/inf is NaN inside the NLP
+        raise ValueError("debye_length must be finite (m) for cost='power', got inf")
+    raise_on_failure, verbose = _checks.flag("raise_on_failure", raise_on_failure), _checks.flag("verbose", verbose)
+    if name is not None and not isinstance(name, str):
+        raise TypeError(f"name must be a string or None, got {name!r}")
+    if guess is not None and not isinstance(guess, Reconfiguration):
+        raise TypeError(f"guess must be a Reconfiguration (a solve to warm start from) or None, got {type(guess)!r}")
+    _checks.integer("nodes", nodes, minimum=10)
     if hessian not in ("exact", "limited-memory"):
         raise ValueError(f"hessian must be 'exact' or 'limited-memory', got {hessian!r}")
     for label, value in (("tol", tol), ("acceptable_tol", acceptable_tol)):

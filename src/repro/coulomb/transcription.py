@@ -93,8 +93,11 @@ def holding_force(initial, final, mass1, mass2, omega):
     Raises
     ------
     TypeError, ValueError
-        As :func:`repro.coulomb.solve.reconfigure` for a bad end state.
+        As :func:`repro.coulomb.solve.reconfigure` for a bad end state, a mass or
+        ``omega``: each a single number > 0.
     """
+    for label, value in (("mass1", mass1), ("mass2", mass2), ("omega", omega)):
+        _checks.positive_scalar(label, value)  # checked, not converted: a zero mass or rate scales the force to 0
     length_ref = float(initial.get("separation", 25.0)) if isinstance(initial, dict) else 25.0
     x0, xf = _endpoint("initial", initial, length_ref), _endpoint("final", final, length_ref)
     force_scale = mass1 * mass2 / (mass1 + mass2) * omega**2 * length_ref  # N per unit u (Eq. 16)
