@@ -46,8 +46,8 @@ def attractive_force(potential, height, charge_radius=0.05, vehicle_radius=0.05)
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or ``height`` exceeds about
-        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+        If an argument is not finite or is <= 0, or as
+        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -131,8 +131,8 @@ def anchoring_potential(
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or ``height`` exceeds about
-        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+        If an argument is not finite or is <= 0, or as
+        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----

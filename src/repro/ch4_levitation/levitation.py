@@ -47,8 +47,8 @@ def repulsive_force(potential, height, capacitance, charge_radius=0.05, vehicle_
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or ``height`` exceeds about
-        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+        If an argument is not finite or is <= 0, or as
+        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -90,8 +90,8 @@ def levitation_potential(surface_gravity, mass, height, capacitance, charge_radi
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or ``height`` exceeds about
-        1e161 ``charge_radius`` (see :func:`~repro.ch4_levitation.charging.field_reduction_factor`).
+        If an argument is not finite or is <= 0, or as
+        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
