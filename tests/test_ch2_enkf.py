@@ -187,6 +187,27 @@ def test_scenario_bad_field_names_it(change, error, name):
         scenario_from_config(load_config()["ch2_thrust"], **change)
 
 
+@pytest.mark.parametrize("duration, interval", [(57601.0, 600.0), (57900.0, 600.0), (3600.0, 7.0)])
+def test_scenario_refuses_a_duration_off_the_measurement_grid(duration, interval):
+    """A rounded measurement count would end the measurements before or after the maneuver's end."""
+    from repro.ch2_thrust.enkf.inference import scenario_from_config
+    from repro.config import load_config
+
+    with pytest.raises(ValueError, match=r"duration \(.*\) must be a whole multiple of interval"):
+        scenario_from_config(load_config()["ch2_thrust"], duration=duration, powered_until=0.5 * duration, interval=interval)
+
+
+@pytest.mark.parametrize("duration", [1800.0, 7200.0, 14400.0, 86400.0, 115200.0, 12345.6])
+def test_a_duration_split_into_equal_intervals_is_whole_despite_rounding(duration):
+    """The duration sweeps' ``interval = duration / 49`` divides back to 49 only to a rounding unit."""
+    from repro.ch2_thrust.enkf.inference import scenario_from_config
+    from repro.config import load_config
+
+    times = scenario_from_config(load_config()["ch2_thrust"], duration=duration, powered_until=0.5 * duration,
+                                 interval=duration / 49).times
+    assert times.size == 50 and times[-1] == pytest.approx(duration, rel=1e-12)
+
+
 def test_posterior_needs_one_measured_position_per_time():
     from repro.ch2_thrust.enkf.inference import posterior
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import datetime as dt
 import os
+import time
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from repro.ch2_thrust import environment
 from repro.ch2_thrust.enkf.forward import dop853_tableau, gcrf_to_itrf_matrices, propagate_ensemble, step_grid
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise, gp_realisations, gp_step_averages
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration, gravity_acceleration_t, jgm3
+from repro.ch2_thrust.enkf.modelerror import circular_state, truncation_error
 from repro.ch2_thrust.enkf.truth import Forces, keplerian_to_state, satkit_trajectory
 
 EPOCH = dt.datetime(2021, 6, 1, tzinfo=dt.timezone.utc)
@@ -184,6 +186,48 @@ def test_non_numbers_raise_type_error_naming_the_parameter(kwargs, word):
 def test_epoch_must_be_a_datetime():
     with pytest.raises(TypeError, match="epoch"):
         propagate_ensemble(STATE0[None], "2021-06-01", np.array([0.0, 60.0]), 0.0, 0.0, 4.0, 0.0)
+
+
+@pytest.fixture
+def local_zone_behind_utc(monkeypatch):
+    """The process's local time zone set to UTC-5, where satkit reads a naive datetime."""
+    monkeypatch.setenv("TZ", "EST5")
+    time.tzset()
+    yield
+    monkeypatch.undo()
+    time.tzset()
+
+
+def test_a_naive_epoch_is_read_as_utc(local_zone_behind_utc):
+    """The rotations, the model-error record and the ensemble see one instant, whatever the machine's zone."""
+    naive, seconds = EPOCH.replace(tzinfo=None), np.array([0.0, 600.0])
+    np.testing.assert_array_equal(gcrf_to_itrf_matrices(naive, seconds), gcrf_to_itrf_matrices(EPOCH, seconds))
+    for ours, utc in zip(truncation_error(naive, 410e3, 0.9, 120.0, 60.0, high=4, low=2),
+                         truncation_error(EPOCH, 410e3, 0.9, 120.0, 60.0, high=4, low=2)):
+        np.testing.assert_array_equal(ours, utc)
+    np.testing.assert_array_equal(propagate_ensemble(STATE0[None], naive, seconds, 0.0, 0.0, 4.0, 0.0, degree=2),
+                                  propagate_ensemble(STATE0[None], EPOCH, seconds, 0.0, 0.0, 4.0, 0.0, degree=2))
+
+
+#: §2.5's 400 km circular orbit with 1 mN on 10 kg; member 1 gets an unphysical drag coefficient
+DECAYING = dict(states=np.repeat(circular_state(400e3, 0.9)[None], 3, axis=0), epoch=EPOCH, thrust=1e-3, mass=10.0,
+                powered_until=36000.0, degree=8)
+
+
+@pytest.mark.parametrize("path", ["compiled", "numpy"])
+@pytest.mark.parametrize("kappa, times, match", [
+    # through the Earth's centre: the kernel divided by zero, the numpy gravity refused a stage point
+    (1e-3, np.arange(0.0, 36001.0, 600.0), r"member 1 left the forward model's domain by output time 600\.0 s: its position is not finite"),
+    # inside the reference sphere at the last output: the kernel summed a divergent series without a word
+    (1e-6, np.array([0.0, 600.0, 1200.0]), r"member 1 left the forward model's domain by output time 1200\.0 s: .*inside the gravity"),
+], ids=["through the centre", "inside the sphere"])
+def test_a_member_decaying_into_the_earth_is_named(monkeypatch, path, kappa, times, match):
+    from repro.ch2_thrust.enkf import forward
+
+    if path == "numpy":
+        monkeypatch.setattr(forward, "_dop853_block", None)
+    with pytest.raises(ValueError, match=match):
+        propagate_ensemble(times=times, drag_coefficient=[5e-13, kappa, 5e-13], **DECAYING)
 
 
 def test_sample_and_hold_noise_is_independent_of_the_step():

@@ -74,6 +74,19 @@ def test_pce_covariance_matches_the_direct_covariance_and_converges_in_p():
     np.testing.assert_allclose(np.diag(fit2.covariance())[1:], np.diag(fit1.covariance())[1:], rtol=1e-3)
 
 
+@pytest.mark.parametrize("duration, step", [(3610.0, 20.0), (3590.0, 20.0), (100.0, 3.0)])
+def test_kl_refuses_a_duration_off_the_grid(duration, step):
+    """A rounded step count would expand the GP over a shorter or longer span than asked."""
+    with pytest.raises(ValueError, match=r"duration \(.*\) must be a whole multiple of step"):
+        pce.karhunen_loeve(duration, step, 5e-6, 25.0, 3)
+
+
+def test_kl_grid_holds_duration_over_step_points():
+    """The configured spans (whole multiples of the 20 s step) keep their grids."""
+    assert pce.karhunen_loeve(7200.0, 20.0, 5e-6, 25.0, 3).eigenvectors.shape == (360, 3)
+    assert pce.karhunen_loeve(3 * 0.1, 0.1, 5e-6, 25.0, 2).eigenvectors.shape == (3, 2)  # (3 * 0.1) / 0.1 = 3.0000000000000004
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="step"):
         pce.karhunen_loeve(100.0, 50.0, 1e-6, 20.0, 1)
@@ -89,7 +102,8 @@ def test_bad_input():
         pce.model_error_pce([0.0, 600.0], R0, GP_R, GP_S, 2, 1, 10, 20.0, rng=1)
 
 
-@pytest.mark.parametrize("duration, length", [(3600.0, 25.0), (20000.0, 19.7), (2000.0, 400.0)])
+# 189, 1053 and 105 steps of 19 s (a duration must hold a whole number of steps)
+@pytest.mark.parametrize("duration, length", [(3591.0, 25.0), (20007.0, 19.7), (1995.0, 400.0)])
 def test_kl_matches_the_dense_eigensolver(duration, length):
     """The banded KL returns the dense covariance's largest eigenpairs (LAPACK's dense solver)."""
     step, modes = 19.0, 30

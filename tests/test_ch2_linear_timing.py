@@ -58,6 +58,44 @@ def test_section_2_9_uniform_and_optimised():
     assert np.min(np.diff(t)) >= CFG["timing"]["min_spacing"] - 1e-3
 
 
+def test_no_converged_start_raises_naming_maxiter():
+    """One SLSQP iteration does not converge: no plan is returned as the optimum."""
+    with pytest.raises(RuntimeError, match=r"maxiter=1 .*Iteration limit reached"):
+        timing.optimise_measurement_times(R0, 3600.0, 5, 60.0, linear_curves.timing_prior(CFG), 3.33, starts=2,
+                                          rng=np.random.default_rng(0), maxiter=1)
+
+
+def test_an_unconverged_start_is_never_first(monkeypatch):
+    """The uniform start, run to its optimum but reported unconverged, undercuts the others and still comes last."""
+    from scipy import optimize
+
+    calls = []
+
+    def minimize(*args, **kwargs):
+        calls.append(None)
+        if len(calls) == 1:  # the uniform start: the optimum, flagged unconverged
+            return optimize.OptimizeResult(optimize.minimize(*args, **kwargs), success=False, message="forced")
+        kwargs["options"] = {**kwargs["options"], "maxiter": 1}  # the random starts: one step, flagged converged
+        return optimize.OptimizeResult(optimize.minimize(*args, **kwargs), success=True)
+
+    monkeypatch.setattr(timing, "optimize", type("scipy_optimize", (), {"minimize": staticmethod(minimize)}))
+    results = timing.optimise_measurement_times(R0, 3600.0, 5, 60.0, linear_curves.timing_prior(CFG), 3.33, starts=3,
+                                                rng=np.random.default_rng(0))
+    uniform = [r for r in results if r.start == "uniform"][0]
+    assert uniform.sd < min(r.sd for r in results if r.start != "uniform")  # best, as the old order put it first
+    assert [r.success for r in results] == [True, True, False] and results[-1] is uniform
+    assert results[0].sd <= results[1].sd
+
+
+def test_an_unconverged_plan_gives_no_section_2_9_values():
+    from repro.ch2_thrust.linear import computed
+
+    t = timing.uniform_times(CFG["timing"]["duration"], CFG["timing"]["measurements"])
+    stalled = timing.TimingResult(t, 1.3e-8, 1.6e-8, "uniform", False)
+    with pytest.raises(RuntimeError, match="did not converge"):
+        computed.timing_values(CFG, stalled)
+
+
 def test_random_feasible_times_respect_the_constraints():
     t = timing.random_feasible_times(36000.0, 50, 300.0, np.random.default_rng(2))
     assert t[0] >= 0 and t[-1] <= 36000.0 and np.min(np.diff(t)) >= 300.0 - 1e-9

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from repro.ch2_thrust.enkf import modelerror
+from repro.ch2_thrust.enkf.claims import envelope_period
 from repro.ch2_thrust.enkf.runs import analytic_fit, radial_model
 from repro.ch2_thrust.enkf.inference import observe, power_law_exponent, scenario_from_config, threshold_crossing
 from repro.ch2_thrust.enkf.truth import MU_JGM3, Forces, geodetic_radius, keplerian_to_state, noisy_measurements, satkit_trajectory
@@ -203,6 +204,19 @@ def test_model_error_reduction_is_the_smallest_shared_ratio():
 def test_model_error_helpers_bad_input(call, error, name):
     """A NaN angle or a non-positive acceleration is named, not turned into a NaN state or log10."""
     with pytest.raises(error, match=name):
+        call()
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: modelerror.truncation_error(EPOCH, 410e3, 0.9, 125.0, 60.0), r"duration \(.*\) must be a whole multiple of interval"),
+    (lambda: modelerror.sample_autocovariance(np.arange(50.0), 10.0, 55.0), r"max_lag \(.*\) must be a whole multiple of interval"),
+    (lambda: envelope_period(np.arange(0.0, 50000.0, 10.0), np.ones(5000), window=605.0),
+     r"window \(.*\) must be a whole multiple of time_s spacing"),
+    (lambda: envelope_period(np.arange(0.0, 50000.0, 10.0), np.ones(5000), window=math.nan), "window must be finite"),
+])
+def test_a_span_off_the_sample_grid_is_refused(call, match):
+    """A rounded sample count would end the record, the lags or the RMS window off the span asked for."""
+    with pytest.raises(ValueError, match=match):
         call()
 
 

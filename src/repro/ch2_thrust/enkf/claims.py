@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import stats
 
+from repro import _checks
+from repro.ch2_thrust._inputs import whole_steps
 from repro.ch2_thrust.linear import maps
 from repro.ch2_thrust.linear.enkf_comparison import enkf_equivalent_prior
 
@@ -42,7 +44,7 @@ def envelope_period(time_s, error, window: float = ENVELOPE_WINDOW, search=PERIO
     error : array_like
         The error at those times (any unit).
     window : float
-        RMS window (s), at least one sample spacing.
+        RMS window (s), a whole number (at least one) of sample spacings.
     search : tuple of float
         (shortest, longest) lag searched (s).
 
@@ -54,8 +56,12 @@ def envelope_period(time_s, error, window: float = ENVELOPE_WINDOW, search=PERIO
     Raises
     ------
     ValueError
-        If the times are not evenly spaced and increasing, the window is shorter
-        than one sample, or the record is too short for the search range.
+        If the times are not evenly spaced and increasing, ``window`` is not
+        > 0, shorter than one sample spacing or not a whole multiple of it (to
+        within a relative 1e-9: a rounded sample count would average over
+        another window), or the record is too short for the search range.
+    TypeError
+        If ``window`` is not one real number.
     """
     t, e = np.asarray(time_s, float), np.asarray(error, float)
     if t.ndim != 1 or t.shape != e.shape or t.size < 2:
@@ -63,7 +69,8 @@ def envelope_period(time_s, error, window: float = ENVELOPE_WINDOW, search=PERIO
     dt = np.diff(t)
     if not (dt > 0).all() or not np.allclose(dt, dt[0], rtol=1e-9):
         raise ValueError("time_s must be evenly spaced and increasing")
-    k = int(round(window / dt[0]))
+    window = _checks.positive_scalar("window", window)
+    k = whole_steps("window", window, "time_s spacing", dt[0])  # a rounded count would average another window
     if k < 1:
         raise ValueError(f"window must be at least one sample spacing ({dt[0]:g} s), got {window!r}")
     envelope = np.sqrt(np.convolve(e**2, np.ones(k) / k, mode="valid"))

@@ -30,6 +30,7 @@ import numpy as np
 
 from repro import _checks
 from repro.blas import single_threaded_blas
+from repro.ch2_thrust._inputs import utc_epoch
 from repro.ch2_thrust.enkf.gravity import CHUNK, _numba, _numpy_gravity_t, compiled_terms
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
 from repro.ch2_thrust.environment import satkit as _satkit
@@ -125,7 +126,7 @@ def gcrf_to_itrf_matrices(epoch: _dt.datetime, seconds: np.ndarray) -> np.ndarra
     Parameters
     ----------
     epoch : datetime.datetime
-        Reference time (UTC).
+        Reference time (UTC; a naive datetime is read as UTC).
     seconds : numpy.ndarray, shape (n,)
         Times after ``epoch`` (s).
 
@@ -141,8 +142,7 @@ def gcrf_to_itrf_matrices(epoch: _dt.datetime, seconds: np.ndarray) -> np.ndarra
     ValueError
         If ``seconds`` is not a finite 1-D array.
     """
-    if not isinstance(epoch, _dt.datetime):
-        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    epoch = utc_epoch(epoch)  # satkit would read a naive one in local time
     seconds = _checks.finite("seconds", seconds)
     if seconds.ndim != 1:
         raise ValueError(f"seconds must be a 1-D array (s), got shape {seconds.shape}")
@@ -158,14 +158,6 @@ def _rotations(epoch_iso: str, seconds_bytes: bytes) -> np.ndarray:
     times = [t0 + sk.duration.from_seconds(float(s)) for s in np.frombuffer(seconds_bytes)]
     quats = sk.frametransform.qgcrf2itrf(times)
     return np.array([q.to_rotation_matrix() for q in quats])
-
-
-def _check_epoch(epoch):
-    if not isinstance(epoch, _dt.datetime):
-        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
-    if epoch.tzinfo is None:
-        epoch = epoch.replace(tzinfo=_dt.timezone.utc)
-    return epoch
 
 
 def propagate_ensemble(
@@ -237,6 +229,11 @@ def propagate_ensemble(
         negative or not strictly increasing; ``mass`` or ``max_step`` is not
         > 0; ``powered_until`` is not finite; ``thrust`` or ``drag_coefficient``
         is not finite or has the wrong shape; ``degree`` is outside [1, 70].
+        Also, naming the member and the output time, if a member's output
+        position is not finite or inside the reference sphere (an unphysical
+        ``drag_coefficient``, ``thrust`` or ``mass`` decayed its orbit into the
+        Earth, where the series diverges): a ValueError as for a starting
+        position there, since the arguments, not the integrator, left the domain.
 
     Notes
     -----
@@ -247,7 +244,7 @@ def propagate_ensemble(
     if states.ndim != 2 or states.shape[1] != 6:
         raise ValueError(f"states must have shape (members, 6), got {states.shape}")
     members = states.shape[0]
-    epoch = _check_epoch(epoch)
+    epoch = utc_epoch(epoch)
     times = _checks.nonnegative("times", times)
     if times.ndim != 1 or times.size == 0:
         raise ValueError("times must be a non-empty 1-D array (s)")
@@ -298,24 +295,62 @@ def propagate_ensemble(
             velocities[:, 0] = states[:, 3:]
     powered = grid[:-1] < powered_until - 1e-9  # steps end on powered_until
     if _dop853_block is None:  # pragma: no cover - numba is a dependency; the numpy reference stays usable
-        _integrate_numpy(states, steps, rot, omega, noise, powered, thrust_acc, drag_k, degree, out_of_step, positions, velocities)
-        return (positions, velocities) if return_velocity else positions
-    vel_out = velocities if return_velocity else np.empty((1, 1, 3))
-    noise_in = noise if noise is not None else np.zeros((3, 1, 1))
-    y0 = np.ascontiguousarray(states.T)
-    block = CHUNK * 4  # members per compiled call: progress is reported between calls
+        # all members in one call; the numpy gravity refuses a stage point inside the sphere
+        block, failure = max(members, 1), ValueError
+
+        def run(first, last):
+            part, vel = slice(first, last), None if velocities is None else velocities[first:last]
+            with np.errstate(divide="ignore", over="ignore", invalid="ignore"):  # NaNs are named by the check
+                _integrate_numpy(states[part], steps, rot, omega, None if noise is None else noise[:, part], powered,
+                                 thrust_acc[part], drag_k[part], degree, out_of_step, positions[part], vel)
+    else:
+        vel_out = velocities if return_velocity else np.empty((1, 1, 3))
+        noise_in = noise if noise is not None else np.zeros((3, 1, 1))
+        y0 = np.ascontiguousarray(states.T)
+        # members per compiled call (progress is reported between calls); the kernel divides by zero at r = 0
+        block, failure = CHUNK * 4, ZeroDivisionError
+
+        def run(first, last):
+            _dop853_block(
+                y0, first, last, steps, rot, omega, powered, noise_in, noise is not None, thrust_acc, drag_k, bool(np.any(drag_k)),
+                out_of_step, positions, vel_out, return_velocity, _A, _B, radius, nmax, rec_a, rec_b, wrow,
+            )
+
     bar = Progress(f"{members} members over {grid[-1] / 3600:.3g} h", members, unit="members") if progress else None
     if bar is not None:
         bar.update(0)
     for start in range(0, members, block):
         stop = min(members, start + block)
-        _dop853_block(
-            y0, start, stop, steps, rot, omega, powered, noise_in, noise is not None, thrust_acc, drag_k, bool(np.any(drag_k)),
-            out_of_step, positions, vel_out, return_velocity, _A, _B, radius, nmax, rec_a, rec_b, wrow,
-        )
+        try:
+            run(start, stop)
+        except failure:
+            # the failure names no member: the block's go again one by one (the same arithmetic) until
+            # one fails, its outputs past the failure left NaN for the check to name
+            positions[start:stop, 1 if times[0] == 0.0 else 0:] = np.nan
+            for member in range(start, stop):
+                try:
+                    run(member, member + 1)
+                except failure:
+                    _check_domain(positions[: member + 1], times, radius)  # raises: its last output is NaN
+            raise  # pragma: no cover - a member fails alone as in its block
         if bar is not None:
             bar.update(stop)
+    _check_domain(positions, times, radius)
     return (positions, velocities) if return_velocity else positions
+
+
+def _check_domain(positions, times, radius):
+    """Raise a ValueError naming the first member (and its first output time) outside the series' domain."""
+    inside = ~np.all(np.isfinite(positions), axis=2) | ~(np.linalg.norm(positions, axis=2) > radius)
+    if not inside.any():
+        return
+    member, slot = np.argwhere(inside)[0]  # the lowest member index, at its first such output
+    where = positions[member, slot]
+    found = (f"its position, |r| = {np.linalg.norm(where):.6g} m, is" if np.all(np.isfinite(where))
+             else "its position is not finite: the integration broke down")
+    raise ValueError(f"member {int(member)} left the forward model's domain by output time {float(times[slot])!r} s: {found} "
+                     f"inside the gravity model's reference sphere (|r| > {radius} m needed), where the series diverges; "
+                     "an unphysical drag_coefficient, thrust or mass takes an orbit into the Earth")
 
 
 def _integrate_numpy(states, steps, rot, omega, noise, powered, thrust_acc, drag_k, degree, out_of_step, positions, velocities):

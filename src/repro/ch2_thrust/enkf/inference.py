@@ -15,6 +15,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from repro import _checks
+from repro.ch2_thrust._inputs import whole_steps
 from repro.ch2_thrust.enkf.update import enkf_update
 from repro.ch2_thrust.enkf.forward import propagate_ensemble
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
@@ -40,7 +41,8 @@ class Scenario:
     powered_until : float
         End of the powered phase (s).
     interval : float
-        Measurement interval (s); measurements at 0, interval, ..., duration.
+        Measurement interval (s); measurements at 0, interval, ..., duration,
+        so ``duration`` must be a whole multiple of it.
     sigma : float
         Measurement noise per axis (m).
     drag_area_coefficient, srp_area_coefficient : float
@@ -56,8 +58,10 @@ class Scenario:
     ValueError
         If ``state0`` is not 6 finite numbers, ``mass``, ``duration`` or
         ``interval`` is not finite and > 0, ``interval`` exceeds ``duration``,
-        ``thrust``, ``sigma`` or an area coefficient is not finite and >= 0, or
-        ``powered_until`` is not finite.
+        ``duration`` is not a whole multiple of ``interval`` (to within a
+        relative 1e-9: a rounded count of measurements would end them before
+        or after ``duration``), ``thrust``, ``sigma`` or an area coefficient
+        is not finite and >= 0, or ``powered_until`` is not finite.
     """
 
     epoch: _dt.datetime
@@ -84,13 +88,15 @@ class Scenario:
         _checks.finite_scalar("powered_until", self.powered_until)
         if self.interval > self.duration:  # the measurements would be the initial state alone
             raise ValueError(f"interval ({self.interval} s) must not exceed duration ({self.duration} s)")
+        # the measurements end at duration: a rounded count would end them earlier or later
+        whole_steps("duration", self.duration, "interval", self.interval)
         if not isinstance(self.truth_forces, Forces):
             raise TypeError(f"truth_forces must be a Forces, got {type(self.truth_forces).__name__}")
 
     @property
     def times(self) -> np.ndarray:
         """Measurement times (s)."""
-        n = int(round(self.duration / self.interval))
+        n = whole_steps("duration", self.duration, "interval", self.interval)
         return self.interval * np.arange(n + 1)
 
 

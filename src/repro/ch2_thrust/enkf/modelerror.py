@@ -15,6 +15,7 @@ import datetime as _dt
 import numpy as np
 
 from repro._checks import finite, finite_scalar, integer, positive_scalar
+from repro.ch2_thrust._inputs import utc_epoch, whole_steps
 from repro.ch2_thrust.environment import satkit as _satkit
 from repro.ch2_thrust.enkf.forward import gcrf_to_itrf_matrices
 from repro.ch2_thrust.enkf.gravity import gravity_acceleration
@@ -99,13 +100,14 @@ def truncation_error(epoch: _dt.datetime, altitude: float, inclination: float, d
     Parameters
     ----------
     epoch : datetime.datetime
-        Start (UTC).
+        Start (UTC; a naive datetime is read as UTC).
     altitude : float
         Circular-orbit altitude (m); the thesis: 410 km.
     inclination : float
         Inclination (rad).
     duration, interval : float
-        Length of the record and sample spacing (s).
+        Length of the record and sample spacing (s); ``duration`` a whole
+        multiple of ``interval``.
     high, low : int
         Degrees of the reference and truncated fields.
 
@@ -121,17 +123,21 @@ def truncation_error(epoch: _dt.datetime, altitude: float, inclination: float, d
         If ``duration`` or ``interval`` is not one real number, a degree is
         not an integer, or ``epoch`` is not a ``datetime.datetime``.
     ValueError
-        If not ``duration > interval > 0`` (finite), not
-        ``1 <= low < high <= 70``, or as :func:`circular_state`.
+        If not ``duration > interval > 0`` (finite), ``duration`` is not a whole
+        multiple of ``interval`` (to within a relative 1e-9: the record would
+        end before or after ``duration``), not ``1 <= low < high <= 70``, or as
+        :func:`circular_state`.
 
     Notes
     -----
     Thesis §2.4, Fig. 2-1. The orbit is propagated by satkit with the
     ``high``-degree field only.
     """
+    epoch = utc_epoch(epoch)  # the rotations below would read a naive one in local time
     finite_scalar("duration", duration), finite_scalar("interval", interval)
     if not duration > interval > 0:
         raise ValueError("need duration > interval > 0 (s)")
+    whole_steps("duration", duration, "interval", interval)  # a rounded sample count would end the record off duration
     high, low = integer("high", high), integer("low", low)
     if not 1 <= low < high <= 70:  # swapped degrees would flip the error's sign
         raise ValueError(f"need 1 <= low < high <= 70 (JGM-3 degrees), got low={low}, high={high}")
@@ -185,7 +191,7 @@ def sample_autocovariance(samples: np.ndarray, interval: float, max_lag: float):
     interval : float
         Sample spacing (s).
     max_lag : float
-        Largest lag (s).
+        Largest lag (s), a whole multiple of ``interval``.
 
     Returns
     -------
@@ -197,14 +203,17 @@ def sample_autocovariance(samples: np.ndarray, interval: float, max_lag: float):
     TypeError
         If an argument is not real.
     ValueError
-        If ``samples`` is not finite, ``interval`` or ``max_lag`` is not > 0, or
+        If ``samples`` is not finite, ``interval`` or ``max_lag`` is not > 0,
+        ``max_lag`` is not a whole multiple of ``interval`` (to within a
+        relative 1e-9: a rounded lag count would end past or short of it), or
         ``max_lag`` is not shorter than the record.
     """
     x = finite("samples", samples)
     if x.ndim != 1:
         raise ValueError(f"samples must be a 1-D record, got shape {x.shape}")
     x = x - np.mean(x)
-    n_lag = int(round(positive_scalar("max_lag", max_lag) / positive_scalar("interval", interval)))
+    # a rounded lag count would return lags past, or short of, max_lag
+    n_lag = whole_steps("max_lag", positive_scalar("max_lag", max_lag), "interval", positive_scalar("interval", interval))
     if not 0 < n_lag < x.size:
         raise ValueError("max_lag must be positive and shorter than the record")
     acov = np.array([np.dot(x[: x.size - k], x[k:]) / x.size for k in range(n_lag + 1)])
@@ -309,6 +318,7 @@ def force_accelerations(epoch: _dt.datetime, altitude: float, inclination: float
     Parameters
     ----------
     epoch : datetime.datetime
+        Start of the first state (UTC; a naive datetime is read as UTC).
     altitude : float (m)
     inclination : float (rad)
     mass : float (kg)
@@ -335,13 +345,10 @@ def force_accelerations(epoch: _dt.datetime, altitude: float, inclination: float
         :func:`circular_state` and :func:`repro.ch2_thrust.enkf.truth.satkit_trajectory`.
     """
     sk = _satkit()
-    if not isinstance(epoch, _dt.datetime):
-        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    epoch = utc_epoch(epoch)  # the planets' positions below would read a naive one in local time
     points = integer("points", points, minimum=1)  # no states: the RMS of nothing is a NaN
     positive_scalar("dt", dt)
     finite_scalar("altitude", altitude)
-    if epoch.tzinfo is None:
-        epoch = epoch.replace(tzinfo=_dt.timezone.utc)
     base = dict(gravity_degree=30, drag=False, srp=False, sun=False, moon=False, tides=False, relativity=False)
     toggles = {
         "gravity_truncation": dict(gravity_degree=70),

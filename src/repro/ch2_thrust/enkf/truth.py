@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from repro import _checks
+from repro.ch2_thrust._inputs import utc_epoch
 from repro.ch2_thrust.environment import satkit as _satkit
 
 #: Earth's gravitational parameter of JGM-3 (m^3/s^2), header of JGM3.gfc.
@@ -147,7 +148,7 @@ def satkit_trajectory(
     state0 : array_like, shape (6,)
         GCRF position (m) and velocity (m/s) at ``epoch``.
     epoch : datetime.datetime
-        UTC epoch (naive = UTC).
+        Epoch of ``state0`` (UTC; a naive datetime is read as UTC).
     times : array_like
         Output times after ``epoch`` (s), non-negative and increasing.
     thrust : float
@@ -198,11 +199,7 @@ def satkit_trajectory(
     times = _checks.nonnegative("times", times)
     if times.ndim != 1 or times.size == 0 or np.any(np.diff(times) <= 0):
         raise ValueError("times must be a non-empty 1-D array, strictly increasing (s)")
-    if not isinstance(epoch, _dt.datetime):
-        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
-    if epoch.tzinfo is None:
-        epoch = epoch.replace(tzinfo=_dt.timezone.utc)
-    t0, stamps = _times(epoch, times)
+    t0, stamps = _times(utc_epoch(epoch), times)
     settings = sk.propsettings(
         gravity_degree=forces.gravity_degree,
         gravity_model=sk.gravmodel.jgm3,
@@ -271,7 +268,7 @@ def geodetic_radius(positions, epoch: _dt.datetime, times) -> np.ndarray:
     positions : ndarray, shape (k, 3)
         GCRF positions (m).
     epoch : datetime.datetime
-        UTC epoch of ``times``.
+        Epoch of ``times`` (UTC; a naive datetime is read as UTC).
     times : array_like, shape (k,)
         Seconds after ``epoch``.
 
@@ -293,8 +290,7 @@ def geodetic_radius(positions, epoch: _dt.datetime, times) -> np.ndarray:
     positions = _checks.finite("positions", positions)
     if positions.ndim != 2 or positions.shape[1] != 3:
         raise ValueError(f"positions must have shape (k, 3), got {positions.shape}")
-    if not isinstance(epoch, _dt.datetime):
-        raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(epoch).__name__}")
+    epoch = utc_epoch(epoch)  # satkit would read a naive one in local time
     times = _checks.finite("times", times)
     if times.ndim != 1:
         raise ValueError(f"times must be a 1-D array (s), got shape {times.shape}")

@@ -179,9 +179,17 @@ def timing_values(cfg, result=None):
     dict[str, float]
         ``uniform_sd`` and ``optimised_sd`` (m/s²), ``reduction`` and
         ``clustering`` (dimensionless fractions), keyed by registry id.
+
+    Raises
+    ------
+    RuntimeError
+        If the uniform-start plan did not converge (``result.success`` False,
+        or the optimisation here found no converged start): its sd is no optimum.
     """
     if result is None:
         result = [r for r in linear_curves.timing_optimisation(cfg, 1, None) if r.start == "uniform"][0]
+    if not result.success:  # the stored plans keep an unconverged start; it would be reported as the optimum
+        raise RuntimeError(f"the timing plan of the {result.start!r} start did not converge (SLSQP): it is no optimised plan")
     return {
         "thesis.s2_9.uniform_sd": result.uniform_sd,
         "thesis.s2_9.optimised_sd": result.sd,

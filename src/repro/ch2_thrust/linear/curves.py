@@ -331,7 +331,7 @@ def timing_prior(cfg):
 
 
 def timing_optimisation(cfg, starts, rng):
-    """§2.9: optimised measurement plans (best first) for the configured maneuver.
+    """§2.9: optimised measurement plans (converged first, each group best first) for the configured maneuver.
 
     Parameters
     ----------
@@ -345,7 +345,14 @@ def timing_optimisation(cfg, starts, rng):
     Returns
     -------
     list of TimingResult
-        One per start, best (smallest sd) first.
+        One per start: the converged ones best (smallest sd) first, then the
+        others best first (:func:`repro.ch2_thrust.linear.timing.optimise_measurement_times`),
+        so the first is the optimised plan.
+
+    Raises
+    ------
+    RuntimeError
+        If no start converged (:func:`repro.ch2_thrust.linear.timing.optimise_measurement_times`).
     """
     tm = cfg["timing"]
     radius = maps.EARTH_RADIUS + tm["altitude"]

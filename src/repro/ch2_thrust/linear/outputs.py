@@ -42,11 +42,13 @@ def _saved_comparison_figure(inputs: dict, params: dict):
 
 
 def _kalman_gain_figure(inputs: dict, params: dict):
-    """Fig. 2-21: the Kalman gain at the optimised times of the uniform start."""
+    """Fig. 2-21: the Kalman gain at the optimised times of the uniform start (which must have converged)."""
     from repro.ch2_thrust.linear.curves import fig21_kalman_gain
     from repro.ch2_thrust.linear.store import read_timing
 
     best = [r for r in read_timing(inputs["data"]) if r.start == "uniform"][0]
+    if not best.success:  # the plan drawn would be no optimum
+        raise RuntimeError("the uniform-start timing plan did not converge (SLSQP): it is no optimised plan")
     return (fig21_kalman_gain(params["cfg"], best),), {}
 
 
@@ -115,7 +117,11 @@ def _uncertainty_comparison(inputs: dict, params: dict) -> TableOutput:
 
 
 def _timing_summary(inputs: dict, params: dict) -> TableOutput:
-    """§2.9: the measurement-timing optimisation per start, best first, against uniform timing."""
+    """§2.9: the measurement-timing optimisation per start, against uniform timing.
+
+    Rows in the stored order: converged starts first, each group best first
+    (:func:`repro.ch2_thrust.linear.timing.optimise_measurement_times`).
+    """
     import pandas as pd
 
     from repro.ch2_thrust.linear.store import read_timing

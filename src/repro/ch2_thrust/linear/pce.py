@@ -29,6 +29,7 @@ from scipy import linalg, sparse
 from scipy.sparse import linalg as sparse_linalg
 
 from repro import _checks
+from repro.ch2_thrust._inputs import whole_steps
 from repro.ch2_thrust.linear.sensitivities import MU_EARTH
 
 
@@ -93,7 +94,7 @@ def karhunen_loeve(duration, step, sd, length, modes):
     Parameters
     ----------
     duration : float
-        Length of the time span (s), > 0.
+        Length of the time span (s), > 0, a whole multiple of ``step``.
     step : float
         Grid step (s), > 0; must resolve ``length`` (``step <= length``).
     sd, length : float
@@ -111,9 +112,10 @@ def karhunen_loeve(duration, step, sd, length, modes):
     TypeError
         If ``modes`` is not an integer, or another argument is not one real number.
     ValueError
-        If ``step`` exceeds ``length``, the span holds fewer than two steps,
-        ``modes`` is not in [1, grid points], or an argument is not finite
-        and > 0.
+        If ``step`` exceeds ``length``, ``duration`` is not a whole multiple
+        of ``step`` (to within a relative 1e-9: a rounded step count would
+        cover another span), the span holds fewer than two steps, ``modes``
+        is not in [1, grid points], or an argument is not finite and > 0.
 
     Notes
     -----
@@ -129,7 +131,7 @@ def karhunen_loeve(duration, step, sd, length, modes):
     sd = _checks.positive_scalar("sd", sd)  # a zero-sd process has no modes (0/0 captured fraction)
     if step > length:
         raise ValueError(f"step ({step} s) must not exceed the kernel length ({length} s)")
-    count = int(round(duration / step))
+    count = whole_steps("duration", duration, "step", step)  # a rounded count would move the span's end
     if count < 2:
         raise ValueError("duration must span at least two grid steps")
     _checks.integer("modes", modes, 1, count)

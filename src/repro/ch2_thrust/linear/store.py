@@ -47,14 +47,16 @@ def read_verification(path):
 
 
 def write_timing(path, results):
-    """Write the §2.9 optimised measurement plans (best first) as one ``.npz``.
+    """Write the §2.9 optimised measurement plans (in the order given) as one ``.npz``.
 
     Parameters
     ----------
     path : str or Path
         Output file.
     results : list of TimingResult
-        The plans, best first; all share one uniform-plan standard deviation.
+        The plans, converged first, each group best first (as
+        :func:`repro.ch2_thrust.linear.timing.optimise_measurement_times`
+        returns them); all share one uniform-plan standard deviation.
 
     Returns
     -------
@@ -83,7 +85,8 @@ def read_timing(path):
     Returns
     -------
     list of TimingResult
-        Best first: times (s), acceleration standard deviation and the uniform plan's (m/s²), start, success.
+        In the order written (converged first, each group best first): times (s),
+        acceleration standard deviation and the uniform plan's (m/s²), start, success.
     """
     with np.load(path) as data:
         return [

@@ -261,11 +261,16 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
     Returns
     -------
     list of TimingResult
-        One per start, best (smallest sd) first; ``success`` is SLSQP's own
-        convergence flag.
+        One per start: the starts SLSQP reports converged (``success``), best
+        (smallest sd) first, then the others, best first; so the first is
+        always a converged plan (an unconverged one may break the spacing
+        constraints, however small its sd).
 
     Raises
     ------
+    RuntimeError
+        If no start converged within ``maxiter`` iterations (the message names
+        ``maxiter`` and SLSQP's messages): there is no optimised plan to return.
     TypeError
         If ``count``, ``starts`` or ``maxiter`` is not an integer, a number is
         not real, or ``rng`` is not a ``numpy.random.Generator`` when
@@ -303,7 +308,7 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
     plans = [("uniform", uniform)]
     for k in range(1, starts):
         plans.append((f"random {k}", random_feasible_times(duration, count, spacing, rng)))
-    results = []
+    results, messages = [], set()
     for label, x0 in plans:
         res = optimize.minimize(objective, x0 / unit, jac=True, method="SLSQP", bounds=bounds,
                                 constraints=constraints, options={"maxiter": maxiter, "ftol": 1e-12})
@@ -311,7 +316,13 @@ def optimise_measurement_times(radius, duration, count, min_spacing, prior_cov, 
         x = _strictly_increasing(np.sort(res.x) * unit, duration)
         sd = float(np.sqrt(acceleration_variance(x, radius, ts, prior_cov, sensor_noise_sd, mu)))
         results.append(TimingResult(x, sd, float(uniform_sd), label, bool(res.success)))
-    return sorted(results, key=lambda r: r.sd)
+        messages.add(str(res.message))
+    # an unconverged start may undercut every converged one by breaking the spacing: callers take the first
+    ranked = sorted(results, key=lambda r: (not r.success, r.sd))
+    if not ranked[0].success:
+        raise RuntimeError(f"no start of the SLSQP optimisation converged within maxiter={maxiter} iterations "
+                           f"(SLSQP: {'; '.join(sorted(messages))}); raise maxiter or add starts")
+    return ranked
 
 
 def acceleration_gain(times, radius, switch_time, prior_cov, sensor_noise_sd, at=None, mu=MU_EARTH):
