@@ -171,7 +171,8 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"propagation_bound": 0.0}, ValueError, "propagation_bound"),
     ({"hamiltonian_tol": math.inf}, ValueError, "hamiltonian_tol"),
     ({"refinements": -1}, ValueError, "refinements"),
-    ({"refinements": 1.5}, ValueError, "refinements"),
+    ({"refinements": 1.5}, TypeError, "refinements"),  # not an integer: a TypeError, as repro._checks.integer
+    ({"refinements": "2"}, TypeError, "refinements"),
     ({"nodes": 9}, ValueError, "nodes"),
     ({"nodes": 40.0}, TypeError, "nodes"),
     ({"cost": "acceleration"}, ValueError, "final_time"),
@@ -189,7 +190,8 @@ def test_coulomb_switch_knot_sets_fit_the_nodes():
     ({"final_time_guess": -5.0}, ValueError, "final_time_guess"),
     ({"final_time_guess": math.nan}, ValueError, "final_time_guess"),
     ({"final_time_guess": "5000"}, TypeError, "final_time_guess"),
-    ({"max_iter": "300"}, ValueError, "max_iter"),  # not a bare TypeError from min() with the knot limit
+    ({"max_iter": "300"}, TypeError, "max_iter"),  # named, not a bare TypeError from min() with the knot limit
+    ({"max_iter": 0}, ValueError, "max_iter"),
     ({"mass1": 0.0}, ValueError, "mass1"),
     ({"mass2": [150.0, 150.0]}, TypeError, "mass2"),
     ({"omega": -7.2915e-5}, ValueError, "omega"),  # would solve to a negative final time
@@ -213,6 +215,9 @@ def test_coulomb_random_problems_are_seeded_and_cover_every_cost():
         assert (p["final_time"] is not None) == (p["cost"] in ("acceleration", "fuel"))
     with pytest.raises(ValueError, match="count"):
         random_problems(0)
+    for bad in (2.5, "3", True):  # not an integer: a TypeError, as repro._checks.integer
+        with pytest.raises(TypeError, match="count"):
+            random_problems(bad)
     with pytest.raises(TypeError, match="seed"):  # None would draw a different, unseeded set each call
         random_problems(8, seed=None)
     with pytest.raises(ValueError, match="seed"):
@@ -265,5 +270,9 @@ def test_coulomb_strategy_is_frozen_and_checks_its_fields():
     for field, value in [("knotting", "everywhere"), ("keep", "best"), ("max_iter", 0), ("refinements", -1),
                          ("continuation_steps", (0.1, 0.3)), ("limit_margin", -1e-6), ("reknot_pieces", 0)]:
         with pytest.raises(ValueError, match=field):
+            Strategy("bad", **{field: value})
+    for field, value in [("max_iter", 2.5), ("knot_max_iter", "150"), ("remesh_passes", True), ("refinements", 1.0),
+                         ("reknot_pieces", "3")]:  # a count that is not an integer: a TypeError naming it
+        with pytest.raises(TypeError, match=field):
             Strategy("bad", **{field: value})
     assert CERTIFIED.refinements == 2 and CERTIFIED.max_iter == 300 and CERTIFIED.min_time_hessian == MIN_TIME_HESSIAN

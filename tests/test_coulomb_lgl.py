@@ -132,3 +132,59 @@ def test_lgl_bad_input_is_named(call, error, match):
     """A NaN point, a wrong shape or a non-number is named, not a NaN, uninitialised memory or a numpy error."""
     with pytest.raises(error, match=match):
         call()
+
+
+def test_segment_interpolate_refuses_to_extrapolate():
+    """Outside [-1, 1] the end segments' polynomials would be extrapolated silently: refused, naming x_eval; the
+    ends themselves and points rounded from them (within DOMAIN_TOLERANCE) are accepted."""
+    counts, knots = (6, 9), (0.2,)
+    nodes = lgl.segment_mesh(counts, knots)[0]
+    values = np.stack([np.cos(3 * nodes), nodes**2], axis=1)
+    ends = lgl.segment_interpolate(counts, knots, values, [-1.0, 1.0])
+    np.testing.assert_array_equal(ends, values[[0, -1]])  # exactly the end nodes' values
+    rounded = lgl.segment_interpolate(counts, knots, values, [-1.0 - 5e-13, 1.0 + 5e-13])
+    np.testing.assert_allclose(rounded, ends, rtol=0, atol=1e-10)
+    for bad in (1.0 + 1e-9, -1.5, [0.0, 2.0]):
+        with pytest.raises(ValueError, match="x_eval must lie in"):
+            lgl.segment_interpolate(counts, knots, values, bad)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: lgl.lagrange_interpolate([0.0, 0.5, 1.0], [1.0, 2.0, 0.0], 1.1), "x_eval"),
+    (lambda: lgl.lagrange_interpolate([10.0, 20.0], [1.0, 2.0], [15.0, 9.0]), "x_eval"),
+    (lambda: lgl.legendre_series(1.5, [1.0, 2.0]), "x"),
+    (lambda: lgl.legendre_series(np.array([0.0, -1.0 - 1e-9]), [1.0, 2.0]), "x"),
+])
+def test_lgl_interpolants_refuse_to_extrapolate(call, name):
+    """The barycentric interpolant outside its nodes' interval and the Legendre series outside [-1, 1] are
+    extrapolations: refused, naming the point's parameter."""
+    with pytest.raises(ValueError, match=f"^{name} must lie in"):
+        call()
+
+
+def test_lgl_interpolants_accept_their_ends_rounded():
+    x = lgl.lgl_nodes(7)
+    values = np.exp(x)
+    assert lgl.lagrange_interpolate(x, values, [1.0])[0] == values[-1]
+    near = lgl.lagrange_interpolate(x, values, [-1.0 - 5e-13, 1.0 + 5e-13])
+    np.testing.assert_allclose(near, values[[0, -1]], rtol=1e-10)
+    # the tolerance scales with the nodes' magnitude: 1e-12 relative on [1e6, 2e6]
+    assert lgl.lagrange_interpolate([1e6, 2e6], [1.0, 2.0], 2e6 * (1 + 5e-13))[0] == pytest.approx(2.0)
+    coef = list(lgl.legendre_coefficients(values))
+    assert lgl.legendre_series(1.0 + 5e-13, coef) == pytest.approx(values[-1], rel=1e-10)
+
+
+def test_solution_interpolation_refuses_a_fraction_outside_the_maneuver():
+    """Reconfiguration.interpolate_nd (the warm start's interpolant) names its own ``fraction``."""
+    from types import SimpleNamespace
+
+    from repro.coulomb.solution import Reconfiguration
+
+    n = 8
+    x = lgl.lgl_nodes(n)
+    solved = SimpleNamespace(knots=(), segment_nodes=(n,), x_nd=np.tile(x, (6, 1)), u_nd=np.tile(x, (3, 1)))
+    xs, us = Reconfiguration.interpolate_nd(solved, np.array([0.0, 0.5, 1.0]))
+    np.testing.assert_allclose(xs[2], [-1.0, 0.0, 1.0], atol=1e-14)
+    for bad in (1.2, [-0.1, 0.5], np.nan):
+        with pytest.raises(ValueError, match="fraction must lie in"):
+            Reconfiguration.interpolate_nd(solved, bad)

@@ -194,7 +194,6 @@ def test_coulomb_min_acceleration_smooth_costate_hamiltonian_constant():
     ({"knots": (0.5,), "segment_ratio": math.inf}, "segment_ratio"),
     ({"segment_ratio": 2.0}, "segment_ratio"),  # no knots to bound
     ({"max_iter": 0}, "max_iter"),
-    ({"max_iter": 10.5}, "max_iter"),
 ])
 def test_coulomb_reconfigure_bad_input(kwargs, match):
     args = {"initial": A, "final": {"separation": 35.0}, "cost": "time", "nodes": 12, "coulomb_limit": 41.9e-6}
@@ -249,7 +248,6 @@ def test_coulomb_reconfigure_refuses_a_bool_or_an_infinite_setting(kwargs, name)
     ({"omega": math.nan}, ValueError, "omega"),  # was an error inside IPOPT
     ({"debye_length": -1.0}, ValueError, "debye_length"),  # was kept unchecked in the solution's record
     ({"cost": "power", "debye_length": 0.0}, ValueError, "debye_length"),  # was a negative power cost
-    ({"cost": "power", "debye_length": math.inf}, ValueError, "debye_length"),  # was NaN in the adjoint fit
     ({"specific_impulse": 0.0}, ValueError, "specific_impulse"),
     ({"verbose": "no"}, TypeError, "verbose"),  # a truthy string printed IPOPT's log
     ({"raise_on_failure": None}, TypeError, "raise_on_failure"),
@@ -591,6 +589,24 @@ def test_coulomb_approach_knots_bracket_the_close_approach():
         approach_knots(dip, fraction=1.0)
     with pytest.raises(ValueError, match="pieces"):
         approach_knots(dip, pieces=0)
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: reconfigure(A, {"separation": 35.0}, "time", 12, coulomb_limit=41.9e-6, max_iter=10.5), "max_iter"),
+    (lambda: reconfigure(A, {"separation": 35.0}, "time", 12, coulomb_limit=41.9e-6, max_iter="300"), "max_iter"),
+    (lambda: approach_knots(None, pieces=2.5), "pieces"),
+    (lambda: approach_knots(None, pieces="3"), "pieces"),
+    (lambda: approach_knots(None, pieces=True), "pieces"),
+    (lambda: remesh_until_certified(None, 0.05, 1e-4, passes=2.5), "passes"),
+    (lambda: remesh_until_certified(None, 0.05, 1e-4, passes="2"), "passes"),
+    (lambda: refine_at_switches(None, max_iter=100.0), "max_iter"),
+    (lambda: remesh(SimpleNamespace(knots=(0.5,)), max_iter="1000"), "max_iter"),
+])
+def test_coulomb_counts_of_the_wrong_type_are_type_errors(call, name):
+    """A count that is not an integer (2.5, "3", a bool) is a TypeError naming it, as repro._checks.integer
+    has it; an integer out of range stays a ValueError (the tests above)."""
+    with pytest.raises(TypeError, match=name):
+        call()
 
 
 @pytest.mark.solver

@@ -98,6 +98,33 @@ def test_coulomb_eq18_along_track_and_orbit_normal():
     assert equilibria.equilibrium_force(25.0, "orbit_normal") == pytest.approx(-M * OMEGA**2 * 25.0, rel=1e-12)
 
 
+@pytest.mark.parametrize("kind, factor", [("radial", 3.0), ("along-track", 0.0), ("orbit-normal", -1.0)])
+def test_coulomb_equilibrium_force_is_finite_where_the_charge_overflows(kind, factor):
+    """Beyond L/λ_d ≈ 710 the charge product (e^{L/λ_d}) overflows, the force c m Ω² L does not."""
+    far = np.array([25.0, 2e5])  # L/λ_d = 0.14 and 1111 at λ_d = 180 m
+    force = equilibria.equilibrium_force(far, kind)
+    np.testing.assert_allclose(force, factor * M * OMEGA**2 * far, rtol=1e-15, atol=0)
+    assert equilibria.equilibrium_force(2e5, kind) == pytest.approx(factor * M * OMEGA**2 * 2e5, rel=1e-15)
+    # unshielded, L³ overflows in the product from L ≈ 5.6e102 m; the force is still c m Ω² L
+    assert equilibria.equilibrium_force(1e110, kind, debye_length=math.inf) == pytest.approx(
+        factor * M * OMEGA**2 * 1e110, rel=1e-15)
+    with pytest.raises(ValueError, match="separation"):  # the charge itself stays unrepresentable
+        equilibria.equilibrium_charge_product(2e5, kind)
+
+
+@pytest.mark.parametrize("kwargs, error, name", [
+    ({"separation": 0.0}, ValueError, "separation"), ({"separation": "25"}, TypeError, "separation"),
+    ({"kind": "diagonal"}, ValueError, "kind"), ({"mass1": -1.0}, ValueError, "mass1"),
+    ({"omega": math.nan}, ValueError, "omega"), ({"debye_length": 0.0}, ValueError, "debye_length"),
+    ({"debye_length": [180.0]}, TypeError, "debye_length"), ({"coulomb_constant": -1.0}, ValueError, "coulomb_constant"),
+    ({"mass1": 1e300, "mass2": 1e300, "omega": 1e10}, ValueError, "float range"),  # the force itself overflows
+])
+def test_coulomb_equilibrium_force_checks_every_argument(kwargs, error, name):
+    """The closed form does not use λ_d and k_c, but refuses them as the charge does."""
+    with pytest.raises(error, match=name):
+        equilibria.equilibrium_force(**{"separation": 25.0, **kwargs})
+
+
 def test_coulomb_equilibrium_debye_convention_matters():
     # the 75 m charge (7.75 µC printed) needs the 180 m Debye length; unshielded gives 7.49 µC
     assert equilibria.equilibrium_charge(75.0) == pytest.approx(7.75e-6, abs=5e-9)
@@ -183,9 +210,8 @@ _STATE = [0.1, 0.0, 25.0, 0.0, 0.0, 0.0]
     (lambda: equilibria.equilibrium_charge(25.0, mass2=[150.0, 150.0]), TypeError, "mass2"),
     (lambda: equilibria.equilibrium_force(25.0, omega=np.array([OMEGA, OMEGA])), TypeError, "omega"),
     (lambda: equilibria.equilibrium_charge(25.0, kind=None), TypeError, "kind"),
-    # past L/λ_d ≈ 710 the charge overflows: named, not inf (nor NaN for the force, 0 * inf)
+    # past L/λ_d ≈ 710 the charge overflows: named, not inf (the force there is finite, see below)
     (lambda: equilibria.equilibrium_charge(2e5), ValueError, "separation"),
-    (lambda: equilibria.equilibrium_force(2e5), ValueError, "separation"),
     (lambda: dynamics.equal_and_opposite_charge(0.0, 2e5), ValueError, "separation"),
 ])
 def test_coulomb_dynamics_bad_input(call, error, name):

@@ -154,3 +154,35 @@ def test_coulomb_power_shape_without_shielding_and_symbolic():
     f, L = ca.SX.sym("f"), ca.SX.sym("L")
     symbolic = ca.Function("s", [f, L], [coulomb_power_shape(f, L, 180.0, lib=ca)])
     assert float(symbolic(3e-5, 40.0)) == pytest.approx(coulomb_power_shape(3e-5, 40.0, 180.0), rel=1e-14)
+
+
+def test_coulomb_power_shape_symbolic_vacuum_limit():
+    """λ_d = inf in the symbolic (NLP) form: |F| L², as numerically; e^{L/λ} λ/(L+λ) written out is inf/inf, a
+    NaN in the cost and in its gradient along L (the adjoint fit's)."""
+    import casadi as ca
+
+    f, L = ca.SX.sym("f"), ca.SX.sym("L")
+    shape = coulomb_power_shape(f, L, math.inf, lib=ca)
+    value = ca.Function("s", [f, L], [shape, ca.gradient(shape, L)])
+    for force, sep in ((3e-5, 40.0), (1e-7, 500.0)):
+        s, ds = (float(v) for v in value(force, sep))
+        assert s == coulomb_power_shape(force, sep, math.inf)
+        assert ds == pytest.approx(2 * force * sep, rel=1e-15)
+    # a finite λ_d keeps its shielded form
+    shielded = ca.Function("s", [f, L], [coulomb_power_shape(f, L, 180.0, lib=ca)])
+    assert float(shielded(3e-5, 40.0)) == pytest.approx(coulomb_power_shape(3e-5, 40.0, 180.0), rel=1e-14)
+
+
+def test_coulomb_min_power_without_shielding_has_the_numeric_cost():
+    """A min-power solve with debye_length=inf: its objective is the quadrature of the numeric power (Eqs. 27-33,
+    coulomb_power with λ_d = inf) over its own nodes, and its certificate's Hamiltonian is a number."""
+    from repro.coulomb import reconfigure
+
+    r = reconfigure({"separation": 25.0}, {"separation": 30.0}, "power", 16, coulomb_limit=40e-6,
+                    debye_length=math.inf)
+    assert r.success and r.spec.debye_length == math.inf
+    power = (coulomb_power(r.coulomb_force, r.separation, r.spec.power_constant, math.inf)
+             + ep_power(np.abs(r.ep_force_psi) + np.abs(r.ep_force_theta)))
+    # J = ∫ P dτ (τ = Ω t); the split controls' complementarity leaves ~1e-11
+    assert r.objective == pytest.approx(r.tau_f * (r.quadrature_weights @ power), rel=1e-9)
+    assert np.all(np.isfinite(r.hamiltonian)) and np.isfinite(r.propagation_error)

@@ -165,7 +165,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     omega : float
         Orbit rate (rad/s), > 0.
     debye_length : float
-        λ_d (m), > 0; ``math.inf`` (no shielding) except for the power cost.
+        λ_d (m), > 0; ``math.inf`` for no shielding.
     specific_impulse : float
         EP I_sp (s), > 0, for the power cost.
     power_constant : float
@@ -219,7 +219,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         value (attributes alike).
     ValueError, TypeError
         For bad input (naming the parameter and its accepted range; ``trace`` not a list, ``strategy``
-        not a :class:`Strategy`, ``guess`` not a :class:`Reconfiguration`: TypeError).
+        not a :class:`Strategy`, ``guess`` not a :class:`Reconfiguration`, ``refinements`` or
+        ``max_iter`` not an integer: TypeError).
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
@@ -234,8 +235,7 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     _check_positive("propagation_bound", propagation_bound)
     _check_positive("hamiltonian_tol", hamiltonian_tol)
     refinements = strategy.refinements if refinements is None else refinements
-    if isinstance(refinements, bool) or not isinstance(refinements, int) or refinements < 0:
-        raise ValueError(f"refinements must be a non-negative integer, got {refinements!r}")
+    refinements = _checks.integer("refinements", refinements, minimum=0)
     max_iter = strategy.max_iter if max_iter is None else max_iter
     _check_max_iter(max_iter)  # before min() with the strategy's knot limit: a string there is a bare TypeError
     if trace is not None and not isinstance(trace, list):

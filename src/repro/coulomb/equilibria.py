@@ -35,6 +35,24 @@ def _kind(kind):
     return key
 
 
+def _arguments(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant):
+    """(c, L, m, Ω, λ_d, k_c) checked: the factor c of :data:`KINDS`, L as a float array, the reduced mass."""
+    factor = KINDS[_kind(kind)]
+    L = positive("separation", separation)
+    m1, m2 = positive_scalar("mass1", mass1), positive_scalar("mass2", mass2)
+    m = m1 * m2 / (m1 + m2)
+    om = positive_scalar("omega", omega)
+    lam = _debye(debye_length)
+    k_c = positive_scalar("coulomb_constant", coulomb_constant)
+    return factor, L, m, om, lam, k_c
+
+
+def _product(factor, L, m, om, lam, k_c):
+    """Eq. 18's q1 q2 (C²) of checked arguments; inf or NaN where it leaves float range."""
+    shield = np.exp(L / lam) * (lam / (L + lam)) if math.isfinite(lam) else np.ones_like(L)
+    return -factor * om**2 * L**3 / k_c * m * shield
+
+
 def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega=OMEGA,
                                debye_length=DEBYE_LENGTH, coulomb_constant=COULOMB_CONSTANT):
     """Charge product q1 q2 (C²) of a static equilibrium, Eq. 18.
@@ -73,15 +91,7 @@ def equilibrium_charge_product(separation, kind="radial", mass1=MASS1, mass2=MAS
     Eq. 18a (radial, negative), 18b (along-track, zero), 18c (orbit-normal,
     positive: repulsion balances the compressive gravity gradient).
     """
-    factor = KINDS[_kind(kind)]
-    L = positive("separation", separation)
-    m1, m2 = positive_scalar("mass1", mass1), positive_scalar("mass2", mass2)
-    m = m1 * m2 / (m1 + m2)
-    om = positive_scalar("omega", omega)
-    lam = _debye(debye_length)
-    k_c = positive_scalar("coulomb_constant", coulomb_constant)
-    shield = np.exp(L / lam) * (lam / (L + lam)) if math.isfinite(lam) else np.ones_like(L)
-    product = -factor * om**2 * L**3 / k_c * m * shield
+    product = _product(*_arguments(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant))
     if not np.all(np.isfinite(product)):  # an infinite charge product is no equilibrium (and 0 * inf is NaN)
         raise ValueError(f"separation and debye_length give a charge product beyond float range, got separation "
                          f"{separation!r} m and debye_length {debye_length!r} m")
@@ -143,10 +153,37 @@ def equilibrium_force(separation, kind="radial", mass1=MASS1, mass2=MASS2, omega
 
     Raises
     ------
-    ValueError, TypeError
+    ValueError
+        If ``kind`` is unknown, an argument is not finite and > 0 (``debye_length``
+        may be ``math.inf``), or the force itself is beyond float range. Unlike
+        the charge product, a separation past L/λ_d ≈ 710 is accepted: the
+        force does not hold e^{L/λ_d}.
+    TypeError
         As :func:`equilibrium_charge_product`.
+
+    Notes
+    -----
+    Eq. 15 applied to Eq. 18's product multiplies e^{L/λ_d} λ_d/(L+λ_d) by its
+    inverse, e^{-L/λ_d} (1 + L/λ_d), so the force is c m Ω² L (c of
+    :data:`KINDS`) for every λ_d and k_c. Where the product is a normal float
+    the force is still computed through it, and elsewhere (e^{L/λ_d} overflows
+    beyond L/λ_d ≈ 710, L³ beyond 5.6e102 m, or the product underflows) from
+    the closed form; the two agree to rounding (a few parts in 10¹⁶ at the
+    configured separations).
+    λ_d and k_c are checked as for the charge.
     """
     from repro.coulomb.dynamics import coulomb_force
 
-    prod = equilibrium_charge_product(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant)
-    return coulomb_force(prod, 1.0, separation, debye_length, coulomb_constant)
+    factor, L, m, om, lam, k_c = _arguments(separation, kind, mass1, mass2, omega, debye_length, coulomb_constant)
+    closed = factor * m * om**2 * L
+    # The product's route is kept where it exists, for its last bit: the §V rule's limit (studies.stated_limit) is
+    # the bound of the degenerate stated-limit expansion, whose certificates the closed form moves in the 5th digit.
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        product = _product(factor, L, m, om, lam, k_c)
+        normal = np.isfinite(product) & (np.abs(product) >= np.finfo(float).tiny)
+        through = np.asarray(coulomb_force(np.where(normal, product, 0.0), 1.0, L, lam, k_c))
+    force = np.where(normal & np.isfinite(through), through, closed)
+    if not np.all(np.isfinite(force)):  # Ω² or m Ω² L itself out of float range (and 0 * inf is NaN)
+        raise ValueError(f"separation, the masses and omega give a force beyond float range, got separation "
+                         f"{separation!r} m, mass1 {mass1!r} kg, mass2 {mass2!r} kg and omega {omega!r} rad/s")
+    return scalar_or_array(force)

@@ -17,11 +17,25 @@ import functools
 import numpy as np
 from numpy.polynomial import legendre as leg
 
-from repro._checks import finite, integer
+from repro._checks import finite, integer, is_number
+
+#: How far, relative to the larger end's magnitude (1 on [-1, 1]), an evaluation point may lie outside the nodes'
+#: interval: a point rounded from an end (±1) is accepted, a real extrapolation is refused.
+DOMAIN_TOLERANCE = 1e-12
 
 
 def _check_n(n):
     return integer("n", n, minimum=2)
+
+
+def _check_inside(name, x, lo, hi):
+    """Refuse points of ``x`` more than :data:`DOMAIN_TOLERANCE` outside [lo, hi] (a polynomial extrapolated
+    past its nodes grows without bound and would be returned as if interpolated)."""
+    slack = DOMAIN_TOLERANCE * max(abs(lo), abs(hi))
+    outside = (x < lo - slack) | (x > hi + slack)
+    if np.any(outside):
+        raise ValueError(f"{name} must lie in [{lo:g}, {hi:g}] (within {slack:.0e}): no extrapolation, got "
+                         f"{x[outside][:3].tolist()!r}")
 
 
 def lgl_nodes(n):
@@ -188,8 +202,10 @@ def lagrange_interpolate(x_nodes, values, x_eval):
     ------
     ValueError
         If ``values`` does not have n rows, ``x_eval`` is not a number or 1-D,
-        an input is not finite (an infinite point would return NaN), or the
-        nodes are invalid.
+        an input is not finite (an infinite point would return NaN), the
+        nodes are invalid, or a point of ``x_eval`` lies outside the nodes'
+        interval [min, max] by more than :data:`DOMAIN_TOLERANCE` times the
+        larger end's magnitude: the interpolant is not extrapolated.
     TypeError
         If an input is not real (booleans, strings).
     """
@@ -202,6 +218,12 @@ def lagrange_interpolate(x_nodes, values, x_eval):
         raise ValueError(f"values must have shape (n,) or (n, k) with n = len(x_nodes) = {len(x_nodes)}, "
                          f"got {values.shape}")
     w = barycentric_weights(x_nodes)
+    _check_inside("x_eval", xe, float(x_nodes.min()), float(x_nodes.max()))
+    return _barycentric(x_nodes, w, values, xe)
+
+
+def _barycentric(x_nodes, w, values, xe):
+    """The barycentric interpolant of checked inputs (:func:`lagrange_interpolate`) at the points ``xe`` (m,)."""
     diff = xe[:, None] - x_nodes[None, :]
     exact = np.isclose(diff, 0.0, atol=1e-15, rtol=0)
     diff[exact] = 1.0
@@ -218,7 +240,7 @@ def legendre_coefficients(values):
     """Legendre-series coefficients of the interpolant through ``values`` (n,) or (n, k) at the n LGL nodes.
 
     Returns c of the same shape with Σ_i c_i P_i(x_j) = values_j: the Lagrange interpolant in a
-    basis that :func:`legendre_series` can evaluate anywhere, symbolic arguments included (the
+    basis that :func:`legendre_series` can evaluate anywhere in [-1, 1], symbolic arguments included (the
     barycentric form is 0/0 at a node).
 
     Parameters
@@ -254,7 +276,7 @@ def legendre_series(x, coefficients):
     Parameters
     ----------
     x : float, array_like or casadi.SX
-        Argument in [-1, 1].
+        Argument in [-1, 1]; a symbol is not checked, a number or array is.
     coefficients : sequence
         c_0, c_1, ... (numbers, arrays or CasADi matrices).
 
@@ -266,14 +288,20 @@ def legendre_series(x, coefficients):
     Raises
     ------
     ValueError
-        If ``coefficients`` is empty.
+        If ``coefficients`` is empty, or a numeric ``x`` (a number or a numpy
+        array) is not finite or lies outside [-1, 1] by more than
+        :data:`DOMAIN_TOLERANCE` (the series is the interpolant only there: it
+        is not extrapolated).
     TypeError
-        If ``coefficients`` is not a sequence.
+        If ``coefficients`` is not a sequence, or a numpy array ``x`` is not
+        real.
     """
     if not hasattr(coefficients, "__len__") or not hasattr(coefficients, "__getitem__"):
         raise TypeError(f"coefficients must be a sequence c_0, c_1, ..., got {coefficients!r}")
     if len(coefficients) == 0:
         raise ValueError("coefficients must hold at least one term")
+    if is_number(x) or isinstance(x, np.ndarray):  # a CasADi symbol has no value to check
+        _check_inside("x", np.atleast_1d(finite("x", x)), -1.0, 1.0)
     p_prev, p = 1.0, x
     out = coefficients[0] * p_prev
     for i in range(1, len(coefficients)):
@@ -348,7 +376,7 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     values : array_like, shape (n_total,) or (n_total, k)
         Nodal values (any unit).
     x_eval : float or array_like, shape (m,)
-        Points in [-1, 1].
+        Points in [-1, 1] (within :data:`DOMAIN_TOLERANCE`).
 
     Returns
     -------
@@ -359,8 +387,10 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     ------
     ValueError
         If ``values`` does not have n_total rows, ``x_eval`` is not a number or
-        1-D, an input is not finite (a NaN point falls in no segment), or the
-        mesh is invalid.
+        1-D, an input is not finite (a NaN point falls in no segment), the
+        mesh is invalid, or a point of ``x_eval`` lies outside [-1, 1] by more
+        than :data:`DOMAIN_TOLERANCE`: the end segments' polynomials are not
+        extrapolated.
     TypeError
         If an input is not real.
     """
@@ -368,6 +398,7 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     xe = np.atleast_1d(finite("x_eval", x_eval))
     if xe.ndim != 1:
         raise ValueError(f"x_eval must be a number or a 1-D array, got shape {np.shape(x_eval)}")
+    _check_inside("x_eval", xe, -1.0, 1.0)
     values = finite("values", values)
     if values.ndim not in (1, 2) or values.shape[0] != len(nodes):
         raise ValueError(f"values must have shape (n_total,) or (n_total, k) with n_total = sum(segment_nodes) = "
@@ -378,5 +409,6 @@ def segment_interpolate(segment_nodes, knots, values, x_eval):
     for k, sl in enumerate(slices):
         pick = seg == k
         if np.any(pick):
-            out[pick] = lagrange_interpolate(nodes[sl], values[sl], xe[pick])
+            # unchecked: a point within the tolerance of ±1 or of a knot may sit an ulp outside its segment's nodes
+            out[pick] = _barycentric(nodes[sl], barycentric_weights(nodes[sl]), values[sl], xe[pick])
     return out

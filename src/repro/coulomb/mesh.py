@@ -134,11 +134,12 @@ def approach_knots(result, fraction=0.5, pieces=3):
     ------
     ValueError
         If ``fraction`` or ``pieces`` is out of range.
+    TypeError
+        If ``pieces`` is not an integer (2.5, "3", a bool).
     """
     if not _checks.is_number(fraction) or not 0 < fraction < 1:
         raise ValueError(f"fraction must be a number in (0, 1), got {fraction!r}")
-    if isinstance(pieces, bool) or not isinstance(pieces, (int, np.integer)) or pieces < 1:
-        raise ValueError(f"pieces must be a positive integer, got {pieces!r}")
+    pieces = _checks.integer("pieces", pieces, minimum=1)
     L = np.asarray(result.separation)
     frac = np.asarray(result.t) / result.final_time
     close = L < fraction * min(L[0], L[-1])
@@ -225,6 +226,8 @@ def refine_at_switches(result, name=None, segment_ratio=2.0, max_iter=100):
     ------
     ValueError
         If ``segment_ratio`` or ``max_iter`` is out of range.
+    TypeError
+        If ``max_iter`` is not an integer.
     """
     _check_segment_ratio(segment_ratio)
     _check_max_iter(max_iter)
@@ -277,6 +280,8 @@ def remesh(result, name=None, segment_ratio=2.0, max_iter=1000):
     ValueError
         If ``result`` has one segment (no knots: nothing to re-share), or
         ``segment_ratio`` / ``max_iter`` are out of range.
+    TypeError
+        If ``max_iter`` is not an integer.
     """
     if not result.knots:
         raise ValueError("result must be a knotted solution (knots cut its nodes into segments); "
@@ -325,13 +330,14 @@ def remesh_until_certified(result, hamiltonian_tol, propagation_bound, passes=2,
     ------
     ValueError
         If ``hamiltonian_tol`` or ``propagation_bound`` is not a positive finite
-        number, or ``passes`` is not a positive integer.
+        number, or ``passes`` is < 1.
+    TypeError
+        If ``passes`` is not an integer.
     """
     for label, value in (("hamiltonian_tol", hamiltonian_tol), ("propagation_bound", propagation_bound)):
         if not _checks.is_number(value) or not 0 < value < math.inf:
             raise ValueError(f"{label} must be a positive finite number, got {value!r}")
-    if isinstance(passes, bool) or not isinstance(passes, (int, np.integer)) or passes < 1:
-        raise ValueError(f"passes must be a positive integer, got {passes!r}")
+    passes = _checks.integer("passes", passes, minimum=1)
     if not result.knots:
         return result
     best, made, kept, spent_time, spent_iter = result, 0, 0, 0.0, 0

@@ -41,10 +41,13 @@ potential.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy import constants, optimize
 
-from repro._checks import finite, nonnegative, nonnegative_scalar, positive, positive_scalar, scalar_or_array
+from repro._checks import (finite, is_number, nonnegative, nonnegative_scalar, positive, positive_scalar,
+                           scalar_or_array)
 from repro.coulomb.parameters import (COULOMB_CONSTANT, DEBYE_LENGTH, EFFICIENCY_B, EFFICIENCY_D, SPECIFIC_IMPULSE,
                                       STANDARD_GRAVITY, _debye)
 
@@ -149,7 +152,8 @@ def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     """|F| L² e^{L/λ} λ/(L+λ) (N m²): the Eq. 29 dependence of V_sc² (times r_sc²/k_c).
 
     With ``lib`` (``casadi``, symbolic) ``force`` must already be |F| and nothing
-    is checked; with numpy the inputs are.
+    is checked; with numpy the inputs are. ``debye_length=math.inf`` gives the
+    unshielded limit |F| L² in both forms.
 
     Parameters
     ----------
@@ -172,12 +176,16 @@ def coulomb_power_shape(force, separation, debye_length=DEBYE_LENGTH, lib=None):
     ValueError
         Numeric inputs only: ``force`` not finite, ``separation`` not > 0,
         ``debye_length`` not > 0, or the shape beyond float range (e^{L/λ}
-        overflows beyond L/λ ≈ 710).
+        overflows beyond L/λ ≈ 710). The symbolic form raises nothing for
+        ``debye_length=math.inf``: it is the limit, as numerically.
     TypeError
         Numeric inputs only: ``force`` or ``separation`` not real, or
         ``debye_length`` not a single number.
     """
     if lib is not None:
+        if is_number(debye_length) and math.isinf(debye_length):
+            # e^{L/λ} λ/(L+λ) -> 1: written out it is inf/inf, a NaN in the cost and its derivatives
+            return force * separation**2
         return force * separation**2 * lib.exp(separation / debye_length) * debye_length / (separation + debye_length)
     fabs, L = np.abs(finite("force", force)), positive("separation", separation)
     lam = _debye(debye_length)

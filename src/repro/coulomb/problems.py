@@ -43,14 +43,13 @@ def random_problems(count=40, seed=2026, omega=OMEGA):
     Raises
     ------
     ValueError
-        If ``count`` is not a positive integer, ``seed`` is negative or
-        ``omega`` is not finite and > 0.
+        If ``count`` is < 1, ``seed`` is negative or ``omega`` is not finite
+        and > 0.
     TypeError
-        If ``seed`` is not an integer (None would draw an unseeded set) or
-        ``omega`` is not a single real number.
+        If ``count`` or ``seed`` is not an integer (None would draw an
+        unseeded set) or ``omega`` is not a single real number.
     """
-    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-        raise ValueError(f"count must be a positive integer, got {count!r}")
+    count = _checks.integer("count", count, minimum=1)
     _checks.integer("seed", seed, minimum=0)
     _checks.positive_scalar("omega", omega)  # checked only: the final times use it as given
     rng = np.random.default_rng(seed)

@@ -168,9 +168,21 @@ class Reconfiguration:
 
     def interpolate_nd(self, fraction):
         """Non-dimensional (x, u) at ``fraction`` (array in [0, 1]) of the final time: the piecewise
-        Lagrange interpolant the pseudospectral solution defines; shapes (6, m), (3, m)."""
+        Lagrange interpolant the pseudospectral solution defines; shapes (6, m), (3, m).
+
+        Raises
+        ------
+        ValueError
+            If ``fraction`` lies outside [0, 1] by more than half of
+            :data:`repro.coulomb.lgl.DOMAIN_TOLERANCE` (the interpolant is not
+            extrapolated), or is NaN.
+        """
         knots_s = 2 * np.asarray(self.knots) - 1
         s = 2 * np.asarray(fraction, float) - 1
+        outside = ~(np.abs(np.atleast_1d(s)) <= 1 + lgl.DOMAIN_TOLERANCE)  # NaN too; named here, not as x_eval
+        if np.any(outside):
+            raise ValueError(f"fraction must lie in [0, 1] (of the final time): no extrapolation, got "
+                             f"{(np.atleast_1d(s)[outside][:3] + 1) / 2}")
         x = lgl.segment_interpolate(self.segment_nodes, knots_s, self.x_nd.T, s).T
         u = lgl.segment_interpolate(self.segment_nodes, knots_s, self.u_nd.T, s).T
         return x, u

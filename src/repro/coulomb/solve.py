@@ -69,7 +69,8 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     omega : float
         Orbit rate (rad/s), > 0.
     debye_length : float
-        λ_d (m), > 0; ``math.inf`` (no shielding) except for the power cost.
+        λ_d (m), > 0; ``math.inf`` for no shielding (the power cost then has Eq. 29's
+        unshielded limit |F| L², :func:`repro.coulomb.power.coulomb_power_shape`).
     specific_impulse : float
         EP I_sp (s), > 0, for the power cost.
     power_constant : float
@@ -134,7 +135,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     ValueError, TypeError
         For bad input, naming the parameter and its accepted range (``guess`` not a
         :class:`Reconfiguration`, ``name`` not a string, ``raise_on_failure`` or
-        ``verbose`` not a bool: TypeError).
+        ``verbose`` not a bool, ``nodes`` or ``max_iter`` not an integer: TypeError).
     """
     import casadi as ca
 
@@ -145,9 +146,7 @@ def reconfigure(initial, final, cost, nodes=50, *, coulomb_limit=None, ep_limit=
     for label, value in (("mass1", mass1), ("mass2", mass2), ("omega", omega), ("specific_impulse", specific_impulse)):
         # checked, not converted: the NLP and the solution record use them as given
         _checks.positive_scalar(label, value)
-    if _debye(debye_length) == math.inf and cost == "power":
-        # the symbolic Eq. 29 shape has no λ_d -> inf limit: inf/inf is NaN inside the NLP
-        raise ValueError("debye_length must be finite (m) for cost='power', got inf")
+    _debye(debye_length)  # checked, not converted: the NLP and the solution record use it as given
     raise_on_failure, verbose = _checks.flag("raise_on_failure", raise_on_failure), _checks.flag("verbose", verbose)
     if name is not None and not isinstance(name, str):
         raise TypeError(f"name must be a string or None, got {name!r}")

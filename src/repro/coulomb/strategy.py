@@ -99,6 +99,9 @@ class Strategy:
     ------
     ValueError
         For a field out of its range (naming it).
+    TypeError
+        For a count (``max_iter``, ``knot_max_iter``, ``remesh_passes``,
+        ``refinements``, ``reknot_pieces``) that is not an integer.
     """
 
     name: str
@@ -123,13 +126,10 @@ class Strategy:
                                        ("keep", self.keep, KEEP), ("count", self.count, COUNT)):
             if value not in accepted:
                 raise ValueError(f"Strategy {label} must be one of {accepted}, got {value!r}")
-        for label, value, least in (("max_iter", self.max_iter, 1), ("knot_max_iter", self.knot_max_iter, 1),
-                                    ("remesh_passes", self.remesh_passes, 0), ("refinements", self.refinements, 0)):
-            if isinstance(value, bool) or not isinstance(value, int) or value < least:
-                raise ValueError(f"Strategy {label} must be an integer >= {least}, got {value!r}")
-        if self.reknot_pieces is not None and (isinstance(self.reknot_pieces, bool)
-                                               or not isinstance(self.reknot_pieces, int) or self.reknot_pieces < 1):
-            raise ValueError(f"Strategy reknot_pieces must be a positive integer or None, got {self.reknot_pieces!r}")
+        for label, least in (("max_iter", 1), ("knot_max_iter", 1), ("remesh_passes", 0), ("refinements", 0)):
+            _checks.integer(f"Strategy {label}", getattr(self, label), minimum=least)
+        if self.reknot_pieces is not None:  # None: no re-knotting
+            _checks.integer("Strategy reknot_pieces", self.reknot_pieces, minimum=1)
         steps = tuple(self.continuation_steps)
         if any(not 0 <= f < 1 for f in steps) or any(b >= a for a, b in zip(steps, steps[1:])):  # falling
             raise ValueError(f"Strategy continuation_steps must fall in [0, 1), got {self.continuation_steps!r}")

@@ -129,8 +129,8 @@ def _check_segment_ratio(segment_ratio):
 
 
 def _check_max_iter(max_iter):
-    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
-        raise ValueError(f"max_iter must be a positive integer (IPOPT iterations), got {max_iter!r}")
+    """IPOPT's iteration limit checked (TypeError for a non-integer, ValueError below 1); not converted."""
+    _checks.integer("max_iter", max_iter, minimum=1)
 
 
 def _separation_bound(label, value, default, length_ref, accept, requirement):
