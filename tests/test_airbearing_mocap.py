@@ -61,8 +61,6 @@ def test_bad_input_names_the_parameter(call, name):
 @pytest.mark.parametrize(
     "call, name",
     [
-        # True is an int: it ran one occlusion
-        (lambda: mocap.occlusion_test(np.random.default_rng(0), True, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
         # numpy's diff and lfilter failed on these without naming the argument
         (lambda: mocap.difference_velocity(1.0, 100.0), "position"),
         (lambda: mocap.difference_velocity(np.zeros((0, 3)), 100.0), "position"),
@@ -78,6 +76,10 @@ def test_bad_samples_name_the_parameter(call, name):
     "call, name",
     [
         (lambda: mocap.occlusion_test(0, 2, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "rng"),
+        # a count of the wrong type is a TypeError; True is an int and ran one occlusion
+        (lambda: mocap.occlusion_test(np.random.default_rng(0), True, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
+        (lambda: mocap.occlusion_test(np.random.default_rng(0), 4.0, 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
+        (lambda: mocap.occlusion_test(np.random.default_rng(0), "4", 0.0, 4e-3, 1e-4, 100.0, 1.0, 1.0), "n_occlusions"),
         (lambda: mocap.velocity_filter(30, [5.0, 6.0], 100.0), "cutoff"),
         (lambda: mocap.spike_peaks(np.arange(3.0), np.ones(3), [0.0], [1.0, 2.0]), "window"),
     ],

@@ -6,16 +6,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from repro.airbearing import curves, timing
+from repro.airbearing import curves, streams, timing
 from repro.airbearing.claims import CLAIM_ROWS, LARGEST_FILTERED_SPIKE, escape_claims, registry_holds
 from repro.airbearing.platform import (
     PlatformParameters,
     allocate_thrust,
-    mixing_matrix,
     pwm_open_steps,
     simulate_escape_tracking,
     tracking_summary,
+    wrap_angle,
 )
+from repro.airbearing.thrusters import mixing_matrix
 from repro.published import load_registry, to_registry_unit
 
 
@@ -302,7 +303,47 @@ def test_simulation_needs_a_generator_and_summary_windows_inside_the_run(config)
 def test_seed_must_be_an_integer(seed):
     # int() would truncate 1.7 and read "1" or True as the seed 1
     with pytest.raises(TypeError, match="seed"):
-        curves.rng_for(seed, "objects")
+        streams.rng_for(seed, "objects")
+
+
+def test_stream_must_be_a_known_simulation():
+    # a bare KeyError named neither the parameter nor the streams there are
+    with pytest.raises(ValueError, match=r"stream must be one of \['escape_run', 'objects', 'cameras'\], got 'object'"):
+        streams.rng_for(0, "object")
+    with pytest.raises(TypeError, match="stream"):
+        streams.rng_for(0, ["objects"])
+    with pytest.raises(ValueError, match="seed"):
+        streams.rng_for(-1, "objects")
+    assert streams.rng_for(0, "objects").random() == np.random.default_rng([0, 4, 2]).random()
+
+
+@pytest.mark.parametrize("angle", [np.nan, np.inf, -np.inf, [0.0, np.nan], np.array([[1.0], [np.inf]])])
+def test_wrap_angle_refuses_non_finite_angles(angle):
+    # NaN came back NaN, to be compared (always False) against a wrapped error further on
+    with pytest.raises(ValueError, match="angle must be finite"):
+        wrap_angle(angle)
+
+
+def test_wrap_angle_wraps_scalars_and_arrays_and_refuses_non_numbers():
+    assert wrap_angle(1.5 * np.pi) == pytest.approx(-0.5 * np.pi)
+    np.testing.assert_allclose(wrap_angle([[np.pi, -np.pi], [7.0, 0.0]]), [[-np.pi, -np.pi], [7.0 - 2 * np.pi, 0.0]])
+    with pytest.raises(TypeError, match="angle"):
+        wrap_angle("1.0")
+
+
+@pytest.mark.parametrize("parity", [0.5, 1.0, True, "1", None])
+def test_pwm_parity_must_be_an_integer(parity):
+    # (parity + pair) % 2 read 0.5, True and 1.0 as odd (the pair's thrust moved to the other thruster);
+    # "1" and None failed on the addition without naming the parameter
+    with pytest.raises(TypeError, match="parity"):
+        pwm_open_steps(np.array([0.06, 0.06, 0, 0, 0, 0, 0, 0]), PlatformParameters(), parity=parity)
+
+
+def test_pwm_parity_alternates_the_consolidating_thruster():
+    thrust = np.array([0.06, 0.06, 0, 0, 0, 0, 0, 0])
+    even, odd = (pwm_open_steps(thrust, PlatformParameters(), parity=k) for k in (0, np.int64(1)))
+    assert even[:2].tolist() == [5, 0] and odd[:2].tolist() == [0, 5]
+    assert pwm_open_steps(thrust, PlatformParameters(), parity=-2)[:2].tolist() == [5, 0]
 
 
 def test_timing_scalars_reject_arrays_by_name():

@@ -9,6 +9,7 @@ acceleration history from its own initial state reproduces its positions to
 
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -25,10 +26,15 @@ from repro.ch3_proxops import (
     join_orbit,
     leave_orbit,
 )
+from repro.ch3_proxops import examples
 from repro.ch3_proxops.dynamics import reintegrate, reintegration_error, rotating_position
+from repro.ch3_proxops.frequency_change import frequency_change_profile_time
 from repro.ch3_proxops.joining import join_profile_time
 from repro.ch3_proxops.maneuver import heading_and_rate
+from repro.ch3_proxops.plane_translation import height_change_profile_time
 from repro.ch3_proxops.plume import maneuver_plume_map
+from repro.ch3_proxops.radius_change import radius_change_profile, radius_change_profile_times
+from repro.config import load_config
 
 #: Relative slack on the acceleration bounds (round-off only).
 BOUND_RTOL = 1e-12
@@ -36,6 +42,7 @@ BOUND_RTOL = 1e-12
 REINTEGRATION_RTOL = 1e-6
 N_RANDOM = 6
 DENSE = 4001
+CH3 = load_config()["ch3_proxops"]
 
 
 def _draws(seed):
@@ -336,3 +343,58 @@ def test_sample_fields_are_vectorised_arrays():
     for name in ("radius", "angle", "height", "omega", "accel_radial", "accel_tangential", "accel_normal",
                  "heading", "heading_rate"):
         assert getattr(s, name).shape == (17,), name
+
+
+# ---- absurd sizes and the example builders' own parameters ------------------------------
+
+
+@pytest.mark.parametrize("call, name", [
+    # each raised OverflowError from a float power, naming no argument
+    (lambda: radius_change_profile_times(10.0, 1e200, 1e-200, 1e3), "delta_radius"),
+    (lambda: radius_change_profile_times(10.0, 1.0, 1e200, 1e3), "omega"),
+    (lambda: change_radius(1e200, -1e199, 1e-210, 1e3), "radius"),
+    (lambda: change_radius(10.0, 1.0, 1e-3, 1e200), "accel_max"),
+    (lambda: change_radius(10.0, 1.0, 1e-3, 2.5e-5, duration=1e200), "duration"),
+    (lambda: radius_change_profile(np.array([0.0, 1.0]), 10.0, 1.0, 1e-3, 1e200), "duration"),
+    (lambda: height_change_profile_time(1e200, 1e-3, 1.0, 1e3), "radius"),
+    (lambda: change_height(10.0, 1e-3, 1e200, 1e3), "delta_height"),
+    (lambda: change_height(10.0, 1e-3, 1.0, 1e200), "accel_max"),
+    (lambda: change_height(10.0, 1e-3, 1.0, 2.5e-5, duration=1e200), "duration"),
+    (lambda: frequency_change_profile_time(1e200, 1.0), "omega_start"),
+    (lambda: change_frequency(10.0, 1e-3, 1e200, 1e300), "omega_end"),
+    (lambda: change_frequency(10.0, 1e-3, 2e-3, 1e-4, duration=1e200), "duration"),
+    # ran, with absurd sizes the later powers overflow on
+    (lambda: change_frequency(1e200, 1e-3, 2e-3, 1e300), "radius"),
+])
+def test_absurd_sizes_are_refused_by_name(call, name):
+    with pytest.raises(ValueError, match=rf"^{name} must be at most 1e\+30 .* in magnitude, got 1e\+[23]00$"):
+        call()
+
+
+def test_a_profile_time_past_the_size_limit_is_refused_by_the_arguments_it_follows_from():
+    # accel_max barely above Ω² r: t_p,4 ~ 3e45 s, whose seventh power raised OverflowError
+    with pytest.raises(ValueError, match="radius, omega, delta_height and accel_max give a profile time of 2.7"):
+        change_height(1.0, 1e-40, 1e30, 1e-60)
+    with pytest.raises(ValueError, match="radius, delta_radius, omega and accel_max give a profile time"):
+        change_radius(10.0, 1e30, 1e-40, 1e-50 * (1 + 1e-15) + 1e-80 * (1e30 + 10))
+
+
+def test_sizes_up_to_the_limit_still_plan():
+    m = change_radius(1e29, 1e29, 1e-20, 1e-10)
+    assert m.sample([m.duration]).radius[0] == pytest.approx(2e29)
+    h = change_height(1e29, 1e-20, -1e30, 1e-10)
+    assert h.sample([h.duration]).height[0] == pytest.approx(-1e30)
+
+
+def test_point_to_point_names_its_own_radii():
+    # equal radii gave "delta_radius must be non-zero", a parameter the configuration does not have
+    cfg = copy.deepcopy(CH3)
+    cfg["point_to_point"]["start_radius"] = cfg["point_to_point"]["end_radius"] = 10.0
+    with pytest.raises(ValueError, match="point_to_point end_radius must differ from start_radius, got 10.0 m for both"):
+        examples.point_to_point(cfg)
+    cfg["point_to_point"]["end_radius"] = -5.0
+    with pytest.raises(ValueError, match="end_radius must be > 0"):
+        examples.point_to_point(cfg)
+    cfg["point_to_point"]["start_radius"] = "10"
+    with pytest.raises(TypeError, match="start_radius"):
+        examples.point_to_point(cfg)

@@ -15,12 +15,14 @@ Modules, in the paper's order:
 - :mod:`~repro.airbearing.timing` -- minimum thrust/impulse, dead zones, scalings
   (§III, §V.B, §VI) and the reconciled timing model;
 - :mod:`~repro.airbearing.platform` -- the simulated 3-DOF platform (PD, LP
-  allocation, PWM; §II.B, §III.C, §IV, §V.B);
+  allocation, PWM; §II.B, §III.C, §IV, §V.B), with the thruster layout in
+  :mod:`~repro.airbearing.thrusters`;
 - :mod:`~repro.airbearing.mocap` -- the Vicon model (§V.C);
 - :mod:`~repro.airbearing.claims` -- the findings of §III, §V and §VI measured
   on the simulations (the claims table and the registry read the same values);
 - :mod:`~repro.airbearing.curves`, :mod:`~repro.airbearing.tables`,
-  :mod:`~repro.airbearing.computed` -- figure data, tables, registry numbers;
+  :mod:`~repro.airbearing.computed` -- figure data, tables, registry numbers
+  (each simulation seeded by its stream of :mod:`~repro.airbearing.streams`);
 - :mod:`~repro.airbearing.figures` -- plotting only.
 """
 

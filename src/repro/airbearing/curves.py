@@ -13,35 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import integer
 from repro.airbearing import mocap, spiral, spiral_design, timing, twobody, waypoint_lp
 from repro.airbearing.platform import PlatformParameters, simulate_escape_tracking, tracking_summary
-
-#: Stream numbers of the seeded generators (one per simulation).
-STREAMS = {"escape_run": 1, "objects": 2, "cameras": 3}
-
-
-def rng_for(seed: int, stream: str) -> np.random.Generator:
-    """The generator of one simulation, derived from the master seed.
-
-    Parameters
-    ----------
-    seed : int
-        Master seed, >= 0.
-    stream : str
-        A key of ``STREAMS``.
-
-    Returns
-    -------
-    numpy.random.Generator
-        The stream's generator.
-
-    Raises
-    ------
-    TypeError, ValueError
-        If ``seed`` is not an integer >= 0 (``int`` would read a float, string or bool silently).
-    """
-    return np.random.default_rng([integer("seed", seed, minimum=0), 4, STREAMS[stream]])
+from repro.airbearing.streams import rng_for
 
 
 def flat_floor_design(cfg) -> spiral_design.SpiralDesign:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite, generator, nonnegative_scalar, positive_scalar
+from repro._checks import finite, generator, integer, nonnegative_scalar, positive_scalar
 
 __all__ = [
     "difference_velocity",
@@ -163,14 +163,14 @@ def occlusion_test(rng, n_occlusions, min_jump, max_jump, noise_std, sample_rate
     Raises
     ------
     TypeError
-        If ``rng`` is not a ``numpy.random.Generator`` or a number is not real.
+        If ``rng`` is not a ``numpy.random.Generator``, ``n_occlusions`` is not
+        an integer (a bool, a float such as 4.0, a string), or a number is not real.
     ValueError
-        If ``n_occlusions`` is not an integer >= 1, ``min_jump > max_jump``, a
-        jump or ``noise_std`` is < 0, or a rate or time is not > 0.
+        If ``n_occlusions`` is < 1, ``min_jump > max_jump``, a jump or
+        ``noise_std`` is < 0, or a rate or time is not > 0.
     """
     generator("rng", rng)
-    if not isinstance(n_occlusions, (int, np.integer)) or isinstance(n_occlusions, bool) or n_occlusions < 1:
-        raise ValueError(f"n_occlusions must be an integer >= 1, got {n_occlusions!r}")
+    n_occlusions = integer("n_occlusions", n_occlusions, minimum=1)
     min_jump = nonnegative_scalar("min_jump", min_jump)
     max_jump = nonnegative_scalar("max_jump", max_jump)
     if min_jump > max_jump:

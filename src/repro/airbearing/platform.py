@@ -8,7 +8,7 @@ from the paper or an assumption stated here and in ``config/config.yaml``:
 - eight thrusters of 0.5 N (§V.B), two per cardinal direction (§II.B); Fig. 2
   is lost in the text, so the geometry is assumed: the thrusters sit at the
   corners of a square of half-side ``lever_arm``, and each parallel pair forms
-  a couple (:func:`thruster_geometry`);
+  a couple (:func:`repro.airbearing.thrusters.thruster_geometry`);
 - mass and inertia from Table 1's gains and the "slightly overdamped" of §IV
   (:func:`repro.airbearing.timing.mass_for_damping_ratio`);
 - PD position and attitude control (Table 1) plus feed-forward of the
@@ -40,16 +40,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import finite, finite_scalar, generator, nonnegative, nonnegative_scalar, positive, positive_scalar
-from repro.airbearing import mocap, spiral, timing
+from repro._checks import (finite, finite_scalar, generator, integer, nonnegative, nonnegative_scalar, positive,
+                           positive_scalar)
+from repro.airbearing import mocap, spiral, thrusters, timing
 
 __all__ = [
     "PlatformParameters",
     "allocate_thrust",
-    "mixing_matrix",
     "pwm_open_steps",
     "simulate_escape_tracking",
-    "thruster_geometry",
     "tracking_summary",
     "wrap_angle",
 ]
@@ -124,62 +123,6 @@ class PlatformParameters:
         return cls(**{key: cfg[key] for key in cls.__dataclass_fields__})
 
 
-def thruster_geometry(lever_arm):
-    """Body-frame positions (m) and force directions of the eight thrusters.
-
-    Parameters
-    ----------
-    lever_arm : float
-        Half-side of the thruster square (m), > 0.
-
-    Returns
-    -------
-    positions : numpy.ndarray, shape (8, 2)
-    directions : numpy.ndarray, shape (8, 2)
-        Unit force direction (opposite to the exhaust). Pairs (0, 1): +x,
-        (2, 3): -x, (4, 5): +y, (6, 7): -y; within a pair the two thrusters
-        give opposite torques.
-
-    Raises
-    ------
-    ValueError, TypeError
-        If ``lever_arm`` is not finite and > 0 (ValueError) or not a real number (TypeError).
-
-    Notes
-    -----
-    Assumed layout (Fig. 2 is not in the text): thrusters at the corners of a
-    square of half-side ``lever_arm``, "two pointing in each cardinal
-    direction" (§II.B).
-    """
-    d = positive_scalar("lever_arm", lever_arm)
-    positions = np.array([[-d, d], [-d, -d], [d, d], [d, -d], [d, -d], [-d, -d], [d, d], [-d, d]], dtype=float)
-    directions = np.array([[1, 0], [1, 0], [-1, 0], [-1, 0], [0, 1], [0, 1], [0, -1], [0, -1]], dtype=float)
-    return positions, directions
-
-
-def mixing_matrix(lever_arm):
-    """3 x 8 matrix from thruster thrusts (N) to body force (N) and torque (N m).
-
-    Parameters
-    ----------
-    lever_arm : float
-        Half-side of the thruster square (m), > 0.
-
-    Returns
-    -------
-    numpy.ndarray, shape (3, 8)
-        Rows: body force x, y (N per N) and torque (N m per N).
-
-    Raises
-    ------
-    ValueError
-        If ``lever_arm`` is not > 0.
-    """
-    positions, directions = thruster_geometry(lever_arm)
-    torque = positions[:, 0] * directions[:, 1] - positions[:, 1] * directions[:, 0]
-    return np.vstack([directions.T, torque])
-
-
 def allocate_thrust(wrench, mix, thrust_max):
     """Non-negative thruster thrusts (N) for a body wrench ``(Fx, Fy, tau)`` (N, N, N m).
 
@@ -193,7 +136,7 @@ def allocate_thrust(wrench, mix, thrust_max):
     wrench : array_like, shape (3,)
         Body force x, y (N) and torque (N m), finite.
     mix : numpy.ndarray, shape (3, 8)
-        Thrust-to-wrench matrix of :func:`mixing_matrix` (N per N, N m per N).
+        Thrust-to-wrench matrix of :func:`repro.airbearing.thrusters.mixing_matrix` (N per N, N m per N).
     thrust_max : float
         Largest thrust of one thruster (N), > 0.
 
@@ -245,13 +188,16 @@ def pwm_open_steps(thrust, params: PlatformParameters, parity=0):
     Raises
     ------
     TypeError
-        If ``params`` is not a :class:`PlatformParameters` or ``thrust`` not real numbers.
+        If ``params`` is not a :class:`PlatformParameters`, ``thrust`` not real
+        numbers, or ``parity`` not an integer (a bool, float or string).
     ValueError
         If ``thrust`` is not of shape (8,) or not in [0, thruster_force] (a NaN
         or an excess would be dropped or clipped without a word).
     """
     if not isinstance(params, PlatformParameters):
         raise TypeError(f"params must be a PlatformParameters, got {params!r}")
+    # only its evenness is used: 0.5 or True would silently pick the odd thruster, "1" fail unnamed
+    parity = integer("parity", parity)
     thrust = nonnegative("thrust", thrust)  # a new array: the pair consolidation below writes into it
     # the tolerance admits allocate_thrust's rescaled peak, thrust_max up to rounding
     if thrust.shape != (8,) or np.any(thrust > params.thruster_force * (1.0 + 1e-9)):
@@ -280,8 +226,15 @@ def wrap_angle(angle):
     -------
     numpy.ndarray
         The wrapped angle (rad), shape of ``angle``.
+
+    Raises
+    ------
+    TypeError
+        If ``angle`` is not a real number or array of real numbers.
+    ValueError
+        If an element of ``angle`` is not finite (NaN or inf has no wrapped value: it would come back NaN).
     """
-    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi
+    return (finite("angle", angle) + np.pi) % (2.0 * np.pi) - np.pi
 
 
 def simulate_escape_tracking(design, params: PlatformParameters, vicon: dict, rng, total_time, theta0=-np.pi / 2,
@@ -347,7 +300,7 @@ def simulate_escape_tracking(design, params: PlatformParameters, vicon: dict, rn
     if abs(finite_scalar("vicon['sample_rate']", vicon["sample_rate"]) * dt - 1.0) > 1e-9:
         raise ValueError(f"vicon sample_rate must be 1 / control_step = {1 / dt:g} Hz, got {vicon['sample_rate']!r}")
     m, inertia = params.mass, params.inertia
-    mix = mixing_matrix(params.lever_arm)
+    mix = thrusters.mixing_matrix(params.lever_arm)
     taps = mocap.velocity_filter(int(vicon["filter_order"]), vicon["filter_cutoff"], vicon["sample_rate"])
     n_taps = len(taps)
     n_steps = int(round(total_time / dt)) + 1

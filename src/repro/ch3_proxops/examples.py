@@ -63,10 +63,21 @@ def point_to_point(cfg: dict):
     -------
     Segment
         The stitched join, coast, radius change and leave.
+
+    Raises
+    ------
+    TypeError
+        If ``point_to_point.start_radius`` or ``end_radius`` is not a real number.
+    ValueError
+        If either is not finite and > 0, or the two are equal (the segment is
+        built around a radius change); otherwise as the maneuvers it stitches.
     """
     p = cfg["point_to_point"]
     a, w, n = accel_max(cfg), p["omega"], p["join_degree"]
-    r0, r1 = p["start_radius"], p["end_radius"]
+    r0, r1 = positive_scalar("start_radius", p["start_radius"]), positive_scalar("end_radius", p["end_radius"])
+    # change_radius would refuse a zero delta_radius, a name not in this configuration block
+    if r1 == r0:
+        raise ValueError(f"point_to_point end_radius must differ from start_radius, got {r1!r} m for both")
     join = join_orbit(r0, w, a, n)
     move = change_radius(r0, r1 - r0, w, a)
     leave = leave_orbit(r1, w, a, n)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from repro._checks import positive_scalar
 from repro.ch3_proxops.joining import holds_orbit
-from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
+from repro.ch3_proxops.maneuver import Maneuver, _profile_time, _set_start, _sized, _zeros
 
 
 def frequency_change_profile_time(omega_start: float, omega_end: float) -> float:
@@ -23,7 +23,8 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     Raises
     ------
     ValueError
-        If a frequency is not > 0, or the two are equal.
+        If a frequency is not > 0 or is above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`,
+        the two are equal, or t_p,3 exceeds MAX_SIZE.
 
     Notes
     -----
@@ -31,11 +32,12 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     (1/6√3) |a₃| t_p,3³ = r_d Ω³(t_p,3/2) with Ω(t_p,3/2) = (Ω₀ + Ω_d)/2 (Eq. 3.95).
     ERRATA (docs/errata.md): Eq. 3.94 is printed with a minus sign and signed a₃.
     """
-    w0 = positive_scalar("omega_start", omega_start)
-    wd = positive_scalar("omega_end", omega_end)
+    # bounded here: the sixth power below would raise OverflowError, naming no argument
+    w0 = _sized(positive_scalar, "omega_start", omega_start, "rad/s")
+    wd = _sized(positive_scalar, "omega_end", omega_end, "rad/s")
     if w0 == wd:
         raise ValueError("omega_end must differ from omega_start")
-    return (1600.0 / 3.0 * (wd - w0) ** 2 / (wd + w0) ** 6) ** 0.25
+    return _profile_time((1600.0 / 3.0 * (wd - w0) ** 2 / (wd + w0) ** 6) ** 0.25, "omega_start and omega_end")
 
 
 class ChangeFrequency(Maneuver):
@@ -52,16 +54,16 @@ class ChangeFrequency(Maneuver):
     name = "change_frequency"
 
     def __init__(self, radius, omega_start, omega_end, accel_max, *, duration=None, start_angle=None, start_height=0.0):
-        self.radius = positive_scalar("radius", radius)
+        self.radius = _sized(positive_scalar, "radius", radius, "m")
         t_min = frequency_change_profile_time(omega_start, omega_end)
         self.omega_start, self.omega_end = float(omega_start), float(omega_end)
-        self.accel_max = positive_scalar("accel_max", accel_max)
+        self.accel_max = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
         holds_orbit(self.accel_max, self.radius, max(self.omega_start, self.omega_end))  # Eq. 3.98
         self.profile_time = t_min
         if duration is None:
             self.duration = t_min
         else:
-            d = positive_scalar("duration", duration)
+            d = _sized(positive_scalar, "duration", duration, "s")  # its fifth power is taken below
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eq. 3.97)")
             self.duration = d
@@ -105,7 +107,8 @@ def change_frequency(radius, omega_start, omega_end, accel_max, *, duration=None
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        ``accel_max`` is too small for the orbit), or it or the profile time
+        is above MAX_SIZE in magnitude (see :func:`frequency_change_profile_time`).
     TypeError
         If an argument is not a real number.
 

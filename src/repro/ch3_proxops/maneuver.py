@@ -22,6 +22,10 @@ from repro._checks import finite_scalar
 
 #: Relative tolerance on a sample time outside [0, duration] (round-off of summed durations).
 TIME_SLACK = 1e-9
+#: Largest magnitude of a size the maneuvers accept (SI: m, s, rad/s, m/s²), and of a profile time.
+#: Their closed forms raise sizes to powers up to the 7th in Python floats, which raise OverflowError
+#: past about 1e44; 1e30 keeps every such power finite and lies far beyond any proximity operation.
+MAX_SIZE = 1e30
 
 
 @dataclass(frozen=True)
@@ -146,6 +150,22 @@ class Maneuver:
 
     def __repr__(self) -> str:
         return f"<{self.name}: {self.duration:.6g} s>"
+
+
+def _sized(check, name: str, value, unit: str) -> float:
+    """``check(name, value)`` (a scalar check of :mod:`repro._checks`), refused beyond MAX_SIZE in magnitude."""
+    value = check(name, value)
+    if abs(value) > MAX_SIZE:
+        raise ValueError(f"{name} must be at most {MAX_SIZE:g} {unit} in magnitude, got {value!r}")
+    return value
+
+
+def _profile_time(t_min: float, arguments: str) -> float:
+    """A profile time (s) computed from ``arguments`` (their names), refused beyond MAX_SIZE (or inf)."""
+    # accel_max barely above what the orbit needs makes it huge or inf; its powers would overflow later
+    if not t_min <= MAX_SIZE:
+        raise ValueError(f"{arguments} give a profile time of {t_min:.3g} s; it must be at most {MAX_SIZE:g} s")
+    return t_min
 
 
 def _set_start(maneuver: Maneuver, start_angle, start_height) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from repro._checks import finite_scalar, positive_scalar
-from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
+from repro.ch3_proxops.maneuver import Maneuver, _profile_time, _set_start, _sized, _zeros
 
 
 def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
@@ -30,13 +30,15 @@ def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
     Raises
     ------
     ValueError
-        If an argument is out of range, ``delta_height`` is zero, or
-        ``accel_max`` <= Ω² r.
+        If an argument is out of range or above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
+        in magnitude, ``delta_height`` is zero, ``accel_max`` <= Ω² r, or
+        t_p,4 exceeds MAX_SIZE.
     """
-    r = positive_scalar("radius", radius)
-    w = positive_scalar("omega", omega)
-    dz = finite_scalar("delta_height", delta_height)
-    amax = positive_scalar("accel_max", accel_max)
+    # bounded here: the powers below would raise OverflowError, naming no argument
+    r = _sized(positive_scalar, "radius", radius, "m")
+    w = _sized(positive_scalar, "omega", omega, "rad/s")
+    dz = _sized(finite_scalar, "delta_height", delta_height, "m")
+    amax = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
     if dz == 0.0:
         raise ValueError("delta_height must be non-zero")
     margin = amax**2 - w**4 * r**2
@@ -45,7 +47,8 @@ def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
             f"accel_max = {amax:.6g} m/s^2 leaves nothing for the normal acceleration (Eq. 3.112): "
             f"omega^2 * radius = {w**2 * r:.6g} m/s^2"
         )
-    return math.sqrt(84.0 / (5.0 * math.sqrt(5.0))) * (dz**2 / margin) ** 0.25
+    t_p4 = math.sqrt(84.0 / (5.0 * math.sqrt(5.0))) * (dz**2 / margin) ** 0.25
+    return _profile_time(t_p4, "radius, omega, delta_height and accel_max")
 
 
 class ChangeHeight(Maneuver):
@@ -66,7 +69,7 @@ class ChangeHeight(Maneuver):
         if duration is None:
             self.duration = t_min
         else:
-            d = positive_scalar("duration", duration)
+            d = _sized(positive_scalar, "duration", duration, "s")  # its seventh power is taken below
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eq. 3.113)")
             self.duration = d
@@ -110,7 +113,8 @@ def change_height(radius, omega, delta_height, accel_max, *, duration=None, star
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        ``accel_max`` is too small for the orbit), or it or the profile time
+        is above MAX_SIZE in magnitude (see :func:`height_change_profile_time`).
     TypeError
         If an argument is not a real number.
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from repro._checks import finite, finite_scalar, nonnegative_scalar, positive_scalar
-from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
+from repro.ch3_proxops.maneuver import Maneuver, _profile_time, _set_start, _sized, _zeros
 
 
 def radius_change_profile_times(radius, delta_radius, omega, accel_max):
@@ -33,13 +33,15 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
     Raises
     ------
     ValueError
-        If an argument is out of range, ``delta_radius`` is zero or takes the
-        radius to <= 0, or ``accel_max`` cannot hold the larger orbit.
+        If an argument is out of range or above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
+        in magnitude, ``delta_radius`` is zero or takes the radius to <= 0,
+        ``accel_max`` cannot hold the larger orbit, or the profile time exceeds MAX_SIZE.
     """
-    y0 = positive_scalar("radius", radius)
-    dr = finite_scalar("delta_radius", delta_radius)
-    w = positive_scalar("omega", omega)
-    amax = positive_scalar("accel_max", accel_max)
+    # bounded here: the squares below would raise OverflowError, naming no argument
+    y0 = _sized(positive_scalar, "radius", radius, "m")
+    dr = _sized(finite_scalar, "delta_radius", delta_radius, "m")
+    w = _sized(positive_scalar, "omega", omega, "rad/s")
+    amax = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
     if dr == 0.0:
         raise ValueError("delta_radius must be non-zero")
     if y0 + dr <= 0.0:
@@ -55,6 +57,7 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
         2.0 * margin
     )  # Eq. 3.76
     t_radial = math.sqrt(10.0 * adr / (math.sqrt(3.0) * w**2 * min(y0, y0 + dr)))  # Eq. 3.79
+    _profile_time(max(t_accel, t_radial), "radius, delta_radius, omega and accel_max")
     return t_accel, t_radial
 
 
@@ -80,7 +83,7 @@ class ChangeRadius(Maneuver):
         if duration is None:
             self.duration = t_min
         else:
-            d = positive_scalar("duration", duration)
+            d = _sized(positive_scalar, "duration", duration, "s")  # its fifth power is taken below
             if d < t_min * (1.0 - 1e-12):
                 raise ValueError(f"duration = {d:.6g} s is shorter than the profile time {t_min:.6g} s (Eqs. 3.76, 3.79)")
             self.duration = d
@@ -126,12 +129,14 @@ def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
     TypeError
         If an argument is not real (or a scalar one is an array).
     ValueError
-        If an argument is not finite or outside the range given under
-        Parameters.
+        If an argument is not finite, outside the range given under
+        Parameters, or a scalar one above MAX_SIZE in magnitude.
     """
     t = finite("t", t)
-    radius, delta_radius = positive_scalar("radius", radius), finite_scalar("delta_radius", delta_radius)
-    omega, duration = nonnegative_scalar("omega", omega), positive_scalar("duration", duration)
+    radius = _sized(positive_scalar, "radius", radius, "m")
+    delta_radius = _sized(finite_scalar, "delta_radius", delta_radius, "m")
+    omega = _sized(nonnegative_scalar, "omega", omega, "rad/s")
+    duration = _sized(positive_scalar, "duration", duration, "s")  # its fifth power would raise OverflowError
     if radius + delta_radius <= 0.0:
         raise ValueError(f"delta_radius = {delta_radius:g} m would take the radius {radius:g} m to "
                          f"{radius + delta_radius:g} m <= 0")
@@ -181,7 +186,8 @@ def change_radius(radius, delta_radius, omega, accel_max, *, duration=None, star
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        ``accel_max`` is too small for the orbit), or it or the profile time
+        is above MAX_SIZE in magnitude (see :func:`radius_change_profile_times`).
     TypeError
         If an argument is not a real number.
 

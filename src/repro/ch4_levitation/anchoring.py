@@ -9,13 +9,15 @@ from __future__ import annotations
 import numpy as np
 
 from repro import _checks
+from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0, field_reduction_factor, surface_gravity
 
 
-def _geometry_factor(charge_radius, vehicle_radius):
-    """``A_s A_v² / (A_s + A_v)²`` of Eq. 4.15 for circular areas (m²)."""
+def _geometry_factor(charge_radius, vehicle_radius, **arrays):
+    """``A_s A_v² / (A_s + A_v)²`` of Eq. 4.15 (m²), the radii checked with the other ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
+    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     a_s, a_v = np.pi * rs**2, np.pi * rv**2
     return rs, a_s * a_v**2 / (a_s + a_v) ** 2
 
@@ -46,8 +48,8 @@ def attractive_force(potential, height, charge_radius=0.05, vehicle_radius=0.05)
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or as
-        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
+        If an argument is not finite or is <= 0, the shapes do not broadcast
+        together, or as :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -56,7 +58,7 @@ def attractive_force(potential, height, charge_radius=0.05, vehicle_radius=0.05)
     """
     v = _checks.positive("potential", potential)
     h = _checks.positive("height", height)
-    rs, geometry = _geometry_factor(charge_radius, vehicle_radius)
+    rs, geometry = _geometry_factor(charge_radius, vehicle_radius, potential=v, height=h)
     delta = field_reduction_factor(h, rs)
     return _checks.scalar_or_array(delta * 2.0 * EPSILON_0 * v**2 / h**2 * geometry)
 
@@ -78,6 +80,11 @@ def anchoring_force(mass, radius, period):
     float or ndarray
         Required force (N), gravity not included.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.16 with ``Ω = 2π / period``.
@@ -85,6 +92,7 @@ def anchoring_force(mass, radius, period):
     m = _checks.positive("mass", mass)
     r = _checks.positive("radius", radius)
     p = _checks.positive("period", period)
+    broadcast_shape(mass=m, radius=r, period=p)
     return _checks.scalar_or_array(m * r * (2.0 * np.pi / p) ** 2)
 
 
@@ -131,8 +139,8 @@ def anchoring_potential(
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or as
-        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
+        If an argument is not finite or is <= 0, the shapes do not broadcast
+        together, or as :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -142,12 +150,14 @@ def anchoring_potential(
     notes.
     """
     required = np.asarray(anchoring_force(mass, radius, period))
-    if bulk_density is not None:
-        rho = _checks.positive("bulk_density", bulk_density)
+    rho = None if bulk_density is None else _checks.positive("bulk_density", bulk_density)
+    h = _checks.positive("height", height)
+    # every argument's shape checked before the first product of them (the gravity term)
+    rs, geometry = _geometry_factor(charge_radius, vehicle_radius, radius=radius, period=period, height=h,
+                                    mass=mass, bulk_density=rho)
+    if rho is not None:
         m = _checks.positive("mass", mass)
         required = required - m * np.asarray(surface_gravity(radius, rho))
-    h = _checks.positive("height", height)
-    rs, geometry = _geometry_factor(charge_radius, vehicle_radius)
     delta = field_reduction_factor(h, rs)
     potential = h * np.sqrt(np.clip(required, 0.0, None) / (2.0 * EPSILON_0 * delta * geometry))
     return _checks.scalar_or_array(potential)

@@ -12,6 +12,7 @@ import numpy as np
 from scipy import constants
 
 from repro import _checks
+from repro.ch4_levitation._shapes import broadcast_shape
 
 EPSILON_0 = constants.epsilon_0  # F/m
 GRAVITATIONAL_CONSTANT = constants.G  # m^3 kg^-1 s^-2
@@ -78,12 +79,18 @@ def vehicle_charge(capacitance, potential):
     float or ndarray
         Vehicle charge (C).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.2.
     """
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
+    broadcast_shape(capacitance=c, potential=v)
     return _checks.scalar_or_array(c * v)
 
 
@@ -102,12 +109,18 @@ def surface_gravity(radius, bulk_density):
     float or ndarray
         Surface gravitational acceleration (m/s²).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.4.
     """
     r = _checks.positive("radius", radius)
     rho = _checks.positive("bulk_density", bulk_density)
+    broadcast_shape(radius=r, bulk_density=rho)
     return _checks.scalar_or_array(4.0 / 3.0 * np.pi * GRAVITATIONAL_CONSTANT * rho * r)
 
 
@@ -133,6 +146,11 @@ def natural_levitation_potential(surface_gravity, mass, capacitance, electric_fi
     float or ndarray
         Required source potential (V).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eqs. 4.2-4.3; Fig. 4-3 and the natural-charging curve of Fig. 4-7.
@@ -141,6 +159,7 @@ def natural_levitation_potential(surface_gravity, mass, capacitance, electric_fi
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     e = _checks.positive("electric_field", electric_field)
+    broadcast_shape(surface_gravity=g, mass=m, capacitance=c, electric_field=e)
     return _checks.scalar_or_array(m * g / (c * e))
 
 
@@ -164,11 +183,17 @@ def natural_levitation_gravity(potential, mass, capacitance, electric_field):
     -------
     float or ndarray
         Surface gravity (m/s²).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
     """
     v = _checks.positive("potential", potential)
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     e = _checks.positive("electric_field", electric_field)
+    broadcast_shape(potential=v, mass=m, capacitance=c, electric_field=e)
     return _checks.scalar_or_array(c * v * e / m)
 
 
@@ -193,12 +218,19 @@ def natural_levitation_max_radius(potential, mass, capacitance, electric_field, 
     float or ndarray
         Body radius (m).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Eqs. 4.2-4.4 combined; Fig. 4-3 ("1 MV ... a radius of 120 m").
     """
     g = natural_levitation_gravity(potential, mass, capacitance, electric_field)
     rho = _checks.positive("bulk_density", bulk_density)
+    broadcast_shape(potential=potential, mass=mass, capacitance=capacitance, electric_field=electric_field,
+                    bulk_density=rho)
     return _checks.scalar_or_array(np.asarray(g) / (4.0 / 3.0 * np.pi * GRAVITATIONAL_CONSTANT * rho))
 
 
@@ -227,9 +259,9 @@ def field_reduction_factor(height, charge_radius):
     TypeError
         If ``height`` or ``charge_radius`` is not a real number or array.
     ValueError
-        If ``height`` or ``charge_radius`` is not finite or is <= 0, or if
-        ``height / charge_radius`` is so large (beyond about 1e161) that δ
-        underflows to 0.
+        If ``height`` or ``charge_radius`` is not finite or is <= 0, their
+        shapes do not broadcast together, or ``height / charge_radius`` is so
+        large (beyond about 1e161) that δ underflows to 0.
 
     Notes
     -----
@@ -237,6 +269,7 @@ def field_reduction_factor(height, charge_radius):
     """
     h = _checks.positive("height", height)
     rs = _checks.positive("charge_radius", charge_radius)
+    broadcast_shape(height=h, charge_radius=rs)
     s = np.hypot(h, rs)
     with np.errstate(under="ignore", over="ignore"):  # both end in δ = 0, refused below
         delta = (rs / s) * (rs / (s + h))
@@ -249,9 +282,11 @@ def field_reduction_factor(height, charge_radius):
     return _checks.scalar_or_array(delta)
 
 
-def _areas(charge_radius, vehicle_radius):
+def _areas(charge_radius, vehicle_radius, **arrays):
+    """``r_s`` and the two circular areas, the radii checked together with the other checked ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
+    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     return rs, np.pi * rs**2, np.pi * rv**2
 
 
@@ -276,13 +311,18 @@ def equilibrium_charge(potential, height, charge_radius=0.05, vehicle_radius=0.0
     float or ndarray
         Charge magnitude (C).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eqs. 4.5-4.9 (flat-plate geometry).
     """
     v = _checks.positive("potential", potential)
     h = _checks.positive("height", height)
-    _, a_s, a_v = _areas(charge_radius, vehicle_radius)
+    _, a_s, a_v = _areas(charge_radius, vehicle_radius, potential=v, height=h)
     return _checks.scalar_or_array(2.0 * EPSILON_0 * v / h * a_s * a_v / (a_s + a_v))
 
 
@@ -312,8 +352,8 @@ def surface_field(potential, height, charge_radius=0.05, vehicle_radius=0.05):
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or as
-        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
+        If an argument is not finite or is <= 0, the shapes do not broadcast
+        together, or as :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -321,6 +361,6 @@ def surface_field(potential, height, charge_radius=0.05, vehicle_radius=0.05):
     """
     v = _checks.positive("potential", potential)
     h = _checks.positive("height", height)
-    rs, a_s, a_v = _areas(charge_radius, vehicle_radius)
+    rs, a_s, a_v = _areas(charge_radius, vehicle_radius, potential=v, height=h)
     delta = field_reduction_factor(h, rs)
     return _checks.scalar_or_array(delta * v / h * a_v / (a_s + a_v))

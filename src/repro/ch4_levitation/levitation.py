@@ -10,13 +10,15 @@ from __future__ import annotations
 import numpy as np
 
 from repro import _checks
+from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0, field_reduction_factor
 
 
-def _area_fraction(charge_radius, vehicle_radius):
-    """``A_v / (A_s + A_v)`` for circular areas."""
+def _area_fraction(charge_radius, vehicle_radius, **arrays):
+    """``A_v / (A_s + A_v)`` for circular areas, the radii checked together with the other checked ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
+    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     return rs, rv**2 / (rs**2 + rv**2)
 
 
@@ -47,8 +49,8 @@ def repulsive_force(potential, height, capacitance, charge_radius=0.05, vehicle_
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or as
-        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
+        If an argument is not finite or is <= 0, the shapes do not broadcast
+        together, or as :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -57,7 +59,7 @@ def repulsive_force(potential, height, capacitance, charge_radius=0.05, vehicle_
     v = _checks.positive("potential", potential)
     h = _checks.positive("height", height)
     c = _checks.positive("capacitance", capacitance)
-    rs, fraction = _area_fraction(charge_radius, vehicle_radius)
+    rs, fraction = _area_fraction(charge_radius, vehicle_radius, potential=v, height=h, capacitance=c)
     delta = field_reduction_factor(h, rs)
     return _checks.scalar_or_array(delta * c * v**2 / h * fraction)
 
@@ -90,8 +92,8 @@ def levitation_potential(surface_gravity, mass, height, capacitance, charge_radi
     TypeError
         If an argument is not a real number or array of real numbers.
     ValueError
-        If an argument is not finite or is <= 0, or as
-        :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
+        If an argument is not finite or is <= 0, the shapes do not broadcast
+        together, or as :func:`~repro.ch4_levitation.charging.field_reduction_factor`.
 
     Notes
     -----
@@ -101,7 +103,7 @@ def levitation_potential(surface_gravity, mass, height, capacitance, charge_radi
     m = _checks.positive("mass", mass)
     h = _checks.positive("height", height)
     c = _checks.positive("capacitance", capacitance)
-    rs, fraction = _area_fraction(charge_radius, vehicle_radius)
+    rs, fraction = _area_fraction(charge_radius, vehicle_radius, surface_gravity=g, mass=m, height=h, capacitance=c)
     delta = field_reduction_factor(h, rs)
     return _checks.scalar_or_array(np.sqrt(m * g * h / (c * delta * fraction)))
 
@@ -125,6 +127,11 @@ def levitation_surface_field(surface_gravity, mass, capacitance, potential):
     float or ndarray
         Field (V/m).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.20.
@@ -133,6 +140,7 @@ def levitation_surface_field(surface_gravity, mass, capacitance, potential):
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
+    broadcast_shape(surface_gravity=g, mass=m, capacitance=c, potential=v)
     return _checks.scalar_or_array(m * g / (c * v))
 
 
@@ -155,6 +163,11 @@ def vehicle_field(capacitance, potential, vehicle_radius):
     float or ndarray
         Field (V/m), directed against the surface field.
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eqs. 4.21-4.22.
@@ -162,6 +175,7 @@ def vehicle_field(capacitance, potential, vehicle_radius):
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
+    broadcast_shape(capacitance=c, potential=v, vehicle_radius=rv)
     return _checks.scalar_or_array(c * v / (2.0 * EPSILON_0 * np.pi * rv**2))
 
 
@@ -190,6 +204,11 @@ def max_levitation_height_general(surface_gravity, potential, mass, vehicle_radi
     float or ndarray
         Maximum operational levitation height (m).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eqs. 4.23-4.24 (ERRATA: the printed Eq. 4.24 has a stray "=").
@@ -199,6 +218,7 @@ def max_levitation_height_general(surface_gravity, potential, mass, vehicle_radi
     m = _checks.positive("mass", mass)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
     c = _checks.positive("capacitance", capacitance)
+    broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv, capacitance=c)
     numerator = 2.0 * np.pi * EPSILON_0 * rv**2 * c * v**2
     denominator = 2.0 * np.pi * EPSILON_0 * m * g * rv**2 - c**2 * v**2
     numerator, denominator = np.broadcast_arrays(numerator, denominator)
@@ -230,14 +250,22 @@ def max_levitation_height(surface_gravity, potential, mass, vehicle_radius):
     float or ndarray
         Height (m).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.26 (Eq. 4.24 with Eq. 4.25).
     """
+    g = _checks.positive("surface_gravity", surface_gravity)
+    v = _checks.positive("potential", potential)
+    m = _checks.positive("mass", mass)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
-    return max_levitation_height_general(
-        surface_gravity, potential, mass, rv, 2.0 * np.pi * EPSILON_0 * rv
-    )
+    # here, not in the general form: that one would name a capacitance the caller never passed
+    broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv)
+    return max_levitation_height_general(g, v, m, rv, 2.0 * np.pi * EPSILON_0 * rv)
 
 
 def normalized_max_levitation_height(surface_gravity, potential, mass):
@@ -258,6 +286,11 @@ def normalized_max_levitation_height(surface_gravity, potential, mass):
     -------
     float or ndarray
         Dimensionless height.
+
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
 
     Notes
     -----
@@ -285,6 +318,11 @@ def potential_for_normalized_height(normalized_height, surface_gravity, mass):
     float or ndarray
         Source potential (V).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Table 4.3 "required source potential" (h̄ = 0.1).
@@ -292,6 +330,7 @@ def potential_for_normalized_height(normalized_height, surface_gravity, mass):
     hbar = _checks.positive("normalized_height", normalized_height)
     g = _checks.positive("surface_gravity", surface_gravity)
     m = _checks.positive("mass", mass)
+    broadcast_shape(normalized_height=hbar, surface_gravity=g, mass=m)
     return _checks.scalar_or_array(np.sqrt(hbar * m * g / (2.0 * np.pi * EPSILON_0 * (1.0 + hbar))))
 
 
@@ -315,6 +354,11 @@ def surface_charging_time(charge_radius, surface_field, current):
     float or ndarray
         Charging time (s).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.28; Fig. 4-9.
@@ -322,6 +366,7 @@ def surface_charging_time(charge_radius, surface_field, current):
     rs = _checks.positive("charge_radius", charge_radius)
     e = _checks.positive("surface_field", surface_field)
     i = _checks.positive("current", current)
+    broadcast_shape(charge_radius=rs, surface_field=e, current=i)
     return _checks.scalar_or_array(2.0 * np.pi * EPSILON_0 * rs**2 * e / i)
 
 
@@ -340,6 +385,11 @@ def characteristic_speed(length, charging_time):
     float or ndarray
         Speed (m/s).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis Eq. 4.29. Table 4.3 and §4.5.2 (33 m/s, 1.2 m/s) use the
@@ -348,6 +398,7 @@ def characteristic_speed(length, charging_time):
     """
     length = _checks.positive("length", length)
     t = _checks.positive("charging_time", charging_time)
+    broadcast_shape(length=length, charging_time=t)
     return _checks.scalar_or_array(length / t)
 
 
@@ -368,6 +419,11 @@ def vehicle_charging_time(capacitance, potential, current):
     float or ndarray
         Time (s).
 
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
+
     Notes
     -----
     Thesis §4.5.2 (ERRATA: 10 kV at 10 MV/s is 1 ms, not the printed "~50 µs").
@@ -375,6 +431,7 @@ def vehicle_charging_time(capacitance, potential, current):
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
     i = _checks.positive("current", current)
+    broadcast_shape(capacitance=c, potential=v, current=i)
     return _checks.scalar_or_array(c * v / i)
 
 
@@ -406,6 +463,11 @@ def charging_crossover_gravity(potential, mass, vehicle_radius, vehicle_current,
     -------
     float
         Surface gravity (m/s²).
+
+    Raises
+    ------
+    TypeError, ValueError
+        If an argument is not real (TypeError), not finite and > 0, or the shapes do not broadcast (ValueError).
     """
     v = _checks.positive("potential", potential)
     m = _checks.positive("mass", mass)
@@ -413,5 +475,7 @@ def charging_crossover_gravity(potential, mass, vehicle_radius, vehicle_current,
     i_v = _checks.positive("vehicle_current", vehicle_current)
     i_s = _checks.positive("surface_current", surface_current)
     rs = rv if charge_radius is None else _checks.positive("charge_radius", charge_radius)
+    broadcast_shape(potential=v, mass=m, vehicle_radius=rv, vehicle_current=i_v, surface_current=i_s,
+                    charge_radius=None if charge_radius is None else rs)
     c = 2.0 * np.pi * EPSILON_0 * rv
     return _checks.scalar_or_array(c**2 * v**2 * i_s / (2.0 * np.pi * EPSILON_0 * rs**2 * m * i_v))

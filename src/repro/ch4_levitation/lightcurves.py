@@ -125,6 +125,8 @@ LCDB_SUMMARY_LAYOUTS: dict[str, dict[str, tuple[int, int]]] = {
 _HEADER_TOLERANCE = 3
 
 _U_MODIFIERS = {"": 0.0, "+": 0.3, "-": -0.3}
+# The LCDB U scale: 0 (result proven wrong) to 3 (secure), each with an optional "+" or "-".
+_U_DIGITS = "0123"
 
 
 def _check_exists(path) -> Path:
@@ -211,17 +213,38 @@ def parse_quality_code(code) -> float:
     float
         The digit, plus 0.3 for a trailing ``"+"`` and minus 0.3 for a
         trailing ``"-"`` (so ``"2-"`` is 1.7 and ``"2+"`` is 2.3); NaN for a
-        blank or unrecognised code.
+        blank or unrecognised code (``"n.a."``, an annotation).
+
+    Raises
+    ------
+    ValueError
+        If ``code`` starts with a digit outside 0-3 (``"5"``, ``"4+"``): the U
+        scale ends at 3, so such a code is a misread column, not a quality.
     """
     if code is None:
         return math.nan
     text = str(code).strip()
-    if not text or not text[0].isdigit() or len(text) > 2:
+    if not text or not text[0].isdigit():
         return math.nan
+    # a leading 4-9 would read as a quality above "3" and pass every min_quality filter
+    if text[0] not in _U_DIGITS:
+        raise ValueError(f"code must be an LCDB U code, a digit 0-3 with an optional '+' or '-' "
+                         f"(e.g. '2+', '3-'), got {code!r}")
     modifier = text[1:]
     if modifier not in _U_MODIFIERS:
         return math.nan
     return float(text[0]) + _U_MODIFIERS[modifier]
+
+
+def _quality_column(path: Path, codes) -> np.ndarray:
+    """:func:`parse_quality_code` of each row's U, a code off the U scale refused with its file and row."""
+    values = np.empty(len(codes))
+    for i, code in enumerate(codes):
+        try:
+            values[i] = parse_quality_code(code)
+        except ValueError as exc:  # the message names `code`, which the reader's caller never passed
+            raise ValueError(f"{str(path)!r}: column 'U', data row {i}: {exc}") from None
+    return values
 
 
 def _find_header(lines: list[str]) -> int:
@@ -284,8 +307,10 @@ def read_lcdb_summary(path, min_quality=2.0) -> pd.DataFrame:
     FileNotFoundError
         If `path` does not exist.
     ValueError
-        If `min_quality` is not finite (NaN or inf would keep no row), or the
-        file has no LCDB header line, an unknown layout, or no data rows.
+        If `min_quality` is not finite (NaN or inf would keep no row), the
+        file has no LCDB header line, an unknown layout, or no data rows, or,
+        with `min_quality` set, a U code starts with a digit outside 0-3 (see
+        :func:`parse_quality_code`; the message names the data row).
     """
     if min_quality is not None:
         min_quality = _checks.finite_scalar("min_quality", min_quality)
@@ -318,7 +343,7 @@ def read_lcdb_summary(path, min_quality=2.0) -> pd.DataFrame:
     period_h = pd.to_numeric(table["period"], errors="coerce").to_numpy(dtype=float)
     keep = np.isfinite(diameter_km) & (diameter_km > 0) & np.isfinite(period_h) & (period_h > 0)
     if min_quality is not None:
-        quality = table["U"].map(parse_quality_code).to_numpy(dtype=float)
+        quality = _quality_column(path, table["U"].tolist())
         keep &= quality >= float(min_quality) - 1e-9  # NaN (no code) compares False
 
     number = pd.to_numeric(table["number"], errors="coerce")
