@@ -61,3 +61,19 @@ def test_every_public_function_with_arguments_documents_its_parameters():
         f"{len(missing)} public functions take arguments but have no numpydoc Parameters section:\n  "
         + "\n  ".join(missing)
     )
+
+
+def test_every_call_the_readme_offers_for_your_own_inputs_exists_and_states_what_it_raises():
+    """The README's "Your own inputs" table names importable calls, each with a numpydoc ``Raises`` section."""
+    import importlib
+
+    text = (SRC.parent / "README.md").read_text(encoding="utf-8")
+    section = text[text.index("## Your own inputs"):]
+    section = section[:section.index("\n## ", 1)]
+    names = re.findall(r"`(repro(?:\.\w+)+)`", section)
+    assert len(names) >= 6, names
+    raises = re.compile(r"^[ \t]*Raises[ \t]*\n[ \t]*-{3,}[ \t]*$", re.MULTILINE)
+    for name in names:
+        module, attribute = name.rsplit(".", 1)
+        call = getattr(importlib.import_module(module), attribute)
+        assert raises.search(call.__doc__ or ""), f"{name} has no Raises section"
