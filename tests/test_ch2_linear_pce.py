@@ -87,6 +87,23 @@ def test_kl_grid_holds_duration_over_step_points():
     assert pce.karhunen_loeve(3 * 0.1, 0.1, 5e-6, 25.0, 2).eigenvectors.shape == (3, 2)  # (3 * 0.1) / 0.1 = 3.0000000000000004
 
 
+@pytest.mark.parametrize("duration, step, max_lag, name", [
+    (3605.0, 10.0, 120.0, "duration"),  # was sampled as 361 points, 3600 s
+    (3600.0, 10.0, 125.0, "max_lag"),  # was fitted over 12 lags, 120 s
+    (3600.0, 7.0, 119.0, "duration"),
+])
+def test_truncation_gp_refuses_a_span_off_the_grid(duration, step, max_lag, name):
+    """A rounded-down count would fit the kernel to a shorter record or fewer lags than asked."""
+    with pytest.raises(ValueError, match=rf"^{name} \(.*\) must be a whole multiple of step"):
+        truncation.gravity_truncation_gp(410e3, duration=duration, step=step, max_lag=max_lag)
+
+
+def test_truncation_gp_runs_on_whole_multiples():
+    gp = truncation.gravity_truncation_gp(410e3, duration=3600.0, step=10.0, max_lag=120.0)
+    assert set(gp) == {"radial", "along", "cross"}
+    assert all(sd > 0 and length > 0 for sd, length in gp.values())
+
+
 def test_bad_input():
     with pytest.raises(ValueError, match="step"):
         pce.karhunen_loeve(100.0, 50.0, 1e-6, 20.0, 1)

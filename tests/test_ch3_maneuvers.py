@@ -29,7 +29,7 @@ from repro.ch3_proxops import (
 from repro.ch3_proxops import examples
 from repro.ch3_proxops.dynamics import reintegrate, reintegration_error, rotating_position
 from repro.ch3_proxops.frequency_change import frequency_change_profile_time
-from repro.ch3_proxops.joining import join_profile_time
+from repro.ch3_proxops.joining import holds_orbit, join_profile_time
 from repro.ch3_proxops.maneuver import heading_and_rate
 from repro.ch3_proxops.plane_translation import height_change_profile_time
 from repro.ch3_proxops.plume import maneuver_plume_map
@@ -376,7 +376,79 @@ def test_a_profile_time_past_the_size_limit_is_refused_by_the_arguments_it_follo
     with pytest.raises(ValueError, match="radius, omega, delta_height and accel_max give a profile time of 2.7"):
         change_height(1.0, 1e-40, 1e30, 1e-60)
     with pytest.raises(ValueError, match="radius, delta_radius, omega and accel_max give a profile time"):
-        change_radius(10.0, 1e30, 1e-40, 1e-50 * (1 + 1e-15) + 1e-80 * (1e30 + 10))
+        change_radius(10.0, 1e30, 1e-20, 1e-10 * (1 + 1e-15))
+
+
+@pytest.mark.parametrize("call, name", [
+    # joining/leaving only failed when sampled ("dax must be finite") or raised OverflowError
+    (lambda: join_orbit(10.0, 1e-3, 1e200), "accel_max"),
+    (lambda: leave_orbit(10.0, 1e-3, 1e200), "accel_max"),
+    (lambda: join_profile_time(10.0, 1e-3, 1e200), "accel_max"),
+    (lambda: join_orbit(1e200, 1e-3, 1e300), "radius"),
+    (lambda: join_orbit(10.0, 1e200, 1e300), "omega"),
+    (lambda: holds_orbit(1.0, 10.0, 1e200), "omega"),
+    # coasting planned them and overflowed when sampled
+    (lambda: coast(1e200, 1e-3, 100.0), "radius"),
+    (lambda: coast(10.0, 1e200, 100.0), "omega"),
+    (lambda: coast(10.0, 1e-3, 1e200), "duration"),
+])
+def test_joining_and_coasting_refuse_absurd_sizes_by_name(call, name):
+    with pytest.raises(ValueError, match=rf"^{name} must be at most 1e\+30 .* in magnitude, got 1e\+[23]00$"):
+        call()
+
+
+def test_a_joining_profile_time_past_the_size_limit_is_refused_by_the_arguments_it_follows_from():
+    # t_p,1 = (n+1) r Ω / a: 4e42 s here, planned before
+    with pytest.raises(ValueError, match="radius, omega, accel_max and n give a profile time of 4e\\+42 s"):
+        join_orbit(10.0, 1e-3, 2.5e-5, n=1e40 - 1.0)
+    with pytest.raises(ValueError, match="radius, omega, accel_max and n give a profile time of 3e\\+30 s"):
+        leave_orbit(1.0, 1e-30, 1e-60)
+    with pytest.raises(ValueError, match="radius, omega, accel_max and n give a profile time"):
+        join_profile_time(10.0, 1e-3, 2.5e-5, 1e40)
+
+
+@pytest.mark.parametrize("call, name", [
+    # each raised ZeroDivisionError (a power or product underflowed to the divisor 0.0) ...
+    (lambda: frequency_change_profile_time(1e-200, 1e-190), "omega_start"),
+    (lambda: change_frequency(10.0, 1e-200, 1e-190, 1e-4), "omega_start"),
+    (lambda: radius_change_profile_times(1e-160, 1e-160, 1e-160, 1.0), "radius"),
+    (lambda: change_radius(10.0, 5.0, 1e-170, 1e-4), "omega"),
+    (lambda: change_radius(10.0, 1e-320, 1e-3, 1e-4), "delta_radius"),
+    (lambda: radius_change_profile(np.array([0.0, 1e-70]), 10.0, 1.0, 1e-3, 1e-70), "duration"),
+    (lambda: change_height(10.0, 1e-3, -1e-170, 1e-4), "delta_height"),
+    # ... or, for joining and leaving, when sampled: t_p,1 underflowed to zero or near it
+    (lambda: join_orbit(1e-160, 1e-160, 1.0), "radius"),
+    (lambda: leave_orbit(10.0, 1e-320, 1e-4), "omega"),
+    # planned, but a₃ ∝ r_d underflowed to 0: the frequency stayed at omega_start
+    (lambda: change_frequency(1e-320, 1e-3, 2e-3, 1.0), "radius"),
+    # planned (beside 1e-3 the sum's sixth power stays normal); both frequencies share one range
+    (lambda: change_frequency(10.0, 1e-3, 1e-200, 1e-4), "omega_end"),
+])
+def test_tiny_sizes_are_refused_by_name(call, name):
+    with pytest.raises(ValueError, match=rf"^{name} must be at least 1e-30 .* in magnitude \(a smaller one "
+                                         rf"underflows to a division by zero\), got -?[0-9.]+e-[0-9]+$"):
+        call()
+
+
+def test_sizes_down_to_the_lower_limit_still_plan():
+    m = change_radius(1e-30, 1e-30, 1.0, 1.0)
+    assert m.sample([m.duration]).radius[0] == pytest.approx(2e-30)
+    m = change_radius(1.0, -1e-30, 1e-30, 1e-10)
+    s = m.sample(np.linspace(0.0, m.duration, 5))
+    assert np.all(np.isfinite(s.accel_radial)) and np.all(np.isfinite(s.heading_rate))
+    assert 0.0 < frequency_change_profile_time(1e-30, 2e-30) < 1e30
+    f = change_frequency(1e-30, 1e-3, 2e-3, 1.0)
+    assert f.sample([f.duration]).omega[0] == pytest.approx(2e-3)
+    h = change_height(1.0, 1e-30, -1e-30, 1e-10)
+    assert h.sample([h.duration]).height[0] == pytest.approx(-1e-30)
+    j = join_orbit(1e-30, 1e-30, 1e-30)
+    assert j.sample([j.duration]).omega[0] == pytest.approx(1e-30)
+    p = radius_change_profile(np.array([0.0, 1e-30]), 10.0, 1.0, 1e-3, 1e-30)
+    assert p["radius"][-1] == pytest.approx(11.0)
+    # zero stays what it was: a hover, and a refused radius change
+    assert coast(10.0, 0.0, 1.0).sample([0.5]).omega[0] == 0.0
+    with pytest.raises(ValueError, match="delta_radius must be non-zero"):
+        change_radius(10.0, 0.0, 1e-3, 1e-4)
 
 
 def test_sizes_up_to_the_limit_still_plan():

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from repro.ch4_levitation import anchoring, charging, levitation
+from repro.ch4_levitation import anchoring, charging, experiment, levitation
 from repro.ch4_levitation.lightcurves import parse_quality_code, read_lcdb_summary
 
 A2, A3 = np.array([1.0, 2.0]), np.array([1.0, 2.0, 3.0])
@@ -56,6 +56,35 @@ def test_mismatched_array_shapes_name_the_parameters(call, names):
     # numpy's "operands could not be broadcast together" named no parameter
     with pytest.raises(ValueError, match=r"must be scalars or arrays whose shapes broadcast together, got " + names):
         call()
+
+
+@pytest.mark.parametrize(
+    "call, names",
+    [
+        # the tip comparison raised numpy's broadcast error first
+        (lambda: experiment.start_potential(0.05 * A2, 1e-5 * A3, 5e-4),
+         r"surface_tension \(2,\), tip_radius \(3,\)$"),
+        (lambda: experiment.spring_force(10.0 * A2, 1e-4 * A3), r"stiffness \(2,\), deflection \(3,\)"),
+        (lambda: experiment.spring_deflection(1e-3 * A2, 10.0 * A3), r"force \(2,\), stiffness \(3,\)"),
+        (lambda: experiment.leakage_current(4e-12, 400.0 * A2, 60.0 * A3), r"potential_drop \(2,\), duration \(3,\)"),
+        (lambda: experiment.ion_mass_flow(1e-7 * A2, 2e-25 * A3), r"current \(2,\), ion_mass \(3,\)"),
+        (lambda: experiment.equivalent_exhaust_velocity(1e-3 * A2, 1e-10 * A3), r"force \(2,\), mass_flow \(3,\)"),
+        (lambda: experiment.equivalent_specific_impulse(1e-3 * A2, 1e-10 * A3), r"force \(2,\), mass_flow \(3,\)"),
+        (lambda: experiment.jet_power(1e-3 * A2, 1e4 * A3), r"force \(2,\), exhaust_velocity \(3,\)"),
+        (lambda: experiment.electric_actuation_power(1e-7 * A2, V3), r"current \(2,\), potential \(3,\)"),
+    ],
+)
+def test_mismatched_experiment_shapes_name_the_parameters(call, names):
+    # numpy's "operands could not be broadcast together" named no parameter
+    with pytest.raises(ValueError, match=r"must be scalars or arrays whose shapes broadcast together, got " + names):
+        call()
+
+
+def test_broadcastable_experiment_shapes_still_broadcast():
+    force = experiment.spring_force(10.0 * A3[:, None], 1e-4 * A2[None, :])
+    assert force.shape == (3, 2) and force[2, 1] == experiment.spring_force(30.0, 2e-4)
+    assert experiment.leakage_current(4e-12, 400.0 * A2, 60.0).shape == (2,)
+    assert experiment.start_potential(0.05, 1e-5 * A2, 5e-4).shape == (2,)
 
 
 def test_broadcastable_shapes_still_broadcast():

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from repro._checks import nonnegative_scalar, positive_scalar
-from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
+from repro.ch3_proxops.maneuver import Maneuver, _set_start, _sized, _zeros
 
 
 class Coast(Maneuver):
@@ -12,9 +12,11 @@ class Coast(Maneuver):
     name = "coast"
 
     def __init__(self, radius, omega, duration, *, start_angle=None, start_height=0.0):
-        self.radius = positive_scalar("radius", radius)
-        self.omega_d = nonnegative_scalar("omega", omega)
-        self.duration = nonnegative_scalar("duration", duration)
+        # bounded here: the samples' Ω² would raise OverflowError past about 1e154 rad/s, naming no
+        # argument, and Ω t or Ω² r overflow to inf; nothing is divided by a size, so no lower bound
+        self.radius = _sized(positive_scalar, "radius", radius, "m")
+        self.omega_d = _sized(nonnegative_scalar, "omega", omega, "rad/s")
+        self.duration = _sized(nonnegative_scalar, "duration", duration, "s")
         _set_start(self, start_angle, start_height)
         self.radius_start = self.radius_end = self.radius
         self.omega_start = self.omega_end = self.omega_d
@@ -32,11 +34,11 @@ def coast(radius, omega, duration, *, start_angle=None, start_height=0.0) -> Coa
     Parameters
     ----------
     radius : float
-        Orbit radius (m), > 0.
+        Orbit radius (m), > 0 and at most :data:`~repro.ch3_proxops.maneuver.MAX_SIZE` (1e30).
     omega : float
-        Orbit frequency (rad/s), >= 0 (0: hover at rest).
+        Orbit frequency (rad/s), >= 0 (0: hover at rest) and at most MAX_SIZE.
     duration : float
-        Coast time (s), >= 0.
+        Coast time (s), >= 0 and at most MAX_SIZE.
     start_angle : float, optional
         Absolute angle at the start (rad); checked when stitched.
     start_height : float
@@ -50,7 +52,8 @@ def coast(radius, omega, duration, *, start_angle=None, start_height=0.0) -> Coa
     Raises
     ------
     ValueError
-        If an argument is outside the range given under Parameters.
+        If an argument is outside the range given under Parameters (a size
+        above MAX_SIZE in magnitude included).
     TypeError
         If an argument is not a real number.
 

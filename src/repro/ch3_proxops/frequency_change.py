@@ -13,7 +13,7 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     Parameters
     ----------
     omega_start, omega_end : float
-        Ω₀, Ω_d (rad/s), > 0 and different.
+        Ω₀, Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30] and different.
 
     Returns
     -------
@@ -23,8 +23,9 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     Raises
     ------
     ValueError
-        If a frequency is not > 0 or is above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`,
-        the two are equal, or t_p,3 exceeds MAX_SIZE.
+        If a frequency is not > 0, is above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
+        or below :data:`~repro.ch3_proxops.maneuver.MIN_SIZE`, the two are equal, or
+        t_p,3 exceeds MAX_SIZE.
 
     Notes
     -----
@@ -32,9 +33,10 @@ def frequency_change_profile_time(omega_start: float, omega_end: float) -> float
     (1/6√3) |a₃| t_p,3³ = r_d Ω³(t_p,3/2) with Ω(t_p,3/2) = (Ω₀ + Ω_d)/2 (Eq. 3.95).
     ERRATA (docs/errata.md): Eq. 3.94 is printed with a minus sign and signed a₃.
     """
-    # bounded here: the sixth power below would raise OverflowError, naming no argument
-    w0 = _sized(positive_scalar, "omega_start", omega_start, "rad/s")
-    wd = _sized(positive_scalar, "omega_end", omega_end, "rad/s")
+    # bounded here: above MAX_SIZE the sixth power below would raise OverflowError, naming no
+    # argument; below MIN_SIZE it would underflow to the zero it divides by
+    w0 = _sized(positive_scalar, "omega_start", omega_start, "rad/s", floor=True)
+    wd = _sized(positive_scalar, "omega_end", omega_end, "rad/s", floor=True)
     if w0 == wd:
         raise ValueError("omega_end must differ from omega_start")
     return _profile_time((1600.0 / 3.0 * (wd - w0) ** 2 / (wd + w0) ** 6) ** 0.25, "omega_start and omega_end")
@@ -54,7 +56,8 @@ class ChangeFrequency(Maneuver):
     name = "change_frequency"
 
     def __init__(self, radius, omega_start, omega_end, accel_max, *, duration=None, start_angle=None, start_height=0.0):
-        self.radius = _sized(positive_scalar, "radius", radius, "m")
+        # below MIN_SIZE a₃ ∝ r_d underflows to 0 and the frequency silently never changes
+        self.radius = _sized(positive_scalar, "radius", radius, "m", floor=True)
         t_min = frequency_change_profile_time(omega_start, omega_end)
         self.omega_start, self.omega_end = float(omega_start), float(omega_end)
         self.accel_max = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
@@ -90,9 +93,9 @@ def change_frequency(radius, omega_start, omega_end, accel_max, *, duration=None
     Parameters
     ----------
     radius : float
-        Orbit radius r_d (m).
+        Orbit radius r_d (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     omega_start, omega_end : float
-        Initial and final frequencies Ω₀, Ω_d (rad/s), positive and different.
+        Initial and final frequencies Ω₀, Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE] and different.
     accel_max : float
         Largest acceleration F_max/m (m/s²), >= r_d max(Ω₀, Ω_d)² (Eq. 3.98).
     duration : float, optional
@@ -107,8 +110,9 @@ def change_frequency(radius, omega_start, omega_end, accel_max, *, duration=None
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit), or it or the profile time
-        is above MAX_SIZE in magnitude (see :func:`frequency_change_profile_time`).
+        ``accel_max`` is too small for the orbit), it or the profile time is
+        above MAX_SIZE in magnitude, or ``radius`` or a frequency is below
+        MIN_SIZE (see :func:`frequency_change_profile_time`).
     TypeError
         If an argument is not a real number.
 

@@ -4,8 +4,23 @@ from __future__ import annotations
 
 import numpy as np
 
-from repro._checks import finite_scalar, positive_scalar
-from repro.ch3_proxops.maneuver import Maneuver, _set_start, _zeros
+from repro._checks import finite_scalar, nonnegative_scalar, positive_scalar
+from repro.ch3_proxops.maneuver import Maneuver, _profile_time, _set_start, _sized, _zeros
+
+
+def _join_arguments(radius, omega, accel_max, n):
+    """The checked (radius, omega, accel_max, n) of a joining or leaving maneuver."""
+    # bounded here, not when sampled: past MAX_SIZE Ω² raises OverflowError, and a 1e200 accel_max
+    # makes t_p,1 so short that a₁ / t_p,1 overflows; below MIN_SIZE for r or Ω, t_p,1 = (n+1) r Ω / a
+    # can underflow to the zero the samples divide by
+    radius = _sized(positive_scalar, "radius", radius, "m", floor=True)
+    omega = _sized(positive_scalar, "omega", omega, "rad/s", floor=True)
+    accel_max = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
+    # the shared check: a bare float() would read the string "3" as 3.0
+    n = finite_scalar("n", n)
+    if n <= 1.0:
+        raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
+    return radius, omega, accel_max, n
 
 
 def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 2) -> float:
@@ -14,11 +29,11 @@ def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 
     Parameters
     ----------
     radius : float
-        Orbit radius r_d (m), > 0.
+        Orbit radius r_d (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     omega : float
-        Orbit frequency Ω_d (rad/s), > 0.
+        Orbit frequency Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE].
     accel_max : float
-        Largest acceleration F_max/m (m/s²), > 0.
+        Largest acceleration F_max/m (m/s²), > 0 and at most MAX_SIZE.
     n : float, optional
         Degree of the a_x profile (dimensionless), > 1 (Eq. 3.33); default 2.
 
@@ -30,16 +45,15 @@ def join_profile_time(radius: float, omega: float, accel_max: float, n: float = 
     Raises
     ------
     ValueError
-        If ``radius``, ``omega`` or ``accel_max`` is not > 0, or ``n`` <= 1.
+        If ``radius``, ``omega`` or ``accel_max`` is not > 0 or is above
+        :data:`~repro.ch3_proxops.maneuver.MAX_SIZE` in magnitude, ``radius``
+        or ``omega`` is below :data:`~repro.ch3_proxops.maneuver.MIN_SIZE`,
+        ``n`` <= 1, or t_p,1 exceeds MAX_SIZE.
     TypeError
         If an argument is not a single real number.
     """
-    radius, omega = positive_scalar("radius", radius), positive_scalar("omega", omega)
-    accel_max = positive_scalar("accel_max", accel_max)
-    n = finite_scalar("n", n)
-    if n <= 1.0:
-        raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
-    return (n + 1.0) * radius * omega / accel_max
+    radius, omega, accel_max, n = _join_arguments(radius, omega, accel_max, n)
+    return _profile_time((n + 1.0) * radius * omega / accel_max, "radius, omega, accel_max and n")
 
 
 def holds_orbit(accel_max: float, radius: float, omega: float, what: str = "accel_max") -> None:
@@ -48,11 +62,11 @@ def holds_orbit(accel_max: float, radius: float, omega: float, what: str = "acce
     Parameters
     ----------
     accel_max : float
-        Largest acceleration F_max/m (m/s²).
+        Largest acceleration F_max/m (m/s²), > 0 and at most MAX_SIZE.
     radius : float
-        Orbit radius (m).
+        Orbit radius (m), > 0 and at most MAX_SIZE.
     omega : float
-        Orbit rate (rad/s).
+        Orbit rate (rad/s), >= 0 and at most MAX_SIZE.
     what : str, optional
         The parameter named in the error.
 
@@ -62,9 +76,17 @@ def holds_orbit(accel_max: float, radius: float, omega: float, what: str = "acce
 
     Raises
     ------
+    TypeError
+        If an argument is not a single real number.
     ValueError
-        If ``accel_max < Ω² r``.
+        If ``accel_max`` (named ``what``) or ``radius`` is not > 0, ``omega``
+        is not >= 0, one is above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
+        in magnitude, or ``accel_max < Ω² r``.
     """
+    # bounded here: Ω² would raise OverflowError past about 1e154 rad/s, naming no argument
+    accel_max = _sized(positive_scalar, what, accel_max, "m/s^2")
+    radius = _sized(positive_scalar, "radius", radius, "m")
+    omega = _sized(nonnegative_scalar, "omega", omega, "rad/s")
     need = omega**2 * radius
     if need > accel_max * (1.0 + 1e-12):
         raise ValueError(
@@ -84,17 +106,10 @@ class JoinOrbit(Maneuver):
     name = "join_orbit"
 
     def __init__(self, radius, omega, accel_max, n=2, *, start_angle=None, start_height=0.0):
-        self.radius = positive_scalar("radius", radius)
-        self.omega_d = positive_scalar("omega", omega)
-        self.accel_max = positive_scalar("accel_max", accel_max)
-        # the shared check: a bare float() would read the string "3" as 3.0
-        n = finite_scalar("n", n)
-        if n <= 1.0:
-            raise ValueError(f"n must be > 1 (zero heading rate at the end, Eq. 3.33), got {n!r}")
-        self.n = n
+        self.radius, self.omega_d, self.accel_max, self.n = _join_arguments(radius, omega, accel_max, n)
         holds_orbit(self.accel_max, self.radius, self.omega_d)
         self.a1 = self.accel_max  # Eq. 3.50
-        self.duration = join_profile_time(self.radius, self.omega_d, self.accel_max, n)  # Eq. 3.51
+        self.duration = join_profile_time(self.radius, self.omega_d, self.accel_max, self.n)  # Eq. 3.51
         _set_start(self, start_angle, start_height)
         self.radius_start = self.radius_end = self.radius
         self.omega_start, self.omega_end = 0.0, self.omega_d
@@ -149,11 +164,11 @@ def join_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=
     Parameters
     ----------
     radius : float
-        Orbit radius r_d (m).
+        Orbit radius r_d (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     omega : float
-        Orbit frequency Ω_d (rad/s).
+        Orbit frequency Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE].
     accel_max : float
-        Largest acceleration F_max/m (m/s²); must be >= Ω_d² r_d (Eq. 3.49).
+        Largest acceleration F_max/m (m/s²), at most MAX_SIZE; must be >= Ω_d² r_d (Eq. 3.49).
     n : float
         Degree of the a_x profile, > 1 (Eq. 3.32).
     start_angle : float, optional
@@ -170,7 +185,10 @@ def join_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height=
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        ``accel_max`` is too small for the orbit), ``radius``, ``omega`` or
+        ``accel_max`` is above MAX_SIZE in magnitude, ``radius`` or ``omega``
+        is below MIN_SIZE, or the profile time exceeds MAX_SIZE (see
+        :func:`join_profile_time`).
     TypeError
         If an argument is not a real number.
 
@@ -187,11 +205,11 @@ def leave_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height
     Parameters
     ----------
     radius : float
-        Orbit radius r_d (m).
+        Orbit radius r_d (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     omega : float
-        Orbit frequency Ω_d (rad/s).
+        Orbit frequency Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE].
     accel_max : float
-        Largest acceleration F_max/m (m/s²); must be >= Ω_d² r_d (Eq. 3.49).
+        Largest acceleration F_max/m (m/s²), at most MAX_SIZE; must be >= Ω_d² r_d (Eq. 3.49).
     n : float
         Degree of the a_x profile (dimensionless), > 1 (Eq. 3.32).
     start_angle : float, optional
@@ -208,7 +226,10 @@ def leave_orbit(radius, omega, accel_max, n=2, *, start_angle=None, start_height
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit).
+        ``accel_max`` is too small for the orbit), ``radius``, ``omega`` or
+        ``accel_max`` is above MAX_SIZE in magnitude, ``radius`` or ``omega``
+        is below MIN_SIZE, or the profile time exceeds MAX_SIZE (see
+        :func:`join_profile_time`).
     TypeError
         If an argument is not a real number.
 

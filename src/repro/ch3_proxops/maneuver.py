@@ -26,6 +26,11 @@ TIME_SLACK = 1e-9
 #: Their closed forms raise sizes to powers up to the 7th in Python floats, which raise OverflowError
 #: past about 1e44; 1e30 keeps every such power finite and lies far beyond any proximity operation.
 MAX_SIZE = 1e30
+#: Smallest magnitude of a non-zero size the maneuvers accept where the size, alone or in a product,
+#: ends up as a divisor (SI as MAX_SIZE). Smaller ones underflow: (1e-200 + 1e-190)**6 is 0.0, and the
+#: division by it raised ZeroDivisionError; over [MIN_SIZE, MAX_SIZE] those products and powers stay
+#: normal floats.
+MIN_SIZE = 1.0 / MAX_SIZE
 
 
 @dataclass(frozen=True)
@@ -152,11 +157,18 @@ class Maneuver:
         return f"<{self.name}: {self.duration:.6g} s>"
 
 
-def _sized(check, name: str, value, unit: str) -> float:
-    """``check(name, value)`` (a scalar check of :mod:`repro._checks`), refused beyond MAX_SIZE in magnitude."""
+def _sized(check, name: str, value, unit: str, *, floor: bool = False) -> float:
+    """``check(name, value)`` (a scalar check of :mod:`repro._checks`), refused beyond MAX_SIZE in magnitude.
+
+    With ``floor``, a non-zero value below MIN_SIZE in magnitude is refused too (zero is left to
+    the caller, which either accepts it or refuses it in its own words).
+    """
     value = check(name, value)
     if abs(value) > MAX_SIZE:
         raise ValueError(f"{name} must be at most {MAX_SIZE:g} {unit} in magnitude, got {value!r}")
+    if floor and 0.0 < abs(value) < MIN_SIZE:
+        raise ValueError(f"{name} must be at least {MIN_SIZE:g} {unit} in magnitude (a smaller one underflows "
+                         f"to a division by zero), got {value!r}")
     return value
 
 

@@ -18,7 +18,7 @@ def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
     omega : float
         Orbit frequency Ω (rad/s), > 0.
     delta_height : float
-        Translation Δz (m), non-zero.
+        Translation Δz (m), non-zero, in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30] in magnitude.
     accel_max : float
         F_max/m (m/s²), > Ω² r.
 
@@ -31,13 +31,15 @@ def height_change_profile_time(radius, omega, delta_height, accel_max) -> float:
     ------
     ValueError
         If an argument is out of range or above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
-        in magnitude, ``delta_height`` is zero, ``accel_max`` <= Ω² r, or
-        t_p,4 exceeds MAX_SIZE.
+        in magnitude, ``delta_height`` is zero or below
+        :data:`~repro.ch3_proxops.maneuver.MIN_SIZE` in magnitude,
+        ``accel_max`` <= Ω² r, or t_p,4 exceeds MAX_SIZE.
     """
-    # bounded here: the powers below would raise OverflowError, naming no argument
+    # bounded here: the powers below would raise OverflowError, naming no argument; below MIN_SIZE
+    # Δz² underflows to a zero t_p,4 whose seventh power a₄ (Eq. 3.110) divides by
     r = _sized(positive_scalar, "radius", radius, "m")
     w = _sized(positive_scalar, "omega", omega, "rad/s")
-    dz = _sized(finite_scalar, "delta_height", delta_height, "m")
+    dz = _sized(finite_scalar, "delta_height", delta_height, "m", floor=True)
     amax = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
     if dz == 0.0:
         raise ValueError("delta_height must be non-zero")
@@ -98,7 +100,7 @@ def change_height(radius, omega, delta_height, accel_max, *, duration=None, star
     omega : float
         Orbit frequency Ω_d (rad/s).
     delta_height : float
-        Translation Δz_d (m), non-zero.
+        Translation Δz_d (m), non-zero, in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30] in magnitude.
     accel_max : float
         Largest acceleration F_max/m (m/s²), > Ω_d² r_d.
     duration : float, optional
@@ -113,8 +115,9 @@ def change_height(radius, omega, delta_height, accel_max, *, duration=None, star
     ------
     ValueError
         If an argument is outside the range given under Parameters (or
-        ``accel_max`` is too small for the orbit), or it or the profile time
-        is above MAX_SIZE in magnitude (see :func:`height_change_profile_time`).
+        ``accel_max`` is too small for the orbit), it or the profile time is
+        above MAX_SIZE in magnitude, or ``delta_height`` is below MIN_SIZE
+        (see :func:`height_change_profile_time`).
     TypeError
         If an argument is not a real number.
 

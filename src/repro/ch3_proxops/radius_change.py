@@ -17,13 +17,13 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
     Parameters
     ----------
     radius : float
-        Initial radius y₀ (m), > 0.
+        Initial radius y₀ (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     delta_radius : float
-        Radius change Δr (m), non-zero; y₀ + Δr > 0.
+        Radius change Δr (m), non-zero, in [MIN_SIZE, MAX_SIZE] in magnitude; y₀ + Δr > 0.
     omega : float
-        Orbit frequency Ω_d (rad/s), > 0.
+        Orbit frequency Ω_d (rad/s), in [MIN_SIZE, MAX_SIZE].
     accel_max : float
-        F_max/m (m/s²), > Ω_d² max(y₀, y₀ + Δr).
+        F_max/m (m/s²), > Ω_d² max(y₀, y₀ + Δr) and at most MAX_SIZE.
 
     Returns
     -------
@@ -34,13 +34,17 @@ def radius_change_profile_times(radius, delta_radius, omega, accel_max):
     ------
     ValueError
         If an argument is out of range or above :data:`~repro.ch3_proxops.maneuver.MAX_SIZE`
-        in magnitude, ``delta_radius`` is zero or takes the radius to <= 0,
-        ``accel_max`` cannot hold the larger orbit, or the profile time exceeds MAX_SIZE.
+        in magnitude, ``radius``, ``omega`` or a non-zero ``delta_radius`` is below
+        :data:`~repro.ch3_proxops.maneuver.MIN_SIZE` in magnitude, ``delta_radius`` is zero
+        or takes the radius to <= 0, ``accel_max`` cannot hold the larger orbit, or the
+        profile time exceeds MAX_SIZE.
     """
-    # bounded here: the squares below would raise OverflowError, naming no argument
-    y0 = _sized(positive_scalar, "radius", radius, "m")
-    dr = _sized(finite_scalar, "delta_radius", delta_radius, "m")
-    w = _sized(positive_scalar, "omega", omega, "rad/s")
+    # bounded here: the squares below would raise OverflowError, naming no argument; below MIN_SIZE
+    # Ω² y₀ underflows to the zero Eq. 3.79 divides by, and a tiny Δr gives a profile time whose
+    # fifth power underflows to the zero a₂ (Eq. 3.63) divides by
+    y0 = _sized(positive_scalar, "radius", radius, "m", floor=True)
+    dr = _sized(finite_scalar, "delta_radius", delta_radius, "m", floor=True)
+    w = _sized(positive_scalar, "omega", omega, "rad/s", floor=True)
     amax = _sized(positive_scalar, "accel_max", accel_max, "m/s^2")
     if dr == 0.0:
         raise ValueError("delta_radius must be non-zero")
@@ -114,7 +118,7 @@ def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
     omega : float
         Orbit frequency Ω_d (rad/s), >= 0.
     duration : float
-        Profile time t_p,2 (s), > 0; a₂ = 120 Δr / t_p,2⁵ (Eq. 3.63).
+        Profile time t_p,2 (s), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30]; a₂ = 120 Δr / t_p,2⁵ (Eq. 3.63).
 
     Returns
     -------
@@ -130,13 +134,16 @@ def radius_change_profile(t, radius, delta_radius, omega, duration) -> dict:
         If an argument is not real (or a scalar one is an array).
     ValueError
         If an argument is not finite, outside the range given under
-        Parameters, or a scalar one above MAX_SIZE in magnitude.
+        Parameters, a scalar one above MAX_SIZE in magnitude, or ``duration``
+        below MIN_SIZE.
     """
     t = finite("t", t)
     radius = _sized(positive_scalar, "radius", radius, "m")
     delta_radius = _sized(finite_scalar, "delta_radius", delta_radius, "m")
     omega = _sized(nonnegative_scalar, "omega", omega, "rad/s")
-    duration = _sized(positive_scalar, "duration", duration, "s")  # its fifth power would raise OverflowError
+    # its fifth power would raise OverflowError above MAX_SIZE, and below MIN_SIZE underflow to
+    # the zero a₂ divides by
+    duration = _sized(positive_scalar, "duration", duration, "s", floor=True)
     if radius + delta_radius <= 0.0:
         raise ValueError(f"delta_radius = {delta_radius:g} m would take the radius {radius:g} m to "
                          f"{radius + delta_radius:g} m <= 0")
@@ -166,11 +173,11 @@ def change_radius(radius, delta_radius, omega, accel_max, *, duration=None, star
     Parameters
     ----------
     radius : float
-        Initial radius y₀ (m).
+        Initial radius y₀ (m), in [MIN_SIZE, MAX_SIZE] = [1e-30, 1e30].
     delta_radius : float
-        Radius change Δr (m), non-zero; y₀ + Δr > 0.
+        Radius change Δr (m), non-zero, in [MIN_SIZE, MAX_SIZE] in magnitude; y₀ + Δr > 0.
     omega : float
-        Orbit frequency Ω_d (rad/s), held constant.
+        Orbit frequency Ω_d (rad/s), held constant, in [MIN_SIZE, MAX_SIZE].
     accel_max : float
         Largest acceleration F_max/m (m/s²), > Ω_d² max(y₀, y₀ + Δr).
     duration : float, optional
@@ -187,7 +194,8 @@ def change_radius(radius, delta_radius, omega, accel_max, *, duration=None, star
     ValueError
         If an argument is outside the range given under Parameters (or
         ``accel_max`` is too small for the orbit), or it or the profile time
-        is above MAX_SIZE in magnitude (see :func:`radius_change_profile_times`).
+        is above MAX_SIZE in magnitude, or ``radius``, ``delta_radius`` or
+        ``omega`` is below MIN_SIZE (see :func:`radius_change_profile_times`).
     TypeError
         If an argument is not a real number.
 

@@ -13,6 +13,7 @@ import numpy as np
 from scipy import constants
 
 from repro import _checks
+from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0
 
 
@@ -23,17 +24,25 @@ def start_potential(surface_tension, tip_radius, tip_to_extractor):
 
     Parameters
     ----------
-    surface_tension : float
+    surface_tension : float or array_like
         Ionic-liquid surface tension γ (N/m), > 0.
-    tip_radius : float
+    tip_radius : float or array_like
         Emitter tip radius of curvature R_c (m), > 0.
-    tip_to_extractor : float
+    tip_to_extractor : float or array_like
         Tip-to-extractor distance l (m), > R_c / 4.
 
     Returns
     -------
-    float
+    float or ndarray
         Starting potential (V).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
 
     Notes
     -----
@@ -46,6 +55,8 @@ def start_potential(surface_tension, tip_radius, tip_to_extractor):
     gamma = _checks.positive("surface_tension", surface_tension)
     rc = _checks.positive("tip_radius", tip_radius)
     gap = _checks.positive("tip_to_extractor", tip_to_extractor)
+    # before the comparison below, whose own broadcast error would name no parameter
+    broadcast_shape(surface_tension=gamma, tip_radius=rc, tip_to_extractor=gap)
     if np.any(4.0 * gap <= rc):
         raise ValueError(f"tip_to_extractor must exceed tip_radius / 4, got {tip_to_extractor!r}")
     return _checks.scalar_or_array(np.sqrt(gamma * rc / EPSILON_0) * np.log(4.0 * gap / rc))
@@ -56,7 +67,7 @@ def spring_force(stiffness, deflection):
 
     Parameters
     ----------
-    stiffness : float
+    stiffness : float or array_like
         Equivalent spring constant (N/m), > 0.
     deflection : float or array_like
         Deflection magnitude (m), >= 0.
@@ -66,12 +77,21 @@ def spring_force(stiffness, deflection):
     float or ndarray
         Force (N).
 
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
+
     Notes
     -----
     Thesis Eq. 4.31.
     """
     k = _checks.positive("stiffness", stiffness)
     d = _checks.nonnegative("deflection", deflection)
+    broadcast_shape(stiffness=k, deflection=d)
     return _checks.scalar_or_array(k * d)
 
 
@@ -82,7 +102,7 @@ def spring_deflection(force, stiffness):
     ----------
     force : float or array_like
         Force magnitude (N), >= 0.
-    stiffness : float
+    stiffness : float or array_like
         Spring constant (N/m), > 0.
 
     Returns
@@ -90,12 +110,21 @@ def spring_deflection(force, stiffness):
     float or ndarray
         Deflection (m).
 
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
+
     Notes
     -----
     Eq. 4.31 inverted; Table 4.4 ("deflection under gravitational load").
     """
     f = _checks.nonnegative("force", force)
     k = _checks.positive("stiffness", stiffness)
+    broadcast_shape(force=f, stiffness=k)
     return _checks.scalar_or_array(f / k)
 
 
@@ -104,17 +133,25 @@ def leakage_current(capacitance, potential_drop, duration):
 
     Parameters
     ----------
-    capacitance : float
+    capacitance : float or array_like
         Capacitance (F), > 0.
-    potential_drop : float
+    potential_drop : float or array_like
         Potential drop magnitude (V), > 0.
-    duration : float
+    duration : float or array_like
         Time over which it drops (s), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Current (A).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
 
     Notes
     -----
@@ -123,6 +160,7 @@ def leakage_current(capacitance, potential_drop, duration):
     c = _checks.positive("capacitance", capacitance)
     dv = _checks.positive("potential_drop", potential_drop)
     dt = _checks.positive("duration", duration)
+    broadcast_shape(capacitance=c, potential_drop=dv, duration=dt)
     return _checks.scalar_or_array(c * dv / dt)
 
 
@@ -131,18 +169,27 @@ def ion_mass_flow(current, ion_mass):
 
     Parameters
     ----------
-    current : float
+    current : float or array_like
         Beam current (A), > 0.
-    ion_mass : float
+    ion_mass : float or array_like
         Mass of one ion (kg), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Mass flow (kg/s).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
     """
     i = _checks.positive("current", current)
     m = _checks.positive("ion_mass", ion_mass)
+    broadcast_shape(current=i, ion_mass=m)
     return _checks.scalar_or_array(i * m / constants.elementary_charge)
 
 
@@ -151,18 +198,27 @@ def equivalent_exhaust_velocity(force, mass_flow):
 
     Parameters
     ----------
-    force : float
+    force : float or array_like
         Force (N), > 0.
-    mass_flow : float
+    mass_flow : float or array_like
         Mass flow (kg/s), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Exhaust velocity (m/s).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
     """
     f = _checks.positive("force", force)
     mdot = _checks.positive("mass_flow", mass_flow)
+    broadcast_shape(force=f, mass_flow=mdot)
     return _checks.scalar_or_array(f / mdot)
 
 
@@ -171,15 +227,20 @@ def equivalent_specific_impulse(force, mass_flow):
 
     Parameters
     ----------
-    force : float
+    force : float or array_like
         Force (N), > 0.
-    mass_flow : float
+    mass_flow : float or array_like
         Mass flow (kg/s), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Specific impulse (s), with standard gravity g0 = 9.80665 m/s².
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`equivalent_exhaust_velocity`.
     """
     return _checks.scalar_or_array(equivalent_exhaust_velocity(force, mass_flow) / constants.g)
 
@@ -189,18 +250,27 @@ def jet_power(force, exhaust_velocity):
 
     Parameters
     ----------
-    force : float
+    force : float or array_like
         Thrust (N), > 0.
-    exhaust_velocity : float
+    exhaust_velocity : float or array_like
         Exhaust velocity (m/s), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Jet power (W).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
     """
     f = _checks.positive("force", force)
     c = _checks.positive("exhaust_velocity", exhaust_velocity)
+    broadcast_shape(force=f, exhaust_velocity=c)
     return _checks.scalar_or_array(0.5 * f * c)
 
 
@@ -209,16 +279,25 @@ def electric_actuation_power(current, potential):
 
     Parameters
     ----------
-    current : float
+    current : float or array_like
         Source current (A), > 0.
-    potential : float
+    potential : float or array_like
         Source potential (V), > 0.
 
     Returns
     -------
-    float
+    float or ndarray
         Power (W).
+
+    Raises
+    ------
+    TypeError
+        If an argument is not real.
+    ValueError
+        If an argument is not finite or outside the range given under
+        Parameters, or the arguments' shapes do not broadcast together.
     """
     i = _checks.positive("current", current)
     v = _checks.positive("potential", potential)
+    broadcast_shape(current=i, potential=v)
     return _checks.scalar_or_array(i * v)

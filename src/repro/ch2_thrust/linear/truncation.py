@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from repro import _checks
+from repro.ch2_thrust._inputs import whole_steps
 from repro.ch2_thrust.linear.sensitivities import MU_EARTH
 
 
@@ -25,11 +26,12 @@ def gravity_truncation_gp(altitude, inclination=np.radians(51.6441), duration=86
     inclination : float, optional
         Orbit inclination (rad); default the ISS orbit of Table 2.2.
     duration, step : float, optional
-        Sampled span and sample step (s), > 0.
+        Sampled span and sample step (s), > 0; ``duration`` a whole multiple
+        of ``step`` (the record holds ``duration / step`` samples, from 0).
     max_lag : float, optional
-        Largest lag used in the fit (s), at least one ``step`` and shorter
-        than ``duration``; §2.4: the kernel represents lags of about two
-        minutes and below.
+        Largest lag used in the fit (s), a whole multiple of ``step``, at
+        least one ``step`` and shorter than ``duration``; §2.4: the kernel
+        represents lags of about two minutes and below.
     degree_high, degree_low : int, optional
         The "true" and the truncated JGM-3 degree (satkit),
         ``0 <= degree_low < degree_high <= 70``.
@@ -49,8 +51,10 @@ def gravity_truncation_gp(altitude, inclination=np.radians(51.6441), duration=86
     ValueError
         If ``altitude``, ``duration``, ``step``, ``max_lag`` or ``mu`` is not
         finite and > 0, ``inclination`` is not finite, the degrees are out of
-        order or range, or ``max_lag`` is below one step or not shorter than
-        the sampled span.
+        order or range, ``duration`` or ``max_lag`` is not a whole multiple of
+        ``step`` (to within a relative 1e-9: a rounded count would shorten the
+        record or the fitted lags), or ``max_lag`` is below one step or not
+        shorter than the sampled span.
 
     Notes
     -----
@@ -71,14 +75,18 @@ def gravity_truncation_gp(altitude, inclination=np.radians(51.6441), duration=86
     # equal degrees leave no error to fit (a zero sd), swapped ones flip its sign
     if not 0 <= degree_low < degree_high <= 70:
         raise ValueError(f"need 0 <= degree_low < degree_high <= 70 (JGM-3), got degree_low={degree_low}, degree_high={degree_high}")
+    # counted, not rounded down: a span off the grid would silently end the record or the lags early
+    count = whole_steps("duration", duration, "step", step)
+    n_lag = whole_steps("max_lag", max_lag, "step", step)
     # a single lag (zero) leaves the length free (curve_fit returns its start value);
     # a lag as long as the record has no sample pairs
-    if not 1 <= int(max_lag / step) < np.arange(0.0, duration, step).size:
+    if not 1 <= n_lag < count:
         raise ValueError(f"max_lag ({max_lag} s) must be at least one step ({step} s) and shorter than duration ({duration} s)")
     satkit = offline_satkit()  # with the satkit-data files, never the network
     r0 = 6378136.3 + alt
     n = np.sqrt(mu / r0**3)
-    t = np.arange(0.0, float(duration), float(step))
+    # from the count: arange(0, duration, step) would add a sample for a duration a hair past a whole multiple
+    t = np.arange(count) * step
     u = n * t
     raan = np.radians(76.2242)
     ci, si = np.cos(inclination), np.sin(inclination)
@@ -93,7 +101,7 @@ def gravity_truncation_gp(altitude, inclination=np.radians(51.6441), duration=86
     fixed = np.stack([c * pos[:, 0] + s * pos[:, 1], -s * pos[:, 0] + c * pos[:, 1], pos[:, 2]], axis=1)
     diff = np.array([satkit.gravity(p, degree=degree_high) - satkit.gravity(p, degree=degree_low) for p in fixed])
     inertial = np.stack([c * diff[:, 0] - s * diff[:, 1], s * diff[:, 0] + c * diff[:, 1], diff[:, 2]], axis=1)
-    lags = np.arange(int(max_lag / step) + 1)
+    lags = np.arange(n_lag + 1)
     out = {}
     for name, axis in (("radial", rhat), ("along", that), ("cross", hhat)):
         a = np.sum(inertial * axis, axis=1)
