@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import math
 import re
+from html import escape
 
 import pandas as pd
 import pytest
 from markdown_it import MarkdownIt
 
-from repro.published import REGISTRY_COLUMNS
+from repro.published import CATEGORIES, REGISTRY_COLUMNS
 from repro.scorecard import (
+    MISS_REASONS,
     SCORECARD_COLUMNS,
     area_of,
     build_scorecard,
@@ -18,6 +20,7 @@ from repro.scorecard import (
     read_computed_values,
     summary_line,
     table_shape,
+    verdict_line,
     verdict_mismatches,
     write_computed_values,
 )
@@ -127,6 +130,32 @@ def test_verdict_mismatches_flags_both_directions(registry):
     assert set(verdict_mismatches(card)["id"]) == {"thesis.ch4.pass", "thesis.ch4.fail"}
 
 
+def test_verdict_line_says_what_the_rows_not_reproduced_are(registry):
+    card = build_scorecard(registry, {"thesis.ch4.pass": 2841.0, "thesis.ch4.fail": 1000.0, "coulomb.pass": 1.451e-6})
+    misses = card[card["expected"] != "reproduced"]["expected"].value_counts()
+    line = verdict_line(card)
+    assert line.startswith("Every row's status is its documented verdict.")
+    assert f"The {int(misses.sum())} rows not reproduced:" in line
+    for category, count in misses.items():
+        assert f"{count} {category} ({MISS_REASONS[category]})" in line
+    assert verdict_line(card) in scorecard_markdown(card).split("\n")[2]  # beside the headline
+
+
+def test_verdict_line_names_the_rows_that_disagree_with_their_verdict(registry):
+    card = build_scorecard(registry, {"thesis.ch4.pass": 1000.0, "thesis.ch4.fail": 1500e0, "coulomb.pass": 1.451e-6})
+    line = verdict_line(card)
+    assert line.startswith("2 rows disagree with their documented verdict:")
+    assert "thesis.ch4.pass" in line and "thesis.ch4.fail" in line
+    one = build_scorecard(registry, {"thesis.ch4.pass": 1000.0, "thesis.ch4.fail": 1000.0, "coulomb.pass": 1.451e-6})
+    assert verdict_line(one).startswith("1 row disagrees with its documented verdict: thesis.ch4.pass.")
+    many = pd.concat([card] * 3, ignore_index=True)  # 6 disagreeing rows: five named, the rest counted
+    assert verdict_line(many).startswith("6 rows disagree") and "and 1 more." in verdict_line(many)
+
+
+def test_every_category_but_reproduced_has_a_reason():
+    assert set(MISS_REASONS) == set(CATEGORIES) - {"reproduced"}
+
+
 def test_area_of_rejects_an_unknown_prefix():
     with pytest.raises(ValueError, match="area"):
         area_of("nowhere.x")
@@ -173,9 +202,10 @@ def test_the_scorecard_of_the_whole_registry_stays_under_150_kB():
 
 
 def test_summary_page_carries_the_totals_per_work():
-    card = pd.DataFrame({"source": ["thesis", "thesis", "coulomb"], "status": ["pass", "fail", "not yet"]})
+    card = pd.DataFrame({"id": ["thesis.ch4.a", "thesis.ch4.b", "coulomb.c"], "source": ["thesis", "thesis", "coulomb"],
+                         "status": ["pass", "fail", "not yet"], "expected": ["reproduced", "errata", "missing-input"]})
     page = scorecard_summary_html(card)
-    assert summary_line(card) in page
+    assert summary_line(card) in page and escape(verdict_line(card)) in page
     assert "<td>coulomb</td><td>0</td><td>0</td><td>1</td><td>1</td>" in page
     with pytest.raises(TypeError, match="scorecard"):
         scorecard_summary_html(card.drop(columns="status"))

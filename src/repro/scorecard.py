@@ -214,6 +214,49 @@ def verdict_mismatches(scorecard: pd.DataFrame) -> pd.DataFrame:
     return scorecard[passed != reproduced]
 
 
+#: What each category of a row that is not reproduced means, as :func:`verdict_line` words it
+#: (docs/README.md defines the categories).
+MISS_REASONS = {
+    "missing-input": "the source omits a number it needs",
+    "errata": "slips in the source",
+    "inconsistent": "the source contradicts itself",
+    "hardware": "measured data a simulation cannot rerun",
+    "unreproduced": "the real misses",
+}
+#: Most ids :func:`verdict_line` names; a longer list would bury the line it is part of.
+VERDICT_IDS_SHOWN = 5
+
+
+def verdict_line(scorecard: pd.DataFrame) -> str:
+    """The scorecard's verdict in one sentence: whether every row is what its documentation says, and what the misses are.
+
+    Parameters
+    ----------
+    scorecard : pandas.DataFrame
+        Scorecard rows with ``id``, ``status`` and ``expected`` (the category).
+
+    Returns
+    -------
+    str
+        ``"Every row's status is its documented verdict. The K rows not
+        reproduced: N <category> (<what it means>), ..."``; when
+        :func:`verdict_mismatches` finds rows, their count and (the first
+        :data:`VERDICT_IDS_SHOWN`) ids instead of the first sentence.
+    """
+    missed = scorecard[scorecard["expected"] != "reproduced"]
+    counts = missed["expected"].value_counts()
+    parts = [f"{int(counts[c])} {c} ({reason})" for c, reason in MISS_REASONS.items() if counts.get(c, 0)]
+    reasons = (f"The {len(missed)} rows not reproduced: " + ", ".join(parts) + "; each explained in docs/."
+               if parts else "Every row is reproduced.")
+    mismatched = verdict_mismatches(scorecard)
+    if mismatched.empty:
+        return "Every row's status is its documented verdict. " + reasons
+    ids = list(mismatched["id"].astype(str))
+    shown = ", ".join(ids[:VERDICT_IDS_SHOWN]) + (f" and {len(ids) - VERDICT_IDS_SHOWN} more" if len(ids) > VERDICT_IDS_SHOWN else "")
+    count = "1 row disagrees with its" if len(ids) == 1 else f"{len(ids)} rows disagree with their"
+    return f"{count} documented verdict: {shown}. " + reasons
+
+
 SHAPE_TABLES = (
     ("Table 2.5 (410 km)", "thesis.table2_5.", None),
     ("Table 2.6 (700 km)", "thesis.table2_6.", None),

@@ -18,7 +18,7 @@ from collections.abc import Iterable
 import pandas as pd
 
 from repro.published import CATEGORIES, PAPERS
-from repro.scorecard import STATUSES, area_of, chapter_of, summary_line, table_shape
+from repro.scorecard import STATUSES, area_of, chapter_of, summary_line, table_shape, verdict_line
 
 #: How the Markdown scorecard marks a stated limit in the published column.
 LIMIT_SIGN = {"": "", "upper": "≤ ", "lower": "≥ ", "decade": "decade of "}
@@ -104,11 +104,12 @@ def scorecard_summary_html(scorecard: pd.DataFrame, details: str | None = None) 
     Raises
     ------
     TypeError
-        If ``scorecard`` is not a DataFrame with ``source`` and ``status``
-        columns, or ``details`` is not a string.
+        If ``scorecard`` is not a DataFrame with ``id``, ``source``, ``status``
+        and ``expected`` columns, or ``details`` is not a string.
     """
-    if not isinstance(scorecard, pd.DataFrame) or not {"source", "status"} <= set(scorecard.columns):
-        raise TypeError("scorecard must be a DataFrame with 'source' and 'status' columns (from build_scorecard)")
+    if not isinstance(scorecard, pd.DataFrame) or not {"id", "source", "status", "expected"} <= set(scorecard.columns):
+        raise TypeError("scorecard must be a DataFrame with 'id', 'source', 'status' and 'expected' columns "
+                        "(from build_scorecard)")
     if details is not None and not isinstance(details, str):
         raise TypeError(f"details must be the scorecard's Markdown text, got {type(details).__name__}")
     rows = []
@@ -134,7 +135,8 @@ def scorecard_summary_html(scorecard: pd.DataFrame, details: str | None = None) 
             '<html><head><meta charset="utf-8"><title>Scorecard summary</title>'
             "<style>table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}</style></head><body>",
             "<h1>Reproduction scorecard: summary</h1>",
-            f'<p class="scorecard-summary"><strong>{html.escape(summary_line(scorecard))}</strong></p>',
+            f'<p class="scorecard-summary"><strong>{html.escape(summary_line(scorecard))}</strong> '
+            f'{html.escape(verdict_line(scorecard))}</p>',
             f"<table><thead><tr>{header}</tr></thead><tbody>",
             *rows,
             "</tbody></table>",
@@ -290,7 +292,7 @@ def scorecard_markdown(scorecard: pd.DataFrame) -> str:
     str
         The Markdown document.
     """
-    lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}**", ""]
+    lines = ["# Reproduction scorecard", "", f"**{summary_line(scorecard)}** {verdict_line(scorecard)}", ""]
     lines += [
         "Published values are as printed; computed values are converted to the printed unit. "
         "`rel error` = (computed − published) / |published|. A row passes when "
