@@ -14,7 +14,7 @@ from repro.coulomb.mesh import switch_knot_sets
 from repro.coulomb.problems import random_problems
 from repro.coulomb.strategy import CERTIFIED, STATED_LIMIT_STEPS, STUDY_APPROACH, STUDY_SINGLE, Strategy
 from repro.coulomb.transcription import MIN_SEGMENT_NODES
-from repro.coulomb.transcription import holding_force
+from repro.coulomb.transcription import _fuel_is_free, holding_force
 
 
 def _assert_certified(r):
@@ -134,6 +134,28 @@ def test_coulomb_along_track_min_time_stall_is_certified_or_raised():
     _assert_certified(r)
     assert r.separation[-1] == pytest.approx(b["separation"])
     assert r.psi[-1] == pytest.approx(b["psi"])
+
+
+@pytest.mark.solver
+def test_coulomb_fuel_without_ep_starts_from_min_acceleration_and_is_certified():
+    # seed 7 problem 34 of benchmarks/coulomb_random_problems.py: radial 13.26 -> 67.30 m min fuel, a fixed final
+    # time. With no EP every path costs 0; from the min-time start IPOPT ended on a jagged control that re-propagated
+    # 9.7e-3, 1.3e-3, 1.8e-4 at 40, 60, 90 nodes (knotted at its spurious "switches": 5.4e-2, 3.0e-3) and raised
+    p = random_problems(40, seed=7)[34]
+    a, b, tf = p["initial"], p["final"], p["final_time"]
+    assert p["cost"] == "fuel" and _fuel_is_free(a, b, 3e-5)
+    along_track = {"separation": 30.0, "psi": -math.pi / 2}
+    assert not _fuel_is_free(a, along_track, 3e-5) and _fuel_is_free(a, along_track, 0.0)
+    trace = []
+    r = solve_reconfiguration(a, b, "fuel", final_time=tf, trace=trace)
+    _assert_certified(r)
+    assert r.cost == "fuel" and r.objective == pytest.approx(0.0, abs=1e-9) and r.final_time == pytest.approx(tf)
+    assert [(e["stage"], e["result"].cost) for e in trace[:2]] == [("start", "acceleration"), ("warm", "fuel")]
+    # the studies' strategies do not start from a min time, nor from this: their chains are the paper's
+    trace = []
+    solve_reconfiguration(a, b, "fuel", final_time=tf, coulomb_limit=r.coulomb_limit, strategy=STUDY_SINGLE,
+                          on_miss="return", trace=trace)
+    assert [(e["stage"], e["result"].cost) for e in trace] == [("cold", "fuel")]
 
 
 class _Step:

@@ -9,7 +9,8 @@ configures its stages. With the default, :data:`repro.coulomb.strategy.CERTIFIED
    times of §V are 0.5-0.8 orbits) unless a final time is given; minimum
    time with IPOPT's limited-memory Hessian (:data:`MIN_TIME_HESSIAN`; the
    exact one where that does not converge); minimum power and fuel warm
-   started from that minimum time (cold again where that does not converge);
+   started from that minimum time (cold again where that does not converge),
+   a fuel that costs 0 on every path (no EP) from the minimum acceleration;
 2. continuation in the Coulomb limit where the limit is degenerate (no
    larger than an end state's holding force: the control must then sit on
    its bound at that end): the limit lowered from 10 % (at least 1 µN)
@@ -54,7 +55,7 @@ from repro.coulomb.solution import COSTS, Reconfiguration, ReconfigurationNotCer
 from repro.coulomb.solve import reconfigure
 from repro.coulomb.strategy import (CERTIFIED, CONTINUATION_STEPS, DEFAULT_LIMIT_MARGIN, KNOT_MAX_ITER,
                                     MIN_TIME_HESSIAN, REMESH_PASSES, REMESH_WITHIN, Strategy)
-from repro.coulomb.transcription import _check_max_iter, holding_force
+from repro.coulomb.transcription import _check_max_iter, _fuel_is_free, holding_force
 
 #: The certificates' limits (the registry's certificate rows): final-state error / initial separation,
 #: and the Hamiltonian's largest node distance from its constant (dimensionless).
@@ -149,7 +150,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
         Keys ``separation`` (m), ``psi`` (rad), ``theta`` (rad); rates zero; inside the NLP's box
         (|ψ| ≤ 4π, |θ| ≤ 1.4 rad). Missing keys: 25 m, 0 rad, 0 rad.
     cost : {"time", "acceleration", "fuel", "power"}
-        Eqs. 23, 24, 26, 27.
+        Eqs. 23, 24, 26, 27. Minimum fuel without EP costs 0 on every path (any feasible one is a minimum): with a
+        final time, the one returned comes from a minimum-acceleration start (a smooth control).
     final_time : float, optional
         Fixed final time (s); required for ``acceleration`` (no finite optimum with it free).
     coulomb_limit : float, optional
@@ -301,7 +303,8 @@ def solve_reconfiguration(initial, final, cost, *, final_time=None, coulomb_limi
     elif strategy.knotting == "approach":
         return finish(_knotted_at_approach(solve, nodes, guess, strategy, propagation_bound, knot_iter))
     else:
-        r = _first_solve(solve, nodes, cost, strategy, guess, final_time_guess)
+        free_fuel = cost == "fuel" and final_time is not None and _fuel_is_free(initial, final, ep_limit)
+        r = _first_solve(solve, nodes, cost, strategy, guess, final_time_guess, free_fuel)
         if not (r.success or strategy.fallbacks):
             give_up(r)
     best, reported = r, []  # the attempts the error may report
@@ -396,26 +399,28 @@ def _min_time(solve, stage, n, strategy, **kwargs):
     return solve(stage, n, **kwargs)
 
 
-def _first_solve(solve, nodes, cost, strategy, guess, final_time_guess):
+def _first_solve(solve, nodes, cost, strategy, guess, final_time_guess, free_fuel=False):
     """The first grid's one-polynomial solve: warm started from ``guess`` where one is given (the cold start where
     that does not converge, with the strategy's fallbacks), else :func:`_cold_start`."""
     if guess is None:
-        return _cold_start(solve, nodes, cost, strategy, final_time_guess)
+        return _cold_start(solve, nodes, cost, strategy, final_time_guess, free_fuel)
     r = _min_time(solve, "warm", nodes, strategy, guess=guess) if cost == "time" else solve("warm", nodes, guess=guess)
     if not r.success and strategy.fallbacks:
-        r = _cold_start(solve, nodes, cost, strategy, final_time_guess)
+        r = _cold_start(solve, nodes, cost, strategy, final_time_guess, free_fuel)
     return r
 
 
-def _cold_start(solve, nodes, cost, strategy, final_time_guess=None):
+def _cold_start(solve, nodes, cost, strategy, final_time_guess=None, free_fuel=False):
     """The first grid's cold one-polynomial solve: minimum time with the strategy's Hessian (:func:`_min_time`);
     minimum power and fuel warm started from that minimum time with a free final time where the strategy says so
     (cold where the warm start does not converge), else cold; minimum acceleration cold (its cost is quadratic: the
-    exact Hessian converges)."""
+    exact Hessian converges). ``free_fuel`` (min fuel costs 0 on every path, a fixed final time): from the min
+    acceleration at that time, a smooth control (from a min time IPOPT ends on a jagged one, re-propagating worse)."""
     if cost == "acceleration" or (cost != "time" and not strategy.warm_from_min_time):
         return solve("cold", nodes, final_time_guess=final_time_guess)
     stage, start_kw = ("cold", {}) if cost == "time" else ("start", {"cost": "time", "final_time": None})
-    start = _min_time(solve, stage, nodes, strategy, final_time_guess=final_time_guess, **start_kw)
+    start = (solve("start", nodes, cost="acceleration") if free_fuel else
+             _min_time(solve, stage, nodes, strategy, final_time_guess=final_time_guess, **start_kw))
     if cost == "time":
         return start
     r = solve("warm", nodes, guess=start if start.success else None)

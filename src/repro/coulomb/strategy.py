@@ -60,7 +60,9 @@ class Strategy:
         the exact one.
     warm_from_min_time : bool
         Without a ``guess``, minimum power and fuel start from a minimum-time solve of the same problem
-        (free final time); False: cold.
+        (free final time), but a minimum fuel that costs 0 on every path (no EP,
+        ``repro.coulomb.transcription._fuel_is_free``) at a fixed final time from the minimum acceleration at
+        that time: any feasible path is a minimum, and IPOPT stays near that one's smooth control; False: cold.
     fallbacks : bool
         Retry a solve that did not converge (the exact Hessian, a cold start) and knot from its last
         iterate; False: a one-polynomial (or approach-knotted) solve that does not converge ends the path.

@@ -104,6 +104,18 @@ def holding_force(initial, final, mass1, mass2, omega):
     return max(abs(holding_controls(x0)[0]), abs(holding_controls(xf)[0])) * force_scale
 
 
+def _radial(x0, xf):
+    """Whether both non-dimensional end states lie on the radial axis (ψ = 0 or π, θ = 0): the NLP then has no EP."""
+    return abs(math.cos(x0[0])) > 1 - 1e-9 and abs(math.cos(xf[0])) > 1 - 1e-9 and x0[4] == 0 and xf[4] == 0
+
+
+def _fuel_is_free(initial, final, ep_limit):
+    """Whether minimum fuel (Eq. 26) costs 0 on every path: the NLP bounds the EP forces to 0, on the radial axis
+    (both ends at ψ = 0 or π, θ = 0) or with ``ep_limit`` 0 (N). Then any feasible path is a minimum. End states as
+    :func:`holding_force`'s (checked alike: TypeError, ValueError)."""
+    return ep_limit == 0 or _radial(_endpoint("initial", initial, 1.0), _endpoint("final", final, 1.0))
+
+
 #: Fewest LGL nodes in one segment of a knotted mesh.
 MIN_SEGMENT_NODES = 6
 #: points of the re-propagated path (over t_f) at which the bounds and the touch points are found
@@ -329,7 +341,7 @@ def transcribe(initial, final, cost, nodes, *, coulomb_limit, ep_limit, final_ti
                               f"be positive and below both end separations ({min(ends) * length_ref:g} m)")
 
     hold0, holdf = holding_controls(x0), holding_controls(xf)
-    radial = abs(math.cos(x0[0])) > 1 - 1e-9 and abs(math.cos(xf[0])) > 1 - 1e-9 and x0[4] == 0 and xf[4] == 0
+    radial = _radial(x0, xf)
     if coulomb_limit is None:
         coulomb_limit = max(abs(hold0[0]), abs(holdf[0])) * force_scale
     coulomb_limit = _checks.positive_limit("coulomb_limit", coulomb_limit)
