@@ -36,6 +36,10 @@ __all__ = [
 #: HiGHS feasibility tolerances: tight enough that dynamics, waypoints and
 #: bounds hold to 1e-8 (the default 1e-7 is not).
 HIGHS_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+#: Inputs (m/s²) a problem may ask for to be solved as given. Those tolerances are absolute: at 1e-10 m/s²
+#: they exceed the inputs (the plan comes back far from optimal, or "unreachable"), and near HiGHS's
+#: infinity (1e20) the states are lost; a problem outside the band is solved scaled into it.
+SCALE_BAND = (1e-4, 1e4)
 
 
 class InfeasibleWaypointError(ValueError):
@@ -275,9 +279,21 @@ def _solve(points, indices, dt, u_max, x0, a_matrix):
     # imported here: scipy.optimize is a third of every other air-bearing figure job's start-up
     from scipy.optimize import linprog
 
-    cost, a_ub, b_ub, a_eq, b_eq, bounds, n = _build(points, indices, dt, u_max, x0, a_matrix)
+    # the inputs the legs ask for, |Δx|/τ² (or u_max if less): the LP is linear in positions, velocities
+    # and inputs together, so dividing all by a power of two (exact) and the solution back is the same plan
+    start = [(x0[0], x0[1])] + [(p.x, p.y) for p in points[:-1]]
+    need = max((max(abs(p.x - a), abs(p.y - b)) / p.tau**2 for p, (a, b) in zip(points, start) if p.tau > 0),
+               default=0.0)
+    size = min(u_max, need) or u_max
+    scale = 1.0 if SCALE_BAND[0] <= size <= SCALE_BAND[1] else 2.0 ** round(np.log2(size))
+    if scale != 1.0:
+        points = [Waypoint(p.x / scale, p.y / scale, p.tau, p.stop, None if p.velocity is None else
+                           (p.velocity[0] / scale, p.velocity[1] / scale)) for p in points]
+    cost, a_ub, b_ub, a_eq, b_eq, bounds, n = _build(points, indices, dt, u_max / scale, x0 / scale, a_matrix)
     result = linprog(cost, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs",
                      options=HIGHS_OPTIONS)
+    if result.x is not None:
+        result.x = result.x * scale
     return result, n
 
 
@@ -321,7 +337,8 @@ def plan_waypoints(waypoints, dt, u_max, x0=(0.0, 0.0, 0.0, 0.0), printed_transi
     ERRATA: Eq. 14's transition matrix is corrected (:func:`transition_matrix`);
     Eq. 15 prints the strict ``|u| < u_max``, a linear program needs the closed
     set ``|u| <= u_max`` (docs/errata.md). Infeasibility is located by solving the
-    prefixes ``W[0..j]``: the first infeasible prefix names the waypoint.
+    prefixes ``W[0..j]``: the first infeasible prefix names the waypoint. A problem
+    whose legs ask for inputs outside :data:`SCALE_BAND` is solved scaled by a power of two.
     """
 
     points, indices, dt, u_max, x0 = _check_problem(waypoints, dt, u_max, x0)

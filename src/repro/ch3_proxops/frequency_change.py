@@ -2,9 +2,17 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from repro._checks import positive_scalar
 from repro.ch3_proxops.joining import holds_orbit
 from repro.ch3_proxops.maneuver import Maneuver, _profile_time, _set_start, _sized, _zeros
+
+#: Ratio Ω₀ / Ω_d above which a slow-down's second half is counted back from Ω_d
+#: (:meth:`ChangeFrequency._profile`).
+#: Eq. 3.84 counted from Ω₀ carries a round-off of about 1e-16 Ω₀: below this ratio that is under 1e-12 of Ω_d,
+#: and the printed form is kept.
+FROM_END_RATIO = 1e3
 
 
 def frequency_change_profile_time(omega_start: float, omega_end: float) -> float:
@@ -47,6 +55,8 @@ class ChangeFrequency(Maneuver):
 
     a_x = -a₃ t² (t - t_p,3)² (Eq. 3.81), Ω(t) = Ω₀ + ΔΩ(t) (Eq. 3.84),
     a_y = -r_d Ω² (Eq. 3.87), Δθ(t) = Ω₀ t + a₃ t⁴ (2t² - 6 t_p,3 t + 5 t_p,3²)/(60 r_d).
+    A slow-down to Ω_d < Ω₀ / :data:`FROM_END_RATIO` evaluates the second half of Eq. 3.84
+    from its end, Ω(t) = Ω_d - ΔΩ(t_p,3 - t), so Ω stays accurate relative to itself and ends at Ω_d.
 
     ERRATA (docs/errata.md): Eq. 3.96 prints a₃ with (Ω_d + Ω₀) for (Ω_d + Ω₀)⁶ (wrong
     units); a₃ = 30 r_d (Ω_d - Ω₀) / t_p,3⁵ (Eq. 3.86) is used. Eq. 3.100 prints
@@ -79,6 +89,14 @@ class ChangeFrequency(Maneuver):
         ax = -a3 * t**2 * (t - tp) ** 2  # Eq. 3.81
         dax = -2.0 * a3 * t * (t - tp) ** 2 - 2.0 * a3 * t**2 * (t - tp)  # Eq. 3.82
         omega = w0 + a3 * t**3 / (30.0 * r) * (6.0 * t**2 - 15.0 * t * tp + 10.0 * tp**2)  # Eq. 3.84
+        if self.omega_start > FROM_END_RATIO * self.omega_end:
+            # counted from Ω₀, the round-off (~1e-16 Ω₀) would swamp an Ω_d far below Ω₀: the end frequency
+            # would miss Ω_d (even turn negative) and no maneuver at Ω_d would stitch on. The profile is symmetric,
+            # ΔΩ(t) = (Ω_d - Ω₀) - ΔΩ(t_p - t), so the second half counted back from Ω_d is the same Ω
+            # with a round-off relative to Ω itself
+            s = tp - t
+            back = self.omega_end - a3 * s**3 / (30.0 * r) * (6.0 * s**2 - 15.0 * s * tp + 10.0 * tp**2)
+            omega = np.where(t > 0.5 * tp, back, omega)
         ay = -r * omega**2  # Eq. 3.87
         day = -2.0 * r * omega * (-ax / r)
         angle = w0 * t + a3 * t**4 / (60.0 * r) * (2.0 * t**2 - 6.0 * tp * t + 5.0 * tp**2)  # Eq. 3.100 corrected
