@@ -189,6 +189,9 @@ def test_bad_spiral_and_integrator_arguments_name_the_parameter(call, name):
     [
         (lambda: spiral_state([0.0, 1.0], [0.4, 0.5], *FLOOR[1:]), "r0"),
         (lambda: spiral_waypoints(*FLOOR, 120.0, 4, stop_last="no"), "stop_last"),
+        (lambda: spiral_waypoints(*FLOOR, 120.0, 3.0), "n"),
+        (lambda: spiral_waypoints(*FLOOR, 120.0, True), "n"),
+        (lambda: escape_time("0.4", *FLOOR[1:]), "r0"),
         (lambda: design_flat_floor_spiral([0.4, 0.5], 1.5, 120.0), "r_start"),
         (lambda: twobody.integrate_tangential_thrust(1.0, 1e-3, 1.0, [1.0, 2.0], 3), "t_end"),
     ],

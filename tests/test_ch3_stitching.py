@@ -173,3 +173,9 @@ def test_random_chains_stitch_and_fly(seed):
     assert np.max(s.accel_magnitude) <= amax * (1 + 1e-12)
     assert np.max(s.accel_radial) <= 1e-12 * amax
     assert reintegration_error(seg, n_points=101) <= 1e-6 * float(np.min(s.radius))
+
+
+def test_a_mismatch_just_above_the_tolerance_gives_its_size():
+    """Two radii 2e-9 apart print equal to 9 digits: the message says by how much they differ."""
+    with pytest.raises(ValueError, match=r"radius 10 m != 10 m \(they differ by 2e-09 of the larger radius, more than 1e-09\)"):
+        stitch([join_orbit(10.0, 1e-3, 1e-4), coast(10.0 * (1 + 2e-9), 1e-3, 100.0)])

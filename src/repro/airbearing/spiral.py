@@ -58,6 +58,8 @@ def orbital_speed(r0, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         If an argument is not finite or not > 0.
 
@@ -89,6 +91,8 @@ def gamma_ratio(r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         If an argument is not finite or not > 0.
 
@@ -121,6 +125,8 @@ def escape_time_eq2(r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         Non-positive argument, or ``gamma >= 1/2`` (no escape exists).
 
@@ -153,6 +159,8 @@ def escape_time_eq6(r0, accel, gamma):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         Non-positive argument, or ``gamma >= 1/2``.
 
@@ -186,6 +194,8 @@ def escape_time_eq7(r0, mu, gamma):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         Non-positive argument, or ``gamma >= 1/2``.
 
@@ -219,6 +229,8 @@ def escape_time(r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         Non-positive argument (named), or ``gamma >= 1/2``.
 
@@ -265,6 +277,8 @@ def escape_radius(t, r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         ``t < 0`` or ``t >= v0 / a_p``, a non-positive ``r0``, ``accel`` or
         ``mu``, or ``gamma >= 1/2`` (no escape), each named.
@@ -298,6 +312,8 @@ def radius_at_escape(r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         Non-positive argument, or ``gamma >= 1/2``.
 
@@ -333,6 +349,8 @@ def spiral_angle(t, r0, accel, mu, theta0=0.0):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         If ``t`` is outside [0, v0 / a_p), or ``r0``, ``accel`` or ``mu`` is
         not > 0.
@@ -443,6 +461,8 @@ def revolution_spacing(r0, accel, mu):
 
     Raises
     ------
+    TypeError
+        If an argument is not a real number or array of real numbers.
     ValueError
         If an argument is not finite or not > 0.
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from repro._checks import flag, is_number, positive_scalar
+from repro._checks import flag, integer, is_number, positive_scalar
 from repro.airbearing.spiral import escape_time, radius_at_escape, spiral_state
 
 __all__ = ["SpiralDesign", "design_flat_floor_spiral", "spiral_waypoints"]
@@ -125,11 +125,11 @@ def spiral_waypoints(r0, accel, mu, total_time, n, theta0=0.0, stop_last=False):
     ------
     TypeError
         If ``r0``, ``accel``, ``mu``, ``total_time`` or ``theta0`` is not a
-        single real number, or ``stop_last`` is not a bool.
+        single real number, ``n`` is not an integer, or ``stop_last`` is not a
+        bool.
     ValueError
         If ``r0``, ``accel`` or ``mu`` is not > 0, ``gamma >= 1/2``, ``theta0``
-        is not finite, ``total_time`` is not in (0, escape time], or ``n`` is not
-        an integer >= 1.
+        is not finite, ``total_time`` is not in (0, escape time], or ``n`` < 1.
 
     Notes
     -----
@@ -137,8 +137,7 @@ def spiral_waypoints(r0, accel, mu, total_time, n, theta0=0.0, stop_last=False):
     """
     r0, accel, mu = positive_scalar("r0", r0), positive_scalar("accel", accel), positive_scalar("mu", mu)
     total_time = positive_scalar("total_time", total_time)
-    if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
+    n = integer("n", n, minimum=1)
     flag("stop_last", stop_last)
     if not is_number(theta0):
         raise TypeError(f"theta0 must be a single real number, got {theta0!r}")

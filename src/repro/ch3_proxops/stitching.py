@@ -69,12 +69,14 @@ def _check_boundary(k, prev, nxt, prev_end: ManeuverSample, next_start: Maneuver
     where = f"{_label(k, prev)} -> {_label(k + 1, nxt)}"
     scale_r = max(prev_end.radius[0], next_start.radius[0])
     scale_w = max(abs(prev_end.omega[0]), abs(next_start.omega[0]), 1e-300)
-    if abs(prev_end.radius[0] - next_start.radius[0]) > MATCH_RTOL * scale_r:
-        raise ValueError(f"cannot stitch {where}: radius {prev_end.radius[0]:.9g} m != {next_start.radius[0]:.9g} m")
-    if abs(prev_end.height[0] - next_start.height[0]) > MATCH_RTOL * scale_r:
-        raise ValueError(f"cannot stitch {where}: height {prev_end.height[0]:.9g} m != {next_start.height[0]:.9g} m")
-    if abs(prev_end.omega[0] - next_start.omega[0]) > MATCH_RTOL * scale_w:
-        raise ValueError(f"cannot stitch {where}: frequency (omega) {prev_end.omega[0]:.9g} rad/s != {next_start.omega[0]:.9g} rad/s")
+    # the relative mismatch beside the two values: a miss just above MATCH_RTOL prints two equal-looking numbers
+    for quantity, unit, a, b, scale in (("radius", "m", prev_end.radius[0], next_start.radius[0], scale_r),
+                                        ("height", "m", prev_end.height[0], next_start.height[0], scale_r),
+                                        ("frequency (omega)", "rad/s", prev_end.omega[0], next_start.omega[0], scale_w)):
+        if abs(a - b) > MATCH_RTOL * scale:
+            of = "frequency" if unit == "rad/s" else "radius"  # heights are matched on the radius' scale
+            raise ValueError(f"cannot stitch {where}: {quantity} {a:.9g} {unit} != {b:.9g} {unit} (they differ by "
+                             f"{abs(a - b) / scale:.2g} of the larger {of}, more than {MATCH_RTOL:g})")
     if nxt.start_angle is not None:
         diff = np.angle(np.exp(1j * (nxt.start_angle - end_angle)))
         if abs(diff) > MATCH_RTOL * 2 * np.pi:
