@@ -40,3 +40,11 @@ def test_generator_accepts_only_a_numpy_generator():
     for value in (1, None, np.random.RandomState(1)):
         with pytest.raises(TypeError, match="rng must be a numpy.random.Generator"):
             _checks.generator("rng", value)
+
+
+def test_broadcast_shape_names_every_array_argument_of_a_mismatch():
+    assert _checks.broadcast_shape(a=np.ones(3), b=2.0, c=None) == (3,)
+    assert _checks.broadcast_shape(a=np.ones((2, 1)), b=np.ones(3)) == (2, 3)
+    with pytest.raises(ValueError, match=r"a, b must be scalars or arrays whose shapes broadcast together, "
+                                         r"got a \(3,\), b \(4,\)"):
+        _checks.broadcast_shape(a=np.ones(3), b=np.ones(4))

@@ -353,3 +353,32 @@ def generator(name: str, value) -> np.random.Generator:
     if not isinstance(value, np.random.Generator):
         raise TypeError(f"{name} must be a numpy.random.Generator, got {type(value).__name__}")
     return value
+
+
+# numpy's own broadcast error names no parameter
+def broadcast_shape(**arrays) -> tuple[int, ...]:
+    """The shape the named arguments broadcast to, refused by name when they do not broadcast.
+
+    Parameters
+    ----------
+    **arrays : numpy.ndarray, float or None
+        Checked arguments by parameter name (any unit); None, an unset option, is skipped.
+
+    Returns
+    -------
+    tuple of int
+        Their common broadcast shape (``()`` for scalars).
+
+    Raises
+    ------
+    ValueError
+        If the shapes do not broadcast together; the message names each array
+        argument with its shape.
+    """
+    shapes = {name: np.shape(value) for name, value in arrays.items() if value is not None}
+    try:
+        return np.broadcast_shapes(*shapes.values())
+    except ValueError:
+        given = ", ".join(f"{name} {shape}" for name, shape in shapes.items() if shape)
+        raise ValueError(f"{', '.join(shapes)} must be scalars or arrays whose shapes broadcast together, "
+                         f"got {given}") from None

@@ -9,7 +9,6 @@ from __future__ import annotations
 import numpy as np
 
 from repro import _checks
-from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0, field_reduction_factor, surface_gravity
 
 
@@ -17,7 +16,7 @@ def _geometry_factor(charge_radius, vehicle_radius, **arrays):
     """``A_s A_v² / (A_s + A_v)²`` of Eq. 4.15 (m²), the radii checked with the other ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
-    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
+    _checks.broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     a_s, a_v = np.pi * rs**2, np.pi * rv**2
     return rs, a_s * a_v**2 / (a_s + a_v) ** 2
 
@@ -92,7 +91,7 @@ def anchoring_force(mass, radius, period):
     m = _checks.positive("mass", mass)
     r = _checks.positive("radius", radius)
     p = _checks.positive("period", period)
-    broadcast_shape(mass=m, radius=r, period=p)
+    _checks.broadcast_shape(mass=m, radius=r, period=p)
     return _checks.scalar_or_array(m * r * (2.0 * np.pi / p) ** 2)
 
 

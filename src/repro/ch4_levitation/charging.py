@@ -12,7 +12,6 @@ import numpy as np
 from scipy import constants
 
 from repro import _checks
-from repro.ch4_levitation._shapes import broadcast_shape
 
 EPSILON_0 = constants.epsilon_0  # F/m
 GRAVITATIONAL_CONSTANT = constants.G  # m^3 kg^-1 s^-2
@@ -90,7 +89,7 @@ def vehicle_charge(capacitance, potential):
     """
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
-    broadcast_shape(capacitance=c, potential=v)
+    _checks.broadcast_shape(capacitance=c, potential=v)
     return _checks.scalar_or_array(c * v)
 
 
@@ -120,7 +119,7 @@ def surface_gravity(radius, bulk_density):
     """
     r = _checks.positive("radius", radius)
     rho = _checks.positive("bulk_density", bulk_density)
-    broadcast_shape(radius=r, bulk_density=rho)
+    _checks.broadcast_shape(radius=r, bulk_density=rho)
     return _checks.scalar_or_array(4.0 / 3.0 * np.pi * GRAVITATIONAL_CONSTANT * rho * r)
 
 
@@ -159,7 +158,7 @@ def natural_levitation_potential(surface_gravity, mass, capacitance, electric_fi
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     e = _checks.positive("electric_field", electric_field)
-    broadcast_shape(surface_gravity=g, mass=m, capacitance=c, electric_field=e)
+    _checks.broadcast_shape(surface_gravity=g, mass=m, capacitance=c, electric_field=e)
     return _checks.scalar_or_array(m * g / (c * e))
 
 
@@ -193,7 +192,7 @@ def natural_levitation_gravity(potential, mass, capacitance, electric_field):
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     e = _checks.positive("electric_field", electric_field)
-    broadcast_shape(potential=v, mass=m, capacitance=c, electric_field=e)
+    _checks.broadcast_shape(potential=v, mass=m, capacitance=c, electric_field=e)
     return _checks.scalar_or_array(c * v * e / m)
 
 
@@ -229,7 +228,7 @@ def natural_levitation_max_radius(potential, mass, capacitance, electric_field, 
     """
     g = natural_levitation_gravity(potential, mass, capacitance, electric_field)
     rho = _checks.positive("bulk_density", bulk_density)
-    broadcast_shape(potential=potential, mass=mass, capacitance=capacitance, electric_field=electric_field,
+    _checks.broadcast_shape(potential=potential, mass=mass, capacitance=capacitance, electric_field=electric_field,
                     bulk_density=rho)
     return _checks.scalar_or_array(np.asarray(g) / (4.0 / 3.0 * np.pi * GRAVITATIONAL_CONSTANT * rho))
 
@@ -269,7 +268,7 @@ def field_reduction_factor(height, charge_radius):
     """
     h = _checks.positive("height", height)
     rs = _checks.positive("charge_radius", charge_radius)
-    broadcast_shape(height=h, charge_radius=rs)
+    _checks.broadcast_shape(height=h, charge_radius=rs)
     s = np.hypot(h, rs)
     with np.errstate(under="ignore", over="ignore"):  # both end in δ = 0, refused below
         delta = (rs / s) * (rs / (s + h))
@@ -286,7 +285,7 @@ def _areas(charge_radius, vehicle_radius, **arrays):
     """``r_s`` and the two circular areas, the radii checked together with the other checked ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
-    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
+    _checks.broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     return rs, np.pi * rs**2, np.pi * rv**2
 
 

@@ -13,7 +13,6 @@ import numpy as np
 from scipy import constants
 
 from repro import _checks
-from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0
 
 
@@ -56,7 +55,7 @@ def start_potential(surface_tension, tip_radius, tip_to_extractor):
     rc = _checks.positive("tip_radius", tip_radius)
     gap = _checks.positive("tip_to_extractor", tip_to_extractor)
     # before the comparison below, whose own broadcast error would name no parameter
-    broadcast_shape(surface_tension=gamma, tip_radius=rc, tip_to_extractor=gap)
+    _checks.broadcast_shape(surface_tension=gamma, tip_radius=rc, tip_to_extractor=gap)
     if np.any(4.0 * gap <= rc):
         raise ValueError(f"tip_to_extractor must exceed tip_radius / 4, got {tip_to_extractor!r}")
     return _checks.scalar_or_array(np.sqrt(gamma * rc / EPSILON_0) * np.log(4.0 * gap / rc))
@@ -91,7 +90,7 @@ def spring_force(stiffness, deflection):
     """
     k = _checks.positive("stiffness", stiffness)
     d = _checks.nonnegative("deflection", deflection)
-    broadcast_shape(stiffness=k, deflection=d)
+    _checks.broadcast_shape(stiffness=k, deflection=d)
     return _checks.scalar_or_array(k * d)
 
 
@@ -124,7 +123,7 @@ def spring_deflection(force, stiffness):
     """
     f = _checks.nonnegative("force", force)
     k = _checks.positive("stiffness", stiffness)
-    broadcast_shape(force=f, stiffness=k)
+    _checks.broadcast_shape(force=f, stiffness=k)
     return _checks.scalar_or_array(f / k)
 
 
@@ -160,7 +159,7 @@ def leakage_current(capacitance, potential_drop, duration):
     c = _checks.positive("capacitance", capacitance)
     dv = _checks.positive("potential_drop", potential_drop)
     dt = _checks.positive("duration", duration)
-    broadcast_shape(capacitance=c, potential_drop=dv, duration=dt)
+    _checks.broadcast_shape(capacitance=c, potential_drop=dv, duration=dt)
     return _checks.scalar_or_array(c * dv / dt)
 
 
@@ -189,7 +188,7 @@ def ion_mass_flow(current, ion_mass):
     """
     i = _checks.positive("current", current)
     m = _checks.positive("ion_mass", ion_mass)
-    broadcast_shape(current=i, ion_mass=m)
+    _checks.broadcast_shape(current=i, ion_mass=m)
     return _checks.scalar_or_array(i * m / constants.elementary_charge)
 
 
@@ -218,7 +217,7 @@ def equivalent_exhaust_velocity(force, mass_flow):
     """
     f = _checks.positive("force", force)
     mdot = _checks.positive("mass_flow", mass_flow)
-    broadcast_shape(force=f, mass_flow=mdot)
+    _checks.broadcast_shape(force=f, mass_flow=mdot)
     return _checks.scalar_or_array(f / mdot)
 
 
@@ -270,7 +269,7 @@ def jet_power(force, exhaust_velocity):
     """
     f = _checks.positive("force", force)
     c = _checks.positive("exhaust_velocity", exhaust_velocity)
-    broadcast_shape(force=f, exhaust_velocity=c)
+    _checks.broadcast_shape(force=f, exhaust_velocity=c)
     return _checks.scalar_or_array(0.5 * f * c)
 
 
@@ -299,5 +298,5 @@ def electric_actuation_power(current, potential):
     """
     i = _checks.positive("current", current)
     v = _checks.positive("potential", potential)
-    broadcast_shape(current=i, potential=v)
+    _checks.broadcast_shape(current=i, potential=v)
     return _checks.scalar_or_array(i * v)

@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 
 from repro import _checks
-from repro.ch4_levitation._shapes import broadcast_shape
 from repro.ch4_levitation.charging import EPSILON_0, field_reduction_factor
 
 
@@ -18,7 +17,7 @@ def _area_fraction(charge_radius, vehicle_radius, **arrays):
     """``A_v / (A_s + A_v)`` for circular areas, the radii checked together with the other checked ``arrays``."""
     rs = _checks.positive("charge_radius", charge_radius)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
-    broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
+    _checks.broadcast_shape(**arrays, charge_radius=rs, vehicle_radius=rv)
     return rs, rv**2 / (rs**2 + rv**2)
 
 
@@ -140,7 +139,7 @@ def levitation_surface_field(surface_gravity, mass, capacitance, potential):
     m = _checks.positive("mass", mass)
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
-    broadcast_shape(surface_gravity=g, mass=m, capacitance=c, potential=v)
+    _checks.broadcast_shape(surface_gravity=g, mass=m, capacitance=c, potential=v)
     return _checks.scalar_or_array(m * g / (c * v))
 
 
@@ -175,7 +174,7 @@ def vehicle_field(capacitance, potential, vehicle_radius):
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
-    broadcast_shape(capacitance=c, potential=v, vehicle_radius=rv)
+    _checks.broadcast_shape(capacitance=c, potential=v, vehicle_radius=rv)
     return _checks.scalar_or_array(c * v / (2.0 * EPSILON_0 * np.pi * rv**2))
 
 
@@ -218,7 +217,7 @@ def max_levitation_height_general(surface_gravity, potential, mass, vehicle_radi
     m = _checks.positive("mass", mass)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
     c = _checks.positive("capacitance", capacitance)
-    broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv, capacitance=c)
+    _checks.broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv, capacitance=c)
     numerator = 2.0 * np.pi * EPSILON_0 * rv**2 * c * v**2
     denominator = 2.0 * np.pi * EPSILON_0 * m * g * rv**2 - c**2 * v**2
     numerator, denominator = np.broadcast_arrays(numerator, denominator)
@@ -264,7 +263,7 @@ def max_levitation_height(surface_gravity, potential, mass, vehicle_radius):
     m = _checks.positive("mass", mass)
     rv = _checks.positive("vehicle_radius", vehicle_radius)
     # here, not in the general form: that one would name a capacitance the caller never passed
-    broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv)
+    _checks.broadcast_shape(surface_gravity=g, potential=v, mass=m, vehicle_radius=rv)
     return max_levitation_height_general(g, v, m, rv, 2.0 * np.pi * EPSILON_0 * rv)
 
 
@@ -330,7 +329,7 @@ def potential_for_normalized_height(normalized_height, surface_gravity, mass):
     hbar = _checks.positive("normalized_height", normalized_height)
     g = _checks.positive("surface_gravity", surface_gravity)
     m = _checks.positive("mass", mass)
-    broadcast_shape(normalized_height=hbar, surface_gravity=g, mass=m)
+    _checks.broadcast_shape(normalized_height=hbar, surface_gravity=g, mass=m)
     return _checks.scalar_or_array(np.sqrt(hbar * m * g / (2.0 * np.pi * EPSILON_0 * (1.0 + hbar))))
 
 
@@ -366,7 +365,7 @@ def surface_charging_time(charge_radius, surface_field, current):
     rs = _checks.positive("charge_radius", charge_radius)
     e = _checks.positive("surface_field", surface_field)
     i = _checks.positive("current", current)
-    broadcast_shape(charge_radius=rs, surface_field=e, current=i)
+    _checks.broadcast_shape(charge_radius=rs, surface_field=e, current=i)
     return _checks.scalar_or_array(2.0 * np.pi * EPSILON_0 * rs**2 * e / i)
 
 
@@ -398,7 +397,7 @@ def characteristic_speed(length, charging_time):
     """
     length = _checks.positive("length", length)
     t = _checks.positive("charging_time", charging_time)
-    broadcast_shape(length=length, charging_time=t)
+    _checks.broadcast_shape(length=length, charging_time=t)
     return _checks.scalar_or_array(length / t)
 
 
@@ -431,7 +430,7 @@ def vehicle_charging_time(capacitance, potential, current):
     c = _checks.positive("capacitance", capacitance)
     v = _checks.positive("potential", potential)
     i = _checks.positive("current", current)
-    broadcast_shape(capacitance=c, potential=v, current=i)
+    _checks.broadcast_shape(capacitance=c, potential=v, current=i)
     return _checks.scalar_or_array(c * v / i)
 
 
@@ -475,7 +474,7 @@ def charging_crossover_gravity(potential, mass, vehicle_radius, vehicle_current,
     i_v = _checks.positive("vehicle_current", vehicle_current)
     i_s = _checks.positive("surface_current", surface_current)
     rs = rv if charge_radius is None else _checks.positive("charge_radius", charge_radius)
-    broadcast_shape(potential=v, mass=m, vehicle_radius=rv, vehicle_current=i_v, surface_current=i_s,
+    _checks.broadcast_shape(potential=v, mass=m, vehicle_radius=rv, vehicle_current=i_v, surface_current=i_s,
                     charge_radius=None if charge_radius is None else rs)
     c = 2.0 * np.pi * EPSILON_0 * rv
     return _checks.scalar_or_array(c**2 * v**2 * i_s / (2.0 * np.pi * EPSILON_0 * rs**2 * m * i_v))
