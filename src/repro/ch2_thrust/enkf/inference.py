@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from repro import _checks
-from repro.ch2_thrust._inputs import whole_steps
+from repro.ch2_thrust._inputs import utc_epoch, whole_steps
 from repro.ch2_thrust.enkf.update import enkf_update
 from repro.ch2_thrust.enkf.forward import propagate_ensemble
 from repro.ch2_thrust.enkf.process_noise import GaussianProcessNoise
@@ -77,8 +77,7 @@ class Scenario:
     truth_forces: Forces = Forces()
 
     def __post_init__(self):
-        if not isinstance(self.epoch, _dt.datetime):
-            raise TypeError(f"epoch must be a datetime.datetime (UTC), got {type(self.epoch).__name__}")
+        utc_epoch(self.epoch)  # the type check every Ch. 2 function reading an epoch makes
         if _checks.finite("state0", self.state0).shape != (6,):
             raise ValueError(f"state0 must have shape (6,), got {np.shape(self.state0)}")
         for name in ("mass", "duration", "interval"):
